@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# Benchmark programs: each prints a table; performance is never asserted by a timed test.
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE seacable)
+  seacable_target_options(${name})
+endforeach()

@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: MIT
+# One Catch2 executable per module (tests/<module>/ mirrors src/<module>/), each test case registered
+# with ctest. Test cases tagged [slow] are left out of the sanitizer build, which runs the rest under
+# the ctest label `sanitize`.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(seacable_test_main OBJECT test_main.cpp)
+target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2)
+
+set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+foreach(module IN ITEMS model io study cli)
+  file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp")
+  if(NOT module_tests)
+    continue()
+  endif()
+  set(target test_${module})
+  add_executable(${target} ${module_tests} $<TARGET_OBJECTS:seacable_test_main>)
+  target_link_libraries(${target} PRIVATE seacable Catch2::Catch2 tomlplusplus::tomlplusplus)
+  target_include_directories(${target} SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_link_libraries(${target} PRIVATE ${HDF5_C_LIBRARIES})
+  target_compile_definitions(${target} PRIVATE
+    SEACABLE_TEST_DATA="${SEACABLE_TEST_DATA}"
+    SEACABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEACABLE_EXECUTABLE="$<TARGET_FILE:seacable_cli>")
+  add_dependencies(${target} seacable_cli)
+  seacable_target_options(${target})
+  if(SEACABLE_SANITIZE)
+    catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "sanitize.${module}."
+                         PROPERTIES LABELS sanitize)
+  else()
+    catch_discover_tests(${target} TEST_PREFIX "${module}." PROPERTIES LABELS ${module})
+  endif()
+endforeach()
+
+# Every shipped study is validated by the program itself, as a user would.
+file(GLOB shipped_studies CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/studies/*.toml")
+foreach(study IN LISTS shipped_studies)
+  get_filename_component(name "${study}" NAME_WE)
+  add_test(NAME studies.validate.${name} COMMAND seacable_cli validate "${study}")
+  set_tests_properties(studies.validate.${name} PROPERTIES LABELS "studies;sanitize")
+endforeach()
