@@ -3,6 +3,11 @@
 function(seacable_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                            $<$<BOOL:${SEACABLE_WERROR}>:-Werror>)
+  # GCC 12 reports false -Wrestrict overlaps inside std::string concatenation at -O2/-O3
+  # (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105651); the warning stays on for other compilers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(SEACABLE_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// The whole physical system of one run: environment, line types, points, lines, buoys, settings.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "seacable/model/environment.hpp"
+#include "seacable/model/line.hpp"
+#include "seacable/model/line_type.hpp"
+#include "seacable/model/point.hpp"
+#include "seacable/model/simulation_settings.hpp"
+
+namespace seacable::model {
+
+/// A plain value: build it in code or load it with io::load_model; check it with model::check.
+struct Model {
+  std::string title;
+  Environment environment;
+  std::vector<LineType> line_types;
+  std::vector<Point> points;
+  std::vector<Line> lines;
+  std::vector<Buoy> buoys;
+  SimulationSettings simulation;
+
+  [[nodiscard]] const LineType* find_line_type(const std::string& name) const;
+  [[nodiscard]] const Point* find_point(const std::string& name) const;
+  [[nodiscard]] const Line* find_line(const std::string& name) const;
+};
+
+}  // namespace seacable::model

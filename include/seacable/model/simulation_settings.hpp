@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// How long and how finely a time-domain run is simulated and recorded.
+#pragma once
+
+#include <optional>
+
+namespace seacable::model {
+
+enum class Integrator { explicit_, implicit };
+
+struct SimulationSettings {
+  double duration = 0.0;              ///< s: simulated time after statics
+  std::optional<double> time_step;    ///< s: none = chosen from the stiffest segment (explicit) or accuracy
+  Integrator integrator = Integrator::implicit;
+  double ramp = 0.0;                  ///< s: time over which the excitation is ramped in
+  double output_interval = 0.1;       ///< s: sampling interval of recorded time series
+};
+
+}  // namespace seacable::model

@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: MIT
+// Cross-key physical consistency checks of a model.
+#include "seacable/model/check.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "seacable/model/spelling.hpp"
+
+namespace seacable::model {
+namespace {
+
+std::string number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x + 0.0);  // + 0.0 turns -0 into 0
+  return buffer;
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+}
+
+std::string list_text(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + number(v[i]);
+  return out + "]";
+}
+
+std::string pairs_text(const std::vector<StrainTension>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", [" : "[") + number(v[i][0]) + ", " + number(v[i][1]) + "]";
+  return out + "]";
+}
+
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+std::string indexed(const std::string& list, std::size_t i, const std::string& key) {
+  return list + "[" + std::to_string(i) + "]." + key;
+}
+
+class Checker {
+ public:
+  explicit Checker(const Model& m) : model_(m) {}
+
+  std::vector<Finding> run() {
+    unique_names();
+    line_types();
+    points();
+    lines();
+    buoys();
+    current();
+    simulation();
+    return std::move(findings_);
+  }
+
+ private:
+  void add(std::string key, std::string value, std::string expected) {
+    findings_.push_back({std::move(key), std::move(value), std::move(expected)});
+  }
+
+  template <class T>
+  void unique_in(const std::vector<T>& items, const std::string& list) {
+    std::map<std::string, std::size_t> first;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const auto [it, inserted] = first.emplace(items[i].name, i);
+      if (!inserted)
+        add(indexed(list, i, "name"), quoted(items[i].name),
+            "a name not already used by " + list + "[" + std::to_string(it->second) + "]");
+    }
+  }
+
+  void unique_names() {
+    unique_in(model_.line_types, "line_types");
+    unique_in(model_.points, "points");
+    unique_in(model_.lines, "lines");
+    unique_in(model_.buoys, "buoys");
+  }
+
+  template <class T>
+  void reference(const std::string& key, const std::string& name, const std::vector<T>& items,
+                 const std::string& what) {
+    if (name.empty()) return;  // a missing name is the input schema's to report
+    std::vector<std::string> names;
+    for (const auto& x : items) names.push_back(x.name);
+    for (const auto& n : names)
+      if (n == name) return;
+    std::string expected = "the name of one of the " + what + " defined in the file";
+    if (const auto guess = nearest(name, names)) expected += " (did you mean " + quoted(*guess) + "?)";
+    add(key, quoted(name), expected);
+  }
+
+  void line_types() {
+    for (std::size_t i = 0; i < model_.line_types.size(); ++i) {
+      const LineType& t = model_.line_types[i];
+      const auto key = [&](const char* k) { return indexed("line_types", i, k); };
+      const bool tabulated = !t.tension_strain.empty();
+      if (tabulated && t.ea > 0.0)
+        add(key("tension_strain"), pairs_text(t.tension_strain), "either ea or tension_strain, not both");
+      if (!tabulated && !(t.ea > 0.0))
+        add(key("ea"), "", "an axial stiffness: ea (N) or a tension_strain table");
+      if (tabulated) tension_strain_table(t, key("tension_strain"));
+      if (t.axial_damping_ratio && t.axial_damping > 0.0)
+        add(key("axial_damping_ratio"), number(*t.axial_damping_ratio),
+            "either axial_damping or axial_damping_ratio, not both");
+    }
+  }
+
+  void tension_strain_table(const LineType& t, const std::string& key) {
+    const auto& table = t.tension_strain;
+    if (table.size() < 2) {
+      add(key, pairs_text(table), "at least 2 (strain, tension) points");
+      return;
+    }
+    if (table[0][0] != 0.0 || table[0][1] != 0.0)
+      add(key + "[0]", "[" + number(table[0][0]) + ", " + number(table[0][1]) + "]",
+          "the curve to start at [0, 0] (no tension without strain)");
+    for (std::size_t j = 1; j < table.size(); ++j) {
+      if (!(table[j][0] > table[j - 1][0]) || !(table[j][1] > table[j - 1][1]))
+        add(key + "[" + std::to_string(j) + "]", "[" + number(table[j][0]) + ", " + number(table[j][1]) + "]",
+            "strain and tension both greater than at the point before (a stiffness > 0)");
+    }
+  }
+
+  void points() {
+    const Environment& env = model_.environment;
+    for (std::size_t i = 0; i < model_.points.size(); ++i) {
+      const Point& p = model_.points[i];
+      const auto key = [&](const char* k) { return indexed("points", i, k); };
+      const double bed = env.seabed_z(p.position.x(), p.position.y());
+      // A body resting exactly on the seabed (an anchor) is allowed; a tolerance absorbs rounding.
+      if (p.position.z() < bed - 1e-9 * std::max(1.0, env.water_depth))
+        add(key("position"), vector_text(p.position),
+            "z >= " + number(bed) + " m: the seabed is there under (" + number(p.position.x()) + ", " +
+                number(p.position.y()) + ")");
+      if (p.kind == PointKind::free && !(p.mass > 0.0))
+        add(key("mass"), p.mass == 0.0 ? "" : number(p.mass), "a mass > 0 kg for a free body");
+      if (p.kind != PointKind::free && (p.mass != 0.0 || p.volume != 0.0))
+        add(key(p.mass != 0.0 ? "mass" : "volume"), number(p.mass != 0.0 ? p.mass : p.volume),
+            "no body properties on a fixed or prescribed point (only kind = \"free\" points move by their loads)");
+      if (p.motion && p.kind != PointKind::prescribed)
+        add(key("motion"), "", "motion only on a point of kind = \"prescribed\"");
+      if (p.kind == PointKind::free && !connected(p.name))
+        add(key("name"), quoted(p.name), "a free body attached to at least one line (it would fall unrestrained)");
+    }
+  }
+
+  /// True also when some line end names no point: that is reported on the line, and the body it was
+  /// meant for would be reported a second time as unattached.
+  [[nodiscard]] bool connected(const std::string& point) const {
+    for (const auto& l : model_.lines)
+      if (l.end_a == point || l.end_b == point || !model_.find_point(l.end_a) || !model_.find_point(l.end_b))
+        return true;
+    return false;
+  }
+
+  void lines() {
+    for (std::size_t i = 0; i < model_.lines.size(); ++i) {
+      const Line& l = model_.lines[i];
+      const auto key = [&](const char* k) { return indexed("lines", i, k); };
+      reference(key("line_type"), l.line_type, model_.line_types, "line types");
+      reference(key("end_a"), l.end_a, model_.points, "points");
+      reference(key("end_b"), l.end_b, model_.points, "points");
+      if (!l.end_a.empty() && l.end_a == l.end_b) add(key("end_b"), quoted(l.end_b), "a point other than end_a");
+      const LineType* type = model_.find_line_type(l.line_type);
+      const Point* a = model_.find_point(l.end_a);
+      const Point* b = model_.find_point(l.end_b);
+      if (type == nullptr || a == nullptr || b == nullptr || !(l.length > 0.0)) continue;
+      const double span = (b->position - a->position).norm();
+      const double strain = type->breaking_strain();
+      if (strain > 0.0 && span > l.length * (1.0 + strain))
+        add(key("length"), number(l.length),
+            ">= " + number(span / (1.0 + strain)) + " m: the end points are " + number(span) +
+                " m apart and the line breaks at strain " + number(strain));
+    }
+  }
+
+  void buoys() {
+    for (std::size_t i = 0; i < model_.buoys.size(); ++i) {
+      const Buoy& b = model_.buoys[i];
+      reference(indexed("buoys", i, "line"), b.line, model_.lines, "lines");
+      if (const Line* l = model_.find_line(b.line); l != nullptr && !(b.arc_length < l->length))
+        add(indexed("buoys", i, "arc_length"), number(b.arc_length),
+            "< " + number(l->length) + " m, the length of line " + quoted(l->name));
+    }
+  }
+
+  void current() {
+    const Current& c = model_.environment.current;
+    if (c.profile != CurrentProfile::table) return;
+    if (c.depths.empty()) add("current.depths", "", "a list of depths for profile = \"table\"");
+    if (c.depths.size() != c.speeds.size())
+      add("current.speeds", list_text(c.speeds),
+          "as many speeds as depths (" + std::to_string(c.depths.size()) + ")");
+    for (std::size_t j = 1; j < c.depths.size(); ++j)
+      if (!(c.depths[j] > c.depths[j - 1]))
+        add("current.depths[" + std::to_string(j) + "]", number(c.depths[j]),
+            "a depth greater than the one before (" + number(c.depths[j - 1]) + " m)");
+  }
+
+  void simulation() {
+    const SimulationSettings& s = model_.simulation;
+    if (!(s.duration > 0.0)) return;  // the schema has reported it
+    if (s.time_step && *s.time_step > s.duration)
+      add("simulation.time_step", number(*s.time_step),
+          "a time step <= simulation.duration (" + number(s.duration) + " s)");
+    if (s.ramp > s.duration)
+      add("simulation.ramp", number(s.ramp), "a ramp <= simulation.duration (" + number(s.duration) + " s)");
+    if (s.output_interval > s.duration)
+      add("simulation.output_interval", number(s.output_interval),
+          "an interval <= simulation.duration (" + number(s.duration) + " s)");
+  }
+
+  const Model& model_;
+  std::vector<Finding> findings_;
+};
+
+}  // namespace
+
+std::vector<Finding> check(const Model& model) { return Checker(model).run(); }
+
+}  // namespace seacable::model
