@@ -28,7 +28,8 @@ std::vector<Diagnostic> Diagnostics::sorted() const {
 
 std::string Diagnostics::text() const {
   std::string out;
-  for (const auto& d : sorted()) out += d.text() + "\n";
+  for (const auto& d : sorted())
+    out += d.text() + "\n";
   return out;
 }
 

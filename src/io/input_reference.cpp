@@ -11,11 +11,14 @@ namespace {
 /// Keeps a Markdown table cell on one line and free of column breaks.
 std::string cell(std::string text) {
   std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c == '\n' ? ' ' : c);
+  for (char c : text)
+    out += c == '|' ? std::string("\\|") : std::string(1, c == '\n' ? ' ' : c);
   return out.empty() ? "" : out;
 }
 
-std::string code(const std::string& text) { return text.empty() ? "" : "`" + text + "`"; }
+std::string code(const std::string& text) {
+  return text.empty() ? "" : "`" + text + "`";
+}
 
 }  // namespace
 
@@ -31,7 +34,8 @@ std::string input_reference_markdown() {
        << "|---|---|---|---|---|---|---|\n";
     for (const auto& k : s.keys)
       md << "| `" << k.key << "` | " << cell(k.type) << " | " << cell(k.unit) << " | " << cell(k.default_text)
-         << " | " << cell(k.allowed) << " | " << cell(k.description) << " | " << code(cell(k.example)) << " |\n";
+         << " | " << cell(k.allowed) << " | " << cell(k.description) << " | " << code(cell(k.example))
+         << " |\n";
     md << "\n";
   }
   return md.str();

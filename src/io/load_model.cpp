@@ -27,7 +27,8 @@ std::size_t line_for(const std::unordered_map<std::string, std::size_t>& lines, 
 std::string element_of(const std::string& key) {
   const auto bracket = key.find(']');
   const auto dot = key.find('.');
-  if (bracket != std::string::npos && (dot == std::string::npos || bracket < dot)) return key.substr(0, bracket + 1);
+  if (bracket != std::string::npos && (dot == std::string::npos || bracket < dot))
+    return key.substr(0, bracket + 1);
   return key.substr(0, dot);
 }
 
@@ -39,8 +40,8 @@ model::Model parse_model(std::string_view text, const std::string& file_name) {
   try {
     root = toml::parse(text, file_name);
   } catch (const toml::parse_error& e) {
-    diagnostics.add({file_name, e.source().begin.line, "", "",
-                     "TOML syntax error: " + std::string(e.description())});
+    diagnostics.add(
+        {file_name, e.source().begin.line, "", "", "TOML syntax error: " + std::string(e.description())});
     throw InputError(std::move(diagnostics));
   }
   std::unordered_map<std::string, std::size_t> key_lines;
@@ -51,7 +52,8 @@ model::Model parse_model(std::string_view text, const std::string& file_name) {
   // left as NaN, which no check flags; findings in an element (a line, a point) that already has a key
   // error are dropped, since they would restate it.
   std::unordered_set<std::string> faulty;
-  for (const auto& d : diagnostics.sorted()) faulty.insert(element_of(d.key));
+  for (const auto& d : diagnostics.sorted())
+    faulty.insert(element_of(d.key));
   for (const auto& f : model::check(model))
     if (!faulty.contains(element_of(f.key)))
       diagnostics.add({file_name, line_for(key_lines, f.key), f.key, f.value, "expected " + f.expected});

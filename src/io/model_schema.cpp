@@ -10,104 +10,232 @@ using namespace seacable::model;
 
 TableSchema<Seabed> seabed_schema() {
   TableSchema<Seabed> s("Seabed contact (penalty spring-damper per unit length) and Coulomb friction.");
-  s.key("stiffness", &Seabed::stiffness).unit("N/m/m").greater_than(0)
-      .doc("Normal reaction per metre of line per metre of penetration").example("1.0e5");
-  s.key("damping_ratio", &Seabed::damping_ratio).unit("-").at_least(0).at_most(2)
-      .doc("Fraction of critical damping of a node on its seabed spring").example("0.5");
-  s.key("slope_deg", &Seabed::slope).degrees().at_least(0).below(45)
-      .doc("Inclination of the seabed plane").example("2.0");
-  s.key("slope_heading_deg", &Seabed::slope_heading).degrees().at_least(-360).at_most(360)
-      .doc("Direction, from +x towards +y, in which the seabed deepens").example("90");
-  s.key("friction_axial", &Seabed::friction_axial).unit("-").at_least(0).at_most(5)
-      .doc("Coulomb friction coefficient along the line").example("0.5");
-  s.key("friction_lateral", &Seabed::friction_lateral).unit("-").at_least(0).at_most(5)
-      .doc("Coulomb friction coefficient across the line").example("1.0");
-  s.key("friction_velocity", &Seabed::friction_velocity).unit("m/s").greater_than(0)
-      .doc("Slip speed at which friction reaches its full value (regularised Coulomb)").example("0.01");
+  s.key("stiffness", &Seabed::stiffness)
+      .unit("N/m/m")
+      .greater_than(0)
+      .doc("Normal reaction per metre of line per metre of penetration")
+      .example("1.0e5");
+  s.key("damping_ratio", &Seabed::damping_ratio)
+      .unit("-")
+      .at_least(0)
+      .at_most(2)
+      .doc("Fraction of critical damping of a node on its seabed spring")
+      .example("0.5");
+  s.key("slope_deg", &Seabed::slope)
+      .degrees()
+      .at_least(0)
+      .below(45)
+      .doc("Inclination of the seabed plane")
+      .example("2.0");
+  s.key("slope_heading_deg", &Seabed::slope_heading)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .doc("Direction, from +x towards +y, in which the seabed deepens")
+      .example("90");
+  s.key("friction_axial", &Seabed::friction_axial)
+      .unit("-")
+      .at_least(0)
+      .at_most(5)
+      .doc("Coulomb friction coefficient along the line")
+      .example("0.5");
+  s.key("friction_lateral", &Seabed::friction_lateral)
+      .unit("-")
+      .at_least(0)
+      .at_most(5)
+      .doc("Coulomb friction coefficient across the line")
+      .example("1.0");
+  s.key("friction_velocity", &Seabed::friction_velocity)
+      .unit("m/s")
+      .greater_than(0)
+      .doc("Slip speed at which friction reaches its full value (regularised Coulomb)")
+      .example("0.01");
   return s;
 }
 
 TableSchema<Current> current_schema() {
   TableSchema<Current> s("Steady current: a speed profile over depth and one direction.");
   s.choice("profile", &Current::profile,
-           {{"uniform", CurrentProfile::uniform}, {"power_law", CurrentProfile::power_law},
+           {{"uniform", CurrentProfile::uniform},
+            {"power_law", CurrentProfile::power_law},
             {"table", CurrentProfile::table}})
-      .doc("Shape of the speed profile over depth").example("\"power_law\"");
-  s.key("surface_speed", &Current::surface_speed).unit("m/s").at_least(0).at_most(10)
-      .doc("Speed at the mean water level (uniform and power_law profiles)").example("0.8");
-  s.key("heading_deg", &Current::heading).degrees().at_least(-360).at_most(360)
-      .doc("Direction the current flows towards, from +x towards +y").example("45");
-  s.key("exponent", &Current::exponent).unit("-").greater_than(0).at_most(1)
-      .doc("Power-law exponent: u(z) = surface_speed ((depth + z) / depth)^exponent").example("0.142857");
-  s.key("depths", &Current::depths).unit("m").at_least(0)
-      .doc("Depths below the mean level of the table profile, increasing").example("[0, 50, 300]");
-  s.key("speeds", &Current::speeds).unit("m/s").at_least(0).at_most(10)
-      .doc("Speeds at `depths` (table profile)").example("[1.0, 0.6, 0.1]");
+      .doc("Shape of the speed profile over depth")
+      .example("\"power_law\"");
+  s.key("surface_speed", &Current::surface_speed)
+      .unit("m/s")
+      .at_least(0)
+      .at_most(10)
+      .doc("Speed at the mean water level (uniform and power_law profiles)")
+      .example("0.8");
+  s.key("heading_deg", &Current::heading)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .doc("Direction the current flows towards, from +x towards +y")
+      .example("45");
+  s.key("exponent", &Current::exponent)
+      .unit("-")
+      .greater_than(0)
+      .at_most(1)
+      .doc("Power-law exponent: u(z) = surface_speed ((depth + z) / depth)^exponent")
+      .example("0.142857");
+  s.key("depths", &Current::depths)
+      .unit("m")
+      .at_least(0)
+      .doc("Depths below the mean level of the table profile, increasing")
+      .example("[0, 50, 300]");
+  s.key("speeds", &Current::speeds)
+      .unit("m/s")
+      .at_least(0)
+      .at_most(10)
+      .doc("Speeds at `depths` (table profile)")
+      .example("[1.0, 0.6, 0.1]");
   return s;
 }
 
 TableSchema<LineType> line_type_schema() {
   TableSchema<LineType> s("Cable, wire rope, chain or umbilical properties, per unit length.");
   s.key("name", &LineType::name).required().nonempty().doc("Name that lines refer to").example("\"wire\"");
-  s.key("diameter", &LineType::diameter).unit("m").required().greater_than(0)
-      .doc("Hydrodynamic and volumetric diameter").example("0.047");
-  s.key("mass_per_length", &LineType::mass_per_length).unit("kg/m").required().greater_than(0)
-      .doc("Mass in air per unstretched metre").example("7.2");
-  s.key("ea", &LineType::ea).unit("N").greater_than(0).default_text("required unless tension_strain")
-      .doc("Axial stiffness of a linear line").example("1.57e7");
-  s.key("tension_strain", &LineType::tension_strain).at_least(0).default_text("none")
+  s.key("diameter", &LineType::diameter)
+      .unit("m")
+      .required()
+      .greater_than(0)
+      .doc("Hydrodynamic and volumetric diameter")
+      .example("0.047");
+  s.key("mass_per_length", &LineType::mass_per_length)
+      .unit("kg/m")
+      .required()
+      .greater_than(0)
+      .doc("Mass in air per unstretched metre")
+      .example("7.2");
+  s.key("ea", &LineType::ea)
+      .unit("N")
+      .greater_than(0)
+      .default_text("required unless tension_strain")
+      .doc("Axial stiffness of a linear line")
+      .example("1.57e7");
+  s.key("tension_strain", &LineType::tension_strain)
+      .at_least(0)
+      .default_text("none")
       .doc("Nonlinear axial stiffness as [strain, tension (N)] points from [0, 0], instead of ea")
       .example("[[0, 0], [0.01, 2.0e5], [0.03, 1.0e6]]");
-  s.key("mbl", &LineType::mbl).unit("N").required().greater_than(0)
-      .doc("Minimum breaking load; with the stiffness it gives the breaking strain").example("1.9e6");
-  s.key("axial_damping", &LineType::axial_damping).unit("N s").at_least(0)
-      .doc("Axial damping: tension per unit strain rate").example("1.0e5");
-  s.key("axial_damping_ratio", &LineType::axial_damping_ratio).unit("-").at_least(0).at_most(2)
+  s.key("mbl", &LineType::mbl)
+      .unit("N")
+      .required()
+      .greater_than(0)
+      .doc("Minimum breaking load; with the stiffness it gives the breaking strain")
+      .example("1.9e6");
+  s.key("axial_damping", &LineType::axial_damping)
+      .unit("N s")
+      .at_least(0)
+      .doc("Axial damping: tension per unit strain rate")
+      .example("1.0e5");
+  s.key("axial_damping_ratio", &LineType::axial_damping_ratio)
+      .unit("-")
+      .at_least(0)
+      .at_most(2)
       .default_text("none")
       .doc("Axial damping as a fraction of the critical damping of a segment, instead of axial_damping")
       .example("0.8");
-  s.key("ei", &LineType::ei).unit("N m^2").at_least(0).doc("Bending stiffness; 0 for wire rope").example("2.0e3");
-  s.key("cd_normal", &LineType::cd_normal).unit("-").at_least(0).at_most(10)
-      .doc("Drag coefficient on the diameter for flow normal to the line").example("1.2");
-  s.key("cd_tangential", &LineType::cd_tangential).unit("-").at_least(0).at_most(10)
-      .doc("Drag coefficient on the diameter for flow along the line").example("0.008");
-  s.key("ca_normal", &LineType::ca_normal).unit("-").at_least(0).at_most(10)
-      .doc("Added-mass coefficient for normal acceleration").example("1.0");
-  s.key("ca_tangential", &LineType::ca_tangential).unit("-").at_least(0).at_most(10)
-      .doc("Added-mass coefficient for axial acceleration").example("0.0");
+  s.key("ei", &LineType::ei)
+      .unit("N m^2")
+      .at_least(0)
+      .doc("Bending stiffness; 0 for wire rope")
+      .example("2.0e3");
+  s.key("cd_normal", &LineType::cd_normal)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Drag coefficient on the diameter for flow normal to the line")
+      .example("1.2");
+  s.key("cd_tangential", &LineType::cd_tangential)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Drag coefficient on the diameter for flow along the line")
+      .example("0.008");
+  s.key("ca_normal", &LineType::ca_normal)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Added-mass coefficient for normal acceleration")
+      .example("1.0");
+  s.key("ca_tangential", &LineType::ca_tangential)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Added-mass coefficient for axial acceleration")
+      .example("0.0");
   return s;
 }
 
 TableSchema<RegularMotion> motion_schema() {
-  TableSchema<RegularMotion> s("Regular harmonic motion of a prescribed point about its initial position: "
-                               "x_k(t) = amplitude_k sin(2 pi t / period + phase_k).");
-  s.key("amplitude", &RegularMotion::amplitude).unit("m").at_least(0).at_most(50)
-      .doc("Amplitude per axis").example("[0, 0, 1.5]");
-  s.key("period", &RegularMotion::period).unit("s").greater_than(0).at_most(1000)
-      .doc("Period of the motion").example("8.0");
-  s.key("phase_deg", &RegularMotion::phase).degrees().at_least(-360).at_most(360)
-      .doc("Phase per axis").example("[90, 0, 0]");
+  TableSchema<RegularMotion> s(
+      "Regular harmonic motion of a prescribed point about its initial position: "
+      "x_k(t) = amplitude_k sin(2 pi t / period + phase_k).");
+  s.key("amplitude", &RegularMotion::amplitude)
+      .unit("m")
+      .at_least(0)
+      .at_most(50)
+      .doc("Amplitude per axis")
+      .example("[0, 0, 1.5]");
+  s.key("period", &RegularMotion::period)
+      .unit("s")
+      .greater_than(0)
+      .at_most(1000)
+      .doc("Period of the motion")
+      .example("8.0");
+  s.key("phase_deg", &RegularMotion::phase)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .doc("Phase per axis")
+      .example("[90, 0, 0]");
   return s;
 }
 
 TableSchema<Point> point_schema(const TableSchema<RegularMotion>& motion) {
-  TableSchema<Point> s("Line ends and joints: fixed (anchor), prescribed (crane tip, fairlead) or free lumped "
-                       "bodies (payload, ROV, clump weight).");
+  TableSchema<Point> s(
+      "Line ends and joints: fixed (anchor), prescribed (crane tip, fairlead) or free lumped "
+      "bodies (payload, ROV, clump weight).");
   s.key("name", &Point::name).required().nonempty().doc("Name that lines refer to").example("\"crane_tip\"");
   s.choice("kind", &Point::kind,
            {{"fixed", PointKind::fixed}, {"prescribed", PointKind::prescribed}, {"free", PointKind::free}})
-      .required().doc("How the point moves").example("\"free\"");
-  s.key("position", &Point::position).unit("m").required()
-      .doc("Initial position; z up from the mean water level").example("[0, 0, -150]");
-  s.key("mass", &Point::mass).unit("kg").greater_than(0).default_text("required for free points")
-      .doc("Mass in air of a free body").example("25000");
-  s.key("volume", &Point::volume).unit("m^3").at_least(0).doc("Displaced volume of a free body").example("8.5");
-  s.key("added_mass", &Point::added_mass).unit("kg").at_least(0)
-      .doc("Added mass per global axis of a free body").example("[12000, 12000, 30000]");
-  s.key("drag_area", &Point::drag_area).unit("m^2").at_least(0)
-      .doc("Projected area per global axis of a free body").example("[12, 12, 16]");
-  s.key("cd", &Point::cd).unit("-").at_least(0).at_most(10)
-      .doc("Drag coefficient per global axis of a free body").example("[1.0, 1.0, 2.0]");
+      .required()
+      .doc("How the point moves")
+      .example("\"free\"");
+  s.key("position", &Point::position)
+      .unit("m")
+      .required()
+      .doc("Initial position; z up from the mean water level")
+      .example("[0, 0, -150]");
+  s.key("mass", &Point::mass)
+      .unit("kg")
+      .greater_than(0)
+      .default_text("required for free points")
+      .doc("Mass in air of a free body")
+      .example("25000");
+  s.key("volume", &Point::volume)
+      .unit("m^3")
+      .at_least(0)
+      .doc("Displaced volume of a free body")
+      .example("8.5");
+  s.key("added_mass", &Point::added_mass)
+      .unit("kg")
+      .at_least(0)
+      .doc("Added mass per global axis of a free body")
+      .example("[12000, 12000, 30000]");
+  s.key("drag_area", &Point::drag_area)
+      .unit("m^2")
+      .at_least(0)
+      .doc("Projected area per global axis of a free body")
+      .example("[12, 12, 16]");
+  s.key("cd", &Point::cd)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Drag coefficient per global axis of a free body")
+      .example("[1.0, 1.0, 2.0]");
   s.optional_table("motion", &Point::motion, motion);
   return s;
 }
@@ -115,13 +243,29 @@ TableSchema<Point> point_schema(const TableSchema<RegularMotion>& motion) {
 TableSchema<Line> line_schema() {
   TableSchema<Line> s("A line from point end_a (arc length 0) to point end_b.");
   s.key("name", &Line::name).required().nonempty().doc("Name that buoys refer to").example("\"lift_wire\"");
-  s.key("line_type", &Line::line_type).required().nonempty().doc("Name of a [[line_types]] entry")
+  s.key("line_type", &Line::line_type)
+      .required()
+      .nonempty()
+      .doc("Name of a [[line_types]] entry")
       .example("\"wire\"");
   s.key("end_a", &Line::end_a).required().nonempty().doc("Name of the point at end A").example("\"payload\"");
-  s.key("end_b", &Line::end_b).required().nonempty().doc("Name of the point at end B").example("\"crane_tip\"");
-  s.key("length", &Line::length).unit("m").required().greater_than(0).doc("Unstretched length").example("150");
-  s.key("segments", &Line::segments).required().at_least(1).at_most(100000)
-      .doc("Number of segments (nodes = segments + 1)").example("50");
+  s.key("end_b", &Line::end_b)
+      .required()
+      .nonempty()
+      .doc("Name of the point at end B")
+      .example("\"crane_tip\"");
+  s.key("length", &Line::length)
+      .unit("m")
+      .required()
+      .greater_than(0)
+      .doc("Unstretched length")
+      .example("150");
+  s.key("segments", &Line::segments)
+      .required()
+      .at_least(1)
+      .at_most(100000)
+      .doc("Number of segments (nodes = segments + 1)")
+      .example("50");
   return s;
 }
 
@@ -129,41 +273,77 @@ TableSchema<Buoy> buoy_schema() {
   TableSchema<Buoy> s("A submerged buoy or clump weight clamped on a line at an arc length from end A.");
   s.key("name", &Buoy::name).required().nonempty().example("\"buoy_1\"");
   s.key("line", &Buoy::line).required().nonempty().doc("Name of the line it sits on").example("\"mooring\"");
-  s.key("arc_length", &Buoy::arc_length).unit("m").required().greater_than(0)
-      .doc("Unstretched arc length from end A, less than the line's length").example("2100");
+  s.key("arc_length", &Buoy::arc_length)
+      .unit("m")
+      .required()
+      .greater_than(0)
+      .doc("Unstretched arc length from end A, less than the line's length")
+      .example("2100");
   s.key("mass", &Buoy::mass).unit("kg").required().greater_than(0).doc("Mass in air").example("29651");
   s.key("volume", &Buoy::volume).unit("m^3").required().at_least(0).doc("Displaced volume").example("143.8");
   s.key("added_mass", &Buoy::added_mass).unit("kg").at_least(0).doc("Isotropic added mass").example("73694");
   s.key("drag_area", &Buoy::drag_area).unit("m^2").at_least(0).doc("Projected area").example("33.2");
-  s.key("cd", &Buoy::cd).unit("-").at_least(0).at_most(10).doc("Drag coefficient on drag_area").example("0.5");
+  s.key("cd", &Buoy::cd)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Drag coefficient on drag_area")
+      .example("0.5");
   return s;
 }
 
 TableSchema<Environment> environment_schema() {
   TableSchema<Environment> s("Water and gravity. Coordinates: z up, origin at the mean free surface.");
-  s.key("water_depth", &Environment::water_depth).unit("m").required().greater_than(0).at_most(12000)
-      .doc("Depth of the seabed under the origin").example("300");
-  s.key("water_density", &Environment::water_density).unit("kg/m^3").at_least(900).at_most(1100)
-      .doc("Sea water density").example("1025");
-  s.key("gravity", &Environment::gravity).unit("m/s^2").at_least(9.7).at_most(9.9)
-      .doc("Acceleration of gravity").example("9.81");
+  s.key("water_depth", &Environment::water_depth)
+      .unit("m")
+      .required()
+      .greater_than(0)
+      .at_most(12000)
+      .doc("Depth of the seabed under the origin")
+      .example("300");
+  s.key("water_density", &Environment::water_density)
+      .unit("kg/m^3")
+      .at_least(900)
+      .at_most(1100)
+      .doc("Sea water density")
+      .example("1025");
+  s.key("gravity", &Environment::gravity)
+      .unit("m/s^2")
+      .at_least(9.7)
+      .at_most(9.9)
+      .doc("Acceleration of gravity")
+      .example("9.81");
   return s;
 }
 
 TableSchema<SimulationSettings> simulation_schema() {
   TableSchema<SimulationSettings> s("Duration, time step and recording of a time-domain run.");
-  s.key("duration", &SimulationSettings::duration).unit("s").required().greater_than(0)
-      .doc("Simulated time after the static equilibrium").example("600");
-  s.key("time_step", &SimulationSettings::time_step).unit("s").greater_than(0).default_text("automatic")
+  s.key("duration", &SimulationSettings::duration)
+      .unit("s")
+      .required()
+      .greater_than(0)
+      .doc("Simulated time after the static equilibrium")
+      .example("600");
+  s.key("time_step", &SimulationSettings::time_step)
+      .unit("s")
+      .greater_than(0)
+      .default_text("automatic")
       .doc("Time step; absent = from the stiffest segment (explicit) or from accuracy (implicit)")
       .example("0.01");
   s.choice("integrator", &SimulationSettings::integrator,
            {{"explicit", Integrator::explicit_}, {"implicit", Integrator::implicit}})
-      .doc("Time integration scheme").example("\"explicit\"");
-  s.key("ramp", &SimulationSettings::ramp).unit("s").at_least(0)
-      .doc("Time over which the excitation is ramped in").example("20");
-  s.key("output_interval", &SimulationSettings::output_interval).unit("s").greater_than(0)
-      .doc("Sampling interval of recorded time series").example("0.1");
+      .doc("Time integration scheme")
+      .example("\"explicit\"");
+  s.key("ramp", &SimulationSettings::ramp)
+      .unit("s")
+      .at_least(0)
+      .doc("Time over which the excitation is ramped in")
+      .example("20");
+  s.key("output_interval", &SimulationSettings::output_interval)
+      .unit("s")
+      .greater_than(0)
+      .doc("Sampling interval of recorded time series")
+      .example("0.1");
   return s;
 }
 
@@ -183,8 +363,10 @@ struct ModelSchemas {
   ModelSchemas() {
     model.key("title", &Model::title).doc("What the model is, for reports").example("\"25 t module lift\"");
     model.table("environment", &Model::environment, environment, true);
-    model.table("seabed", [](Model& m) -> Seabed& { return m.environment.seabed; }, seabed, false);
-    model.table("current", [](Model& m) -> Current& { return m.environment.current; }, current, false);
+    model.table(
+        "seabed", [](Model& m) -> Seabed& { return m.environment.seabed; }, seabed, false);
+    model.table(
+        "current", [](Model& m) -> Current& { return m.environment.current; }, current, false);
     model.array("line_types", &Model::line_types, line_type, 1);
     model.array("points", &Model::points, point, 2);
     model.array("lines", &Model::lines, line, 1);

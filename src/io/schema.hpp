@@ -17,8 +17,8 @@ namespace seacable::io::detail {
 
 /// The documentation of one table of the schema, as it appears in docs/input-format.md.
 struct SectionDoc {
-  std::string path;      ///< e.g. "environment", "lines[]", "points[].motion"
-  std::string kind;      ///< "table", "optional table", "array of tables"
+  std::string path;  ///< e.g. "environment", "lines[]", "points[].motion"
+  std::string kind;  ///< "table", "optional table", "array of tables"
   std::string description;
   std::vector<KeyDoc> keys;
 };
@@ -53,8 +53,9 @@ class TableSchema {
   template <class V>
   Key key(std::string name, V T::*member) {
     auto spec = std::make_shared<ValueSpec>();
-    add_scalar<V>(std::move(name), spec, [member](T& out, V v) { out.*member = std::move(v); },
-                  [spec, member] { return ValueTraits<V>::show(T{}.*member, *spec); });
+    add_scalar<V>(
+        std::move(name), spec, [member](T& out, V v) { out.*member = std::move(v); },
+        [spec, member] { return ValueTraits<V>::show(T{}.*member, *spec); });
     return Key(spec);
   }
 
@@ -62,8 +63,9 @@ class TableSchema {
   template <class V>
   Key key(std::string name, std::optional<V> T::*member) {
     auto spec = std::make_shared<ValueSpec>();
-    add_scalar<V>(std::move(name), spec, [member](T& out, V v) { out.*member = std::move(v); },
-                  [] { return std::string("none"); });
+    add_scalar<V>(
+        std::move(name), spec, [member](T& out, V v) { out.*member = std::move(v); },
+        [] { return std::string("none"); });
     return Key(spec);
   }
 
@@ -71,7 +73,8 @@ class TableSchema {
   template <class E>
   Key choice(std::string name, E T::*member, std::vector<std::pair<std::string, E>> words) {
     auto spec = std::make_shared<ValueSpec>();
-    for (const auto& w : words) spec->choices.push_back(w.first);
+    for (const auto& w : words)
+      spec->choices.push_back(w.first);
     add_scalar<std::string>(
         std::move(name), spec,
         [member, words](T& out, const std::string& word) {
@@ -89,19 +92,21 @@ class TableSchema {
   /// A nested table always present in the struct; `required` makes its absence an error.
   template <class U>
   void table(std::string name, U T::*member, const TableSchema<U>& schema, bool required) {
-    table(std::move(name), [member](T& t) -> U& { return t.*member; }, schema, required);
+    table(
+        std::move(name), [member](T& t) -> U& { return t.*member; }, schema, required);
   }
 
   /// A table of the file stored elsewhere in the struct than its position in the file suggests (e.g. the
   /// top-level [seabed] inside Model::environment); `access` returns the destination.
   template <class U>
-  void table(std::string name, std::type_identity_t<std::function<U&(T&)>> access, const TableSchema<U>& schema,
-             bool required) {
+  void table(std::string name, std::type_identity_t<std::function<U&(T&)>> access,
+             const TableSchema<U>& schema, bool required) {
     fields_.push_back({name,
                        [access, &schema, required](const toml::node* node, T& out, const Context& ctx,
                                                    const std::string& path, std::size_t table_line) {
                          if (node == nullptr) {
-                           if (required) ctx.error(table_line, path, "", "missing required table [" + path + "]");
+                           if (required)
+                             ctx.error(table_line, path, "", "missing required table [" + path + "]");
                            return;
                          }
                          read_table(*node, access(out), schema, ctx, path);
@@ -115,8 +120,9 @@ class TableSchema {
   /// A nested table that may be absent (std::nullopt then).
   template <class U>
   void optional_table(std::string name, std::optional<U> T::*member, const TableSchema<U>& schema) {
-    fields_.push_back({name, [member, &schema](const toml::node* node, T& out, const Context& ctx,
-                                               const std::string& path, std::size_t) {
+    fields_.push_back({name,
+                       [member, &schema](const toml::node* node, T& out, const Context& ctx,
+                                         const std::string& path, std::size_t) {
                          if (node == nullptr) return;
                          read_table(*node, (out.*member).emplace(), schema, ctx, path);
                        },
@@ -128,14 +134,16 @@ class TableSchema {
 
   /// An array of tables, [[name]] in TOML, with at least `min_count` entries.
   template <class U>
-  void array(std::string name, std::vector<U> T::*member, const TableSchema<U>& schema, std::size_t min_count) {
+  void array(std::string name, std::vector<U> T::*member, const TableSchema<U>& schema,
+             std::size_t min_count) {
     fields_.push_back(
         {name,
-         [member, &schema, min_count](const toml::node* node, T& out, const Context& ctx, const std::string& path,
-                                      std::size_t table_line) {
+         [member, &schema, min_count](const toml::node* node, T& out, const Context& ctx,
+                                      const std::string& path, std::size_t table_line) {
            const auto* items = node == nullptr ? nullptr : node->as_array();
            if (node != nullptr && (items == nullptr || !items->is_array_of_tables())) {
-             ctx.error(line_of(*node), path, value_text(*node), "expected an array of tables, written [[" + path + "]]");
+             ctx.error(line_of(*node), path, value_text(*node),
+                       "expected an array of tables, written [[" + path + "]]");
              return;
            }
            const std::size_t n = items == nullptr ? 0 : items->size();
@@ -147,25 +155,31 @@ class TableSchema {
              read_table(*items->get(i), (out.*member).emplace_back(), schema, ctx, index_key(path, i));
          },
          [&schema, min_count](const std::string& path, std::vector<SectionDoc>& docs) {
-           schema.document(path + "[]",
-                           "array of tables" + (min_count > 0 ? ", at least " + std::to_string(min_count) : ""),
-                           docs);
+           schema.document(
+               path + "[]",
+               "array of tables" + (min_count > 0 ? ", at least " + std::to_string(min_count) : ""), docs);
          },
          {}});
   }
 
   /// Reads `table` into `out`: every declared key, then every undeclared key reported as unknown.
   void parse(const toml::table& table, T& out, const Context& ctx, const std::string& prefix) const {
-    for (const auto& f : fields_) f.read(table.get(f.name), out, ctx, join_key(prefix, f.name), line_of(table));
+    for (const auto& f : fields_)
+      f.read(table.get(f.name), out, ctx, join_key(prefix, f.name), line_of(table));
     std::vector<std::string> names;
-    for (const auto& f : fields_) names.push_back(f.name);
+    for (const auto& f : fields_)
+      names.push_back(f.name);
     for (const auto& [k, v] : table) {
       const std::string name(k.str());
       if (std::find(names.begin(), names.end(), name) != names.end()) continue;
       std::string message = "unknown key";
-      if (const auto guess = model::nearest(name, names)) message += "; did you mean \"" + *guess + "\"?";
-      else message += " in " + (prefix.empty() ? std::string("the top level") : "[" + prefix + "]") + "; known keys: " + join(names);
-      ctx.error(k.source().begin.line ? k.source().begin.line : line_of(v), join_key(prefix, name), "", message);
+      if (const auto guess = model::nearest(name, names))
+        message += "; did you mean \"" + *guess + "\"?";
+      else
+        message += " in " + (prefix.empty() ? std::string("the top level") : "[" + prefix + "]") +
+                   "; known keys: " + join(names);
+      ctx.error(k.source().begin.line ? k.source().begin.line : line_of(v), join_key(prefix, name), "",
+                message);
     }
   }
 
@@ -190,7 +204,8 @@ class TableSchema {
 
   static std::string join(const std::vector<std::string>& names) {
     std::string out;
-    for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
+    for (std::size_t i = 0; i < names.size(); ++i)
+      out += (i ? ", " : "") + names[i];
     return out;
   }
 

@@ -23,7 +23,9 @@ std::string Range::text() const {
   return "";
 }
 
-std::size_t line_of(const toml::node& node) { return node.source().begin.line; }
+std::size_t line_of(const toml::node& node) {
+  return node.source().begin.line;
+}
 
 std::string number_text(double x) {
   char buffer[32];
@@ -40,7 +42,8 @@ std::string value_text(const toml::node& node) {
   if (const auto* a = node.as_array()) {
     if (a->is_array_of_tables()) return "an array of tables";
     std::string out = "[";
-    for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + value_text(*a->get(i));
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out += (i ? ", " : "") + value_text(*a->get(i));
     return out + "]";
   }
   return "a date or time";

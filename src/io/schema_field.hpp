@@ -3,10 +3,11 @@
 // Private to io: nothing outside the module sees toml++.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstddef>
 #include <optional>
 #include <string>
-#include <toml++/toml.h>
 #include <unordered_map>
 #include <vector>
 
@@ -39,11 +40,11 @@ struct Range {
 
 /// The documentation of one key, from which docs/input-format.md is generated.
 struct KeyDoc {
-  std::string key;          ///< path below the table, e.g. "diameter" or "motion.period"
-  std::string type;         ///< "number", "integer", "string", "boolean", "[x, y, z]", ...
-  std::string unit;         ///< SI unit, "-" for dimensionless, "deg" for angles
-  std::string default_text; ///< "required", "none", or the default value
-  std::string allowed;      ///< the range or the choices
+  std::string key;           ///< path below the table, e.g. "diameter" or "motion.period"
+  std::string type;          ///< "number", "integer", "string", "boolean", "[x, y, z]", ...
+  std::string unit;          ///< SI unit, "-" for dimensionless, "deg" for angles
+  std::string default_text;  ///< "required", "none", or the default value
+  std::string allowed;       ///< the range or the choices
   std::string description;
   std::string example;
 };

@@ -35,7 +35,8 @@ std::string expected_text(const std::string& noun, const ValueSpec& spec) {
   std::string out = noun;
   if (!spec.choices.empty()) {
     out = "one of";
-    for (std::size_t i = 0; i < spec.choices.size(); ++i) out += (i ? ", \"" : " \"") + spec.choices[i] + "\"";
+    for (std::size_t i = 0; i < spec.choices.size(); ++i)
+      out += (i ? ", \"" : " \"") + spec.choices[i] + "\"";
     return out;
   }
   const std::string range = spec.range.text();
@@ -75,9 +76,9 @@ std::optional<bool> ValueTraits<bool>::read(const toml::node& node, const ValueS
 std::optional<std::string> ValueTraits<std::string>::read(const toml::node& node, const ValueSpec& spec,
                                                           const Context& ctx, const std::string& key) {
   const auto* s = node.as_string();
-  const bool chosen = spec.choices.empty() ||
-                      (s != nullptr && std::find(spec.choices.begin(), spec.choices.end(), s->get()) !=
-                                           spec.choices.end());
+  const bool chosen =
+      spec.choices.empty() ||
+      (s != nullptr && std::find(spec.choices.begin(), spec.choices.end(), s->get()) != spec.choices.end());
   if (s == nullptr || !chosen || (spec.nonempty && s->get().empty())) {
     reject(node, key, noun(), spec, ctx);
     return std::nullopt;
@@ -85,8 +86,9 @@ std::optional<std::string> ValueTraits<std::string>::read(const toml::node& node
   return s->get();
 }
 
-std::optional<Eigen::Vector3d> ValueTraits<Eigen::Vector3d>::read(const toml::node& node, const ValueSpec& spec,
-                                                                  const Context& ctx, const std::string& key) {
+std::optional<Eigen::Vector3d> ValueTraits<Eigen::Vector3d>::read(const toml::node& node,
+                                                                  const ValueSpec& spec, const Context& ctx,
+                                                                  const std::string& key) {
   const auto* a = node.as_array();
   if (a == nullptr || a->size() != 3) {
     reject(node, key, noun(), spec, ctx);
@@ -117,7 +119,8 @@ std::optional<std::vector<double>> ValueTraits<std::vector<double>>::read(const 
 std::string ValueTraits<std::vector<double>>::show(const std::vector<double>& v, const ValueSpec& spec) {
   if (v.empty()) return "none";
   std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + number_text(v[i] / spec.scale);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out += (i ? ", " : "") + number_text(v[i] / spec.scale);
   return out + "]";
 }
 
@@ -135,7 +138,8 @@ std::optional<std::vector<std::array<double, 2>>> ValueTraits<std::vector<std::a
     const auto first = pair != nullptr && pair->size() == 2 ? as_real(*pair->get(0)) : std::nullopt;
     const auto second = pair != nullptr && pair->size() == 2 ? as_real(*pair->get(1)) : std::nullopt;
     if (!first || !second || !spec.range.contains(*first) || !spec.range.contains(*second)) {
-      ctx.error(line_of(item), index_key(key, i), value_text(item), "expected " + expected_text("a [number, number] pair", spec));
+      ctx.error(line_of(item), index_key(key, i), value_text(item),
+                "expected " + expected_text("a [number, number] pair", spec));
       return std::nullopt;
     }
     out.push_back({*first, *second});

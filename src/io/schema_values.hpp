@@ -36,7 +36,9 @@ template <class V>
 struct ValueTraits;
 
 template <class V>
-concept Poisonable = requires { ValueTraits<V>::poison(); };
+concept Poisonable = requires {
+  ValueTraits<V>::poison();
+};
 
 template <>
 struct ValueTraits<double> {
@@ -79,8 +81,8 @@ template <>
 struct ValueTraits<Eigen::Vector3d> {
   static std::string type() { return "[x, y, z]"; }
   static std::string noun() { return "an array of 3 numbers"; }
-  static std::optional<Eigen::Vector3d> read(const toml::node& node, const ValueSpec& spec, const Context& ctx,
-                                             const std::string& key);
+  static std::optional<Eigen::Vector3d> read(const toml::node& node, const ValueSpec& spec,
+                                             const Context& ctx, const std::string& key);
   static std::string show(const Eigen::Vector3d& v, const ValueSpec& spec);
   static std::optional<Eigen::Vector3d> poison() {
     return Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());

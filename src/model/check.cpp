@@ -23,17 +23,21 @@ std::string vector_text(const Eigen::Vector3d& v) {
 
 std::string list_text(const std::vector<double>& v) {
   std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + number(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out += (i ? ", " : "") + number(v[i]);
   return out + "]";
 }
 
 std::string pairs_text(const std::vector<StrainTension>& v) {
   std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", [" : "[") + number(v[i][0]) + ", " + number(v[i][1]) + "]";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out += (i ? ", [" : "[") + number(v[i][0]) + ", " + number(v[i][1]) + "]";
   return out + "]";
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+std::string quoted(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
 std::string indexed(const std::string& list, std::size_t i, const std::string& key) {
   return list + "[" + std::to_string(i) + "]." + key;
@@ -82,7 +86,8 @@ class Checker {
                  const std::string& what) {
     if (name.empty()) return;  // a missing name is the input schema's to report
     std::vector<std::string> names;
-    for (const auto& x : items) names.push_back(x.name);
+    for (const auto& x : items)
+      names.push_back(x.name);
     for (const auto& n : names)
       if (n == name) return;
     std::string expected = "the name of one of the " + what + " defined in the file";
@@ -137,11 +142,13 @@ class Checker {
         add(key("mass"), p.mass == 0.0 ? "" : number(p.mass), "a mass > 0 kg for a free body");
       if (p.kind != PointKind::free && (p.mass != 0.0 || p.volume != 0.0))
         add(key(p.mass != 0.0 ? "mass" : "volume"), number(p.mass != 0.0 ? p.mass : p.volume),
-            "no body properties on a fixed or prescribed point (only kind = \"free\" points move by their loads)");
+            "no body properties on a fixed or prescribed point (only kind = \"free\" points move by their "
+            "loads)");
       if (p.motion && p.kind != PointKind::prescribed)
         add(key("motion"), "", "motion only on a point of kind = \"prescribed\"");
       if (p.kind == PointKind::free && !connected(p.name))
-        add(key("name"), quoted(p.name), "a free body attached to at least one line (it would fall unrestrained)");
+        add(key("name"), quoted(p.name),
+            "a free body attached to at least one line (it would fall unrestrained)");
     }
   }
 
@@ -161,7 +168,8 @@ class Checker {
       reference(key("line_type"), l.line_type, model_.line_types, "line types");
       reference(key("end_a"), l.end_a, model_.points, "points");
       reference(key("end_b"), l.end_b, model_.points, "points");
-      if (!l.end_a.empty() && l.end_a == l.end_b) add(key("end_b"), quoted(l.end_b), "a point other than end_a");
+      if (!l.end_a.empty() && l.end_a == l.end_b)
+        add(key("end_b"), quoted(l.end_b), "a point other than end_a");
       const LineType* type = model_.find_line_type(l.line_type);
       const Point* a = model_.find_point(l.end_a);
       const Point* b = model_.find_point(l.end_b);
@@ -217,6 +225,8 @@ class Checker {
 
 }  // namespace
 
-std::vector<Finding> check(const Model& model) { return Checker(model).run(); }
+std::vector<Finding> check(const Model& model) {
+  return Checker(model).run();
+}
 
 }  // namespace seacable::model

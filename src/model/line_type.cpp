@@ -21,6 +21,8 @@ double LineType::breaking_strain() const {
   return e1 + (mbl - t1) * (e1 - e0) / (t1 - t0);
 }
 
-double LineType::displaced_area() const { return std::numbers::pi / 4.0 * diameter * diameter; }
+double LineType::displaced_area() const {
+  return std::numbers::pi / 4.0 * diameter * diameter;
+}
 
 }  // namespace seacable::model

@@ -13,8 +13,14 @@ const T* find_named(const std::vector<T>& items, const std::string& name) {
 }
 }  // namespace
 
-const LineType* Model::find_line_type(const std::string& name) const { return find_named(line_types, name); }
-const Point* Model::find_point(const std::string& name) const { return find_named(points, name); }
-const Line* Model::find_line(const std::string& name) const { return find_named(lines, name); }
+const LineType* Model::find_line_type(const std::string& name) const {
+  return find_named(line_types, name);
+}
+const Point* Model::find_point(const std::string& name) const {
+  return find_named(points, name);
+}
+const Line* Model::find_line(const std::string& name) const {
+  return find_named(lines, name);
+}
 
 }  // namespace seacable::model

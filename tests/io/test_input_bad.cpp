@@ -11,10 +11,10 @@
 namespace {
 
 struct BadCase {
-  const char* file;        // under tests/data/bad/, without .toml
-  std::size_t line;        // the line holding the fault (the table header for a missing key)
-  const char* key;         // the key path the message must name ("" for TOML syntax errors)
-  const char* fragment;    // text the message must contain
+  const char* file;      // under tests/data/bad/, without .toml
+  std::size_t line;      // the line holding the fault (the table header for a missing key)
+  const char* key;       // the key path the message must name ("" for TOML syntax errors)
+  const char* fragment;  // text the message must contain
 };
 
 // Each file differs from tests/data/good/minimal_lift.toml by one fault.
@@ -28,7 +28,8 @@ const BadCase bad_cases[] = {
     {"zero_mass_per_length", 9, "line_types[0].mass_per_length", "expected a number > 0 (kg/m)"},
     {"negative_time_step", 35, "simulation.time_step", "expected a number > 0 (s)"},
     {"zero_time_step", 35, "simulation.time_step", "expected a number > 0 (s)"},
-    {"time_step_above_duration", 35, "simulation.time_step", "expected a time step <= simulation.duration (100 s)"},
+    {"time_step_above_duration", 35, "simulation.time_step",
+     "expected a time step <= simulation.duration (100 s)"},
     {"body_below_seabed", 21, "points[1].position", "expected z >= -100 m"},
     {"line_cannot_reach", 30, "lines[0].length", "expected >= 53.5227 m: the end points are 60 m apart"},
     {"unknown_key_typo", 31, "lines[0].segmnts", "did you mean \"segments\"?"},
@@ -73,7 +74,8 @@ TEST_CASE("every malformed input names its line and key", "[io][input]") {
       bool found = false;
       for (const auto& d : diagnostics) {
         CHECK(d.file == path);
-        if (d.line == c.line && d.key == c.key && d.text().find(c.fragment) != std::string::npos) found = true;
+        if (d.line == c.line && d.key == c.key && d.text().find(c.fragment) != std::string::npos)
+          found = true;
       }
       CHECK(found);
     }

@@ -18,7 +18,9 @@ namespace {
 constexpr double read_tolerance = 1e-14;
 const double degree = std::numbers::pi / 180.0;
 
-std::string data(const std::string& name) { return std::string(SEACABLE_TEST_DATA) + "/" + name; }
+std::string data(const std::string& name) {
+  return std::string(SEACABLE_TEST_DATA) + "/" + name;
+}
 }  // namespace
 
 TEST_CASE("a file with every key is read value for value", "[io][input]") {
@@ -120,7 +122,8 @@ ramp = 20.0
     CHECK(d[2].key == "line_types[0].diameter");
     CHECK(d[3].key == "lines[0].segments");
     CHECK(d[3].line == 30);
-    CHECK(d[4].text() == "inline.toml:34: simulation.ramp = 20: expected a ramp <= simulation.duration (10 s)");
+    CHECK(d[4].text() ==
+          "inline.toml:34: simulation.ramp = 20: expected a ramp <= simulation.duration (10 s)");
   }
 }
 

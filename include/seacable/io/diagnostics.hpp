@@ -12,10 +12,10 @@ namespace seacable::io {
 /// One problem found in an input file, formatted as `file:line: key = value: message`.
 struct Diagnostic {
   std::string file;
-  std::size_t line = 0;   ///< 1-based; 0 when the problem is with the file as a whole
-  std::string key;        ///< key path, e.g. "lines[0].segments"; empty for syntax errors
-  std::string value;      ///< the offending value as written; empty when the key is missing
-  std::string message;    ///< e.g. "expected an integer >= 1"
+  std::size_t line = 0;  ///< 1-based; 0 when the problem is with the file as a whole
+  std::string key;       ///< key path, e.g. "lines[0].segments"; empty for syntax errors
+  std::string value;     ///< the offending value as written; empty when the key is missing
+  std::string message;   ///< e.g. "expected an integer >= 1"
 
   [[nodiscard]] std::string text() const;
 };

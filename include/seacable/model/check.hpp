@@ -11,9 +11,9 @@ namespace seacable::model {
 
 /// One inconsistency, addressed by the key path of the offending value (e.g. "lines[0].length").
 struct Finding {
-  std::string key;       ///< key path of the value at fault
-  std::string value;     ///< that value, as text
-  std::string expected;  ///< what would have been acceptable, and why
+  std::string key{};       ///< key path of the value at fault
+  std::string value{};     ///< that value, as text
+  std::string expected{};  ///< what would have been acceptable, and why
 };
 
 /// Cross-key checks: unique names, references that resolve, points above the seabed, lines able to span

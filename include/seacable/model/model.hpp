@@ -15,13 +15,13 @@ namespace seacable::model {
 
 /// A plain value: build it in code or load it with io::load_model; check it with model::check.
 struct Model {
-  std::string title;
-  Environment environment;
-  std::vector<LineType> line_types;
-  std::vector<Point> points;
-  std::vector<Line> lines;
-  std::vector<Buoy> buoys;
-  SimulationSettings simulation;
+  std::string title{};
+  Environment environment{};
+  std::vector<LineType> line_types{};
+  std::vector<Point> points{};
+  std::vector<Line> lines{};
+  std::vector<Buoy> buoys{};
+  SimulationSettings simulation{};
 
   [[nodiscard]] const LineType* find_line_type(const std::string& name) const;
   [[nodiscard]] const Point* find_point(const std::string& name) const;

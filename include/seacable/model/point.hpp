@@ -23,16 +23,16 @@ struct RegularMotion {
 };
 
 struct Point {
-  std::string name;
+  std::string name{};
   PointKind kind = PointKind::fixed;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();   ///< m: initial position
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m: initial position
   // Lumped-body properties, for free points only.
-  double mass = 0.0;                                    ///< kg
-  double volume = 0.0;                                  ///< m^3: displaced volume
-  Eigen::Vector3d added_mass = Eigen::Vector3d::Zero(); ///< kg, per global axis
-  Eigen::Vector3d drag_area = Eigen::Vector3d::Zero();  ///< m^2: projected area per axis
-  Eigen::Vector3d cd = Eigen::Vector3d::Ones();         ///< -: drag coefficient per axis
-  std::optional<RegularMotion> motion;                  ///< for prescribed points; none = stays put
+  double mass = 0.0;                                     ///< kg
+  double volume = 0.0;                                   ///< m^3: displaced volume
+  Eigen::Vector3d added_mass = Eigen::Vector3d::Zero();  ///< kg, per global axis
+  Eigen::Vector3d drag_area = Eigen::Vector3d::Zero();   ///< m^2: projected area per axis
+  Eigen::Vector3d cd = Eigen::Vector3d::Ones();          ///< -: drag coefficient per axis
+  std::optional<RegularMotion> motion{};                 ///< for prescribed points; none = stays put
 };
 
 }  // namespace seacable::model

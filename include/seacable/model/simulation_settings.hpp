@@ -9,11 +9,11 @@ namespace seacable::model {
 enum class Integrator { explicit_, implicit };
 
 struct SimulationSettings {
-  double duration = 0.0;              ///< s: simulated time after statics
-  std::optional<double> time_step;    ///< s: none = chosen from the stiffest segment (explicit) or accuracy
+  double duration = 0.0;            ///< s: simulated time after statics
+  std::optional<double> time_step;  ///< s: none = chosen from the stiffest segment (explicit) or accuracy
   Integrator integrator = Integrator::implicit;
-  double ramp = 0.0;                  ///< s: time over which the excitation is ramped in
-  double output_interval = 0.1;       ///< s: sampling interval of recorded time series
+  double ramp = 0.0;             ///< s: time over which the excitation is ramped in
+  double output_interval = 0.1;  ///< s: sampling interval of recorded time series
 };
 
 }  // namespace seacable::model

@@ -14,6 +14,7 @@ namespace seacable::model {
 
 /// The candidate nearest to `word`, if it is near enough to be a plausible typo (at most one edit per
 /// three characters, at least one); ties go to the first candidate.
-[[nodiscard]] std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates);
+[[nodiscard]] std::optional<std::string> nearest(std::string_view word,
+                                                 const std::vector<std::string>& candidates);
 
 }  // namespace seacable::model
