@@ -9,7 +9,7 @@ add_library(seacable_test_main OBJECT test_main.cpp)
 target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(module IN ITEMS model io study cli)
+foreach(module IN ITEMS model io cable study cli)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp")
   if(NOT module_tests)
     continue()
@@ -40,3 +40,13 @@ foreach(study IN LISTS shipped_studies)
   add_test(NAME studies.validate.${name} COMMAND seacable_cli validate "${study}")
   set_tests_properties(studies.validate.${name} PROPERTIES LABELS "studies;sanitize")
 endforeach()
+
+# The Python analysis scripts read what the program writes (Debian's h5py lives under /usr/bin/python3).
+set(analysis_file "${CMAKE_CURRENT_BINARY_DIR}/analysis_quickstart.h5")
+add_test(NAME analysis.write_quickstart
+         COMMAND seacable_cli info "${PROJECT_SOURCE_DIR}/studies/quickstart.toml" -o "${analysis_file}")
+set_tests_properties(analysis.write_quickstart PROPERTIES FIXTURES_SETUP quickstart_h5 LABELS analysis)
+add_test(NAME analysis.read_results
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/read_results.py" "${analysis_file}")
+set_tests_properties(analysis.read_results PROPERTIES FIXTURES_REQUIRED quickstart_h5 LABELS analysis
+                     PASS_REGULAR_EXPRESSION "/model/lines: shape \\(1,\\)")
