@@ -11,6 +11,9 @@ function(seacable_target_options target)
   if(SEACABLE_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=all)
+    # The sanitizers' instrumentation makes GCC's flow analysis report uninitialised uses inside libstdc++
+    # (std::regex, std::function) that are not there; the Release build keeps the warning.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
