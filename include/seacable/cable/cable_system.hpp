@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// The loads on the free nodes of a discretised model: effective tension, weight and buoyancy, Morison drag
+// and fluid inertia, seabed contact and friction, lumped bodies; with their tangent for implicit schemes.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "seacable/cable/block_system.hpp"
+#include "seacable/cable/discretisation.hpp"
+#include "seacable/model/environment.hpp"
+#include "seacable/waves/water_kinematics.hpp"
+
+namespace seacable::cable {
+
+/// What one evaluation produces, on the free nodes (columns in free-node order).
+struct Loads {
+  Eigen::Matrix3Xd force;     ///< N: net force on each free node
+  std::vector<Matrix3> mass;  ///< kg: lumped mass with added mass, per free node
+  Eigen::VectorXd tension;    ///< N: effective tension of each segment, >= 0
+  BlockSystem stiffness;      ///< N/m: -dF/dx (only when asked for)
+  BlockSystem damping;        ///< N s/m: -dF/dv (only when asked for)
+};
+
+/// The second-order system M(x) a = F(t, x, v) on the free nodes. Integrators see only this interface.
+/// Owns its workspace: evaluate() allocates nothing.
+class CableSystem {
+ public:
+  CableSystem(Discretisation discretisation, const model::Environment& environment,
+              const waves::WaterKinematics& water);
+
+  [[nodiscard]] int free_count() const noexcept { return discretisation_.free_count(); }
+  [[nodiscard]] const Discretisation& discretisation() const noexcept { return discretisation_; }
+  /// Free-node edges (i < j) for the block pattern of the tangent matrices.
+  [[nodiscard]] const std::vector<std::pair<int, int>>& edges() const noexcept { return edges_; }
+
+  /// Initial positions of the free nodes (the discretisation's straight-line guess).
+  [[nodiscard]] Eigen::Matrix3Xd initial_positions() const;
+
+  /// Loads at time t for free-node positions x and velocities v; prescribed nodes follow their motion,
+  /// ramped in about their initial position (see set_ramp). With `tangent`, also the stiffness and damping
+  /// blocks.
+  void evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, bool tangent, Loads& out);
+
+  /// The excitation (prescribed motion about the initial positions) grows as 0.5 (1 - cos(pi t / ramp))
+  /// over `ramp` seconds: smooth in velocity, so the start-up sends no impulse down the line. 0 = none.
+  void set_ramp(double ramp) noexcept { ramp_ = ramp; }
+  [[nodiscard]] double excitation(double t) const noexcept;
+
+  /// Only the segment tensions at (t, x, v): the cheap evaluation for recording the end of a step.
+  void tensions(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::VectorXd& tension);
+
+  /// Effective tension at an end of a line, as a load cell there would measure it: the end segment's tension
+  /// plus the half segment's wet weight that the lumping puts on the end node (the segment tension itself
+  /// is that of the segment's middle). Uses the node positions of the last evaluation.
+  [[nodiscard]] double end_tension(int line, bool end_b, const Eigen::VectorXd& tension) const;
+
+  /// Loads storage of the right shape.
+  [[nodiscard]] Loads make_loads() const;
+
+  /// Positions and velocities of all nodes after the last evaluate() (free and constrained).
+  [[nodiscard]] const Eigen::Matrix3Xd& node_positions() const noexcept { return position_; }
+  [[nodiscard]] const Eigen::Matrix3Xd& node_velocities() const noexcept { return velocity_; }
+
+  /// Mechanical energy for conservation checks: kinetic (with added mass), elastic, and the potential of
+  /// the wet weight; constrained nodes are taken as they were at the last evaluate().
+  [[nodiscard]] double energy(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v);
+
+  /// Tension of a segment at given strain and strain rate (tension-only, with damping) [N], and its
+  /// derivative with respect to strain [N].
+  static std::pair<double, double> tension(const Segment& s, double strain, double strain_rate);
+
+ private:
+  void place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale);
+  void add_node_loads(bool tangent, Loads& out);
+  void add_seabed(int node, int f, const Eigen::Vector3d& tangent_dir, double contact_length, bool tangent,
+                  Loads& out) const;
+
+  Discretisation discretisation_;
+  model::Environment environment_;
+  const waves::WaterKinematics& water_;
+  std::vector<std::pair<int, int>> edges_;
+  std::vector<int> segment_edge_;      ///< edge index per segment, -1 when an end is constrained
+  std::vector<int> adjacent_segment_;  ///< per node, the first segment that touches it
+  double time_ = 0.0;                  ///< time of the evaluation in progress
+  double ramp_ = 0.0;
+  Eigen::Matrix3Xd position_, velocity_;  ///< all nodes
+  // Per-node accumulators filled by the segment pass.
+  Eigen::Matrix3Xd node_tangent_;   ///< sum of adjacent unit tangents
+  Eigen::VectorXd contact_length_;  ///< half lengths of adjacent segments [m]
+  Eigen::Vector3d seabed_normal_;
+};
+
+}  // namespace seacable::cable

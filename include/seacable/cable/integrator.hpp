@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// Time integrators of the second-order system M a = F(t, x, v): each knows the state and the CableSystem
+// interface, never lines, bodies or waves.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "seacable/cable/cable_system.hpp"
+
+namespace seacable::cable {
+
+/// The state of the free nodes at time t.
+struct MotionState {
+  double t = 0.0;
+  Eigen::Matrix3Xd x, v, a;  ///< m, m/s, m/s^2; a column per free node
+};
+
+/// A step that could not be completed (Newton did not converge, the state is no longer finite); carries
+/// the time and the size of the last correction, so that a run records why it stopped.
+class DivergenceError : public std::runtime_error {
+ public:
+  DivergenceError(const std::string& what, double time, double residual)
+      : std::runtime_error(what), time_(time), residual_(residual) {}
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] double residual() const noexcept { return residual_; }
+
+ private:
+  double time_, residual_;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Advances `state` by dt. The Loads of the end of the step (tensions) are left in `loads`.
+  virtual void step(CableSystem& system, MotionState& state, double dt, Loads& loads) = 0;
+  [[nodiscard]] virtual const char* name() const noexcept = 0;
+};
+
+/// Semi-implicit (symplectic) Euler: v += dt M^-1 F(x, v); x += dt v. One force evaluation per step,
+/// stable below the chain's 2 / omega_max, energy bounded (no drift) in conservative systems.
+class SymplecticEuler final : public Integrator {
+ public:
+  void step(CableSystem& system, MotionState& state, double dt, Loads& loads) override;
+  [[nodiscard]] const char* name() const noexcept override { return "explicit"; }
+};
+
+/// Generalised-alpha (Chung & Hulbert 1993, J. Appl. Mech. 60:371) with Newton iterations on the
+/// end-of-step acceleration; second order, unconditionally stable for linear systems, with numerical
+/// dissipation of high frequencies set by the spectral radius at infinity rho_inf in [0, 1] (1: none, the
+/// trapezoidal rule). Each iteration solves the block system in O(N) on a chain.
+class GeneralisedAlpha final : public Integrator {
+ public:
+  explicit GeneralisedAlpha(const CableSystem& system, double rho_infinity = 0.8, double tolerance = 1e-9,
+                            int max_iterations = 25);
+  void step(CableSystem& system, MotionState& state, double dt, Loads& loads) override;
+  [[nodiscard]] const char* name() const noexcept override { return "implicit"; }
+  [[nodiscard]] int last_iterations() const noexcept { return last_iterations_; }
+
+ private:
+  double alpha_m_, alpha_f_, gamma_, beta_, tolerance_;
+  int max_iterations_, last_iterations_ = 0;
+  BlockSolver solver_;
+  BlockSystem jacobian_;
+  Eigen::Matrix3Xd a_next_, x_next_, v_next_, x_mid_, v_mid_, residual_;
+};
+
+}  // namespace seacable::cable

@@ -1,0 +1,336 @@
+// SPDX-License-Identifier: MIT
+// Segment and node loads of the lumped-mass model.
+#include "seacable/cable/cable_system.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace seacable::cable {
+namespace {
+
+const Matrix3 identity = Matrix3::Identity();
+
+/// Fraction of a segment below the mean water level, by linear interpolation of its end heights.
+double wetted_fraction(double za, double zb) {
+  if (za <= 0.0 && zb <= 0.0) return 1.0;
+  if (za >= 0.0 && zb >= 0.0) return 0.0;
+  return (za < 0.0 ? -za : -zb) / std::abs(zb - za);
+}
+
+/// d(|w| w)/dw = |w| I + w w^T / |w|, restricted to the subspace projected by P (w lies in it).
+Matrix3 quadratic_drag_tangent(const Eigen::Vector3d& w, const Matrix3& projector) {
+  const double speed = w.norm();
+  if (speed < 1e-12) return Matrix3::Zero();
+  return speed * projector + (w * w.transpose()) / speed;
+}
+
+}  // namespace
+
+CableSystem::CableSystem(Discretisation discretisation, const model::Environment& environment,
+                         const waves::WaterKinematics& water)
+    : discretisation_(std::move(discretisation)), environment_(environment), water_(water) {
+  const auto& d = discretisation_;
+  segment_edge_.assign(d.segments.size(), -1);
+  for (std::size_t s = 0; s < d.segments.size(); ++s) {
+    const int fa = d.nodes[static_cast<std::size_t>(d.segments[s].a)].free_index;
+    const int fb = d.nodes[static_cast<std::size_t>(d.segments[s].b)].free_index;
+    if (fa < 0 || fb < 0) continue;
+    segment_edge_[s] = static_cast<int>(edges_.size());
+    edges_.emplace_back(std::min(fa, fb), std::max(fa, fb));
+  }
+  adjacent_segment_.assign(d.nodes.size(), -1);
+  for (std::size_t si = d.segments.size(); si-- > 0;) {
+    adjacent_segment_[static_cast<std::size_t>(d.segments[si].a)] = static_cast<int>(si);
+    adjacent_segment_[static_cast<std::size_t>(d.segments[si].b)] = static_cast<int>(si);
+  }
+  const auto n = static_cast<Eigen::Index>(d.nodes.size());
+  position_.resize(3, n);
+  velocity_.resize(3, n);
+  node_tangent_.resize(3, n);
+  contact_length_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    position_.col(i) = d.nodes[static_cast<std::size_t>(i)].initial_position;
+  velocity_.setZero();
+  const double a = environment.seabed.slope, h = environment.seabed.slope_heading;
+  // The seabed deepens along the heading, so its upward normal leans back against it.
+  seabed_normal_ = Eigen::Vector3d(std::sin(a) * std::cos(h), std::sin(a) * std::sin(h), std::cos(a));
+}
+
+Eigen::Matrix3Xd CableSystem::initial_positions() const {
+  Eigen::Matrix3Xd x(3, free_count());
+  for (int f = 0; f < free_count(); ++f)
+    x.col(f) = discretisation_
+                   .nodes[static_cast<std::size_t>(discretisation_.free_nodes[static_cast<std::size_t>(f)])]
+                   .initial_position;
+  return x;
+}
+
+Loads CableSystem::make_loads() const {
+  Loads l;
+  l.force.resize(3, free_count());
+  l.mass.assign(static_cast<std::size_t>(free_count()), Matrix3::Zero());
+  l.tension.resize(static_cast<Eigen::Index>(discretisation_.segments.size()));
+  l.stiffness.resize(free_count(), edges_);
+  l.damping.resize(free_count(), edges_);
+  return l;
+}
+
+std::pair<double, double> CableSystem::tension(const Segment& s, double strain, double strain_rate) {
+  if (strain <= 0.0) return {0.0, 0.0};  // slack: a line carries no compression
+  double elastic, slope;
+  if (s.curve == nullptr) {
+    elastic = s.ea * strain;
+    slope = s.ea;
+  } else {
+    const auto& c = *s.curve;
+    std::size_t hi = 1;
+    while (hi + 1 < c.size() && c[hi][0] < strain)
+      ++hi;  // beyond the table: extrapolate the last slope
+    slope = (c[hi][1] - c[hi - 1][1]) / (c[hi][0] - c[hi - 1][0]);
+    elastic = c[hi - 1][1] + slope * (strain - c[hi - 1][0]);
+  }
+  const double total = elastic + s.damping * strain_rate;
+  if (total <= 0.0) return {0.0, 0.0};
+  return {total, slope};
+}
+
+void CableSystem::place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale) {
+  const auto& d = discretisation_;
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) {
+    const Node& node = d.nodes[i];
+    const auto col = static_cast<Eigen::Index>(i);
+    if (node.free_index >= 0) {
+      position_.col(col) = x.col(node.free_index);
+      velocity_.col(col) = v.col(node.free_index);
+    } else if (node.kind == NodeKind::prescribed) {
+      // Ramped motion r0 + e(t) (r(t) - r0); its velocity includes e'(t) (r - r0), so that positions and
+      // velocities stay consistent through the ramp.
+      const vessel::PointState s = d.motions[i]->at(t);
+      const double de = ramp_ > 0.0 && t > 0.0 && t < ramp_
+                            ? 0.5 * std::numbers::pi / ramp_ * std::sin(std::numbers::pi * t / ramp_)
+                            : 0.0;
+      position_.col(col) = node.initial_position + scale * (s.position - node.initial_position);
+      velocity_.col(col) = scale * s.velocity + de * (s.position - node.initial_position);
+    }
+  }
+}
+
+double CableSystem::excitation(double t) const noexcept {
+  if (t <= 0.0) return ramp_ > 0.0 ? 0.0 : 1.0;
+  if (t >= ramp_) return 1.0;
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_));
+}
+
+void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, bool tangent,
+                           Loads& out) {
+  place_nodes(t, x, v, excitation(t));
+  time_ = t;
+  out.force.setZero();
+  for (auto& m : out.mass)
+    m.setZero();
+  if (tangent) {
+    out.stiffness.set_zero();
+    out.damping.set_zero();
+  }
+  node_tangent_.setZero();
+  contact_length_.setZero();
+  const auto& d = discretisation_;
+  const double rho = d.water_density, g = d.gravity;
+
+  for (std::size_t si = 0; si < d.segments.size(); ++si) {
+    const Segment& s = d.segments[si];
+    const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
+    const double l = dr.norm();
+    const Eigen::Vector3d t_hat = dr / l;
+    const double strain = l / s.unstretched_length - 1.0;
+    const double strain_rate = t_hat.dot(velocity_.col(s.b) - velocity_.col(s.a)) / s.unstretched_length;
+    const auto [tension_value, slope] = tension(s, strain, strain_rate);
+    out.tension[static_cast<Eigen::Index>(si)] = tension_value;
+
+    const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
+    const double wet = wetted_fraction(position_(2, s.a), position_(2, s.b));
+    // Half the segment's wet weight and its added mass go to each end.
+    const double half_weight = 0.5 * (s.mass_per_length - rho * area * wet) * s.unstretched_length * g;
+    const Matrix3 tt = t_hat * t_hat.transpose();
+    const Matrix3 half_mass = 0.5 * s.unstretched_length *
+                              (s.mass_per_length * identity +
+                               rho * area * wet * (s.ca_normal * (identity - tt) + s.ca_tangential * tt));
+    const Eigen::Vector3d axial = tension_value * t_hat;
+    Matrix3 k_seg = Matrix3::Zero(), c_seg = Matrix3::Zero();
+    if (tangent && tension_value > 0.0) {
+      k_seg = (slope / s.unstretched_length) * tt + (tension_value / l) * (identity - tt);
+      c_seg = (s.damping / s.unstretched_length) * tt;
+    }
+    for (const int end : {s.a, s.b}) {
+      node_tangent_.col(end) += t_hat;
+      contact_length_[end] += 0.5 * s.unstretched_length;
+      const int f = d.nodes[static_cast<std::size_t>(end)].free_index;
+      if (f < 0) continue;
+      out.force.col(f) += (end == s.a ? axial : Eigen::Vector3d(-axial));
+      out.force(2, f) -= half_weight;
+      out.mass[static_cast<std::size_t>(f)] += half_mass;
+      if (tangent) {
+        out.stiffness.diagonal[static_cast<std::size_t>(f)] += k_seg;
+        out.damping.diagonal[static_cast<std::size_t>(f)] += c_seg;
+      }
+    }
+    if (tangent && segment_edge_[si] >= 0) {
+      out.stiffness.coupling[static_cast<std::size_t>(segment_edge_[si])] -= k_seg;
+      out.damping.coupling[static_cast<std::size_t>(segment_edge_[si])] -= c_seg;
+    }
+  }
+  add_node_loads(tangent, out);
+}
+
+void CableSystem::tensions(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                           Eigen::VectorXd& tension) {
+  place_nodes(t, x, v, excitation(t));
+  const auto& segments = discretisation_.segments;
+  for (std::size_t si = 0; si < segments.size(); ++si) {
+    const Segment& s = segments[si];
+    const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
+    const double l = dr.norm();
+    const double rate = dr.dot(velocity_.col(s.b) - velocity_.col(s.a)) / (l * s.unstretched_length);
+    tension[static_cast<Eigen::Index>(si)] = this->tension(s, l / s.unstretched_length - 1.0, rate).first;
+  }
+}
+
+double CableSystem::end_tension(int line, bool end_b, const Eigen::VectorXd& tension) const {
+  const auto& d = discretisation_;
+  const auto& list = d.line_segments[static_cast<std::size_t>(line)];
+  const int si = end_b ? list.back() : list.front();
+  const Segment& s = d.segments[static_cast<std::size_t>(si)];
+  const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
+  const Eigen::Vector3d t_hat = dr / dr.norm();
+  const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
+  const double wet = wetted_fraction(position_(2, s.a), position_(2, s.b));
+  const double half_weight =
+      0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
+  // At end B the line pulls towards A and the half segment hangs on the node; at end A the reverse.
+  const Eigen::Vector3d pull =
+      (end_b ? -1.0 : 1.0) * tension[si] * t_hat - half_weight * Eigen::Vector3d::UnitZ();
+  return pull.norm();
+}
+
+void CableSystem::add_node_loads(bool tangent, Loads& out) {
+  const auto& d = discretisation_;
+  const double rho = d.water_density, g = d.gravity;
+  for (int f = 0; f < free_count(); ++f) {
+    const int i = d.free_nodes[static_cast<std::size_t>(f)];
+    const Node& node = d.nodes[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d r = position_.col(i);
+    if (r.z() > 0.0 && node.body_mass == 0.0 && contact_length_[i] == 0.0) continue;
+    const waves::WaterMotion w = water_.at(r, time_);
+    const Eigen::Vector3d relative = w.velocity - velocity_.col(i);
+    const bool submerged = r.z() <= 0.0;
+
+    // Morison drag and fluid inertia of the half segments on either side, about the node's mean tangent.
+    Eigen::Vector3d q = node_tangent_.col(i);
+    const double qn = q.norm();
+    q = qn > 0.0 ? Eigen::Vector3d(q / qn) : Eigen::Vector3d::UnitZ();
+    if (submerged && contact_length_[i] > 0.0) {
+      // A node's hydrodynamic line properties are those of its first adjacent segment (where two line types
+      // meet at a node, the difference is a half segment's).
+      const Segment* s =
+          &d.segments[static_cast<std::size_t>(adjacent_segment_[static_cast<std::size_t>(i)])];
+      const double half_length = contact_length_[i];
+      const Matrix3 pt = q * q.transpose(), pn = identity - pt;
+      const Eigen::Vector3d vt = pt * relative, vn = pn * relative;
+      const double kn = 0.5 * rho * s->cd_normal * s->diameter * half_length;
+      const double kt = 0.5 * rho * s->cd_tangential * std::numbers::pi * s->diameter * half_length;
+      out.force.col(f) += kn * vn.norm() * vn + kt * vt.norm() * vt;
+      const double volume = 0.25 * std::numbers::pi * s->diameter * s->diameter * half_length;
+      out.force.col(f) +=
+          rho * volume *
+          ((1.0 + s->ca_normal) * (pn * w.acceleration) + (1.0 + s->ca_tangential) * (pt * w.acceleration));
+      if (tangent)
+        out.damping.diagonal[static_cast<std::size_t>(f)] +=
+            kn * quadratic_drag_tangent(vn, pn) + kt * quadratic_drag_tangent(vt, pt);
+    }
+
+    if (node.body_mass > 0.0) {
+      out.force(2, f) -= node.body_mass * g;
+      out.mass[static_cast<std::size_t>(f)] += node.body_mass * identity;
+      if (submerged) {
+        out.force(2, f) += rho * node.body_volume * g;
+        out.mass[static_cast<std::size_t>(f)].diagonal() += node.body_added_mass;
+        for (int k = 0; k < 3; ++k) {
+          out.force(k, f) += node.body_drag[k] * std::abs(relative[k]) * relative[k] +
+                             (rho * node.body_volume + node.body_added_mass[k]) * w.acceleration[k];
+          if (tangent)
+            out.damping.diagonal[static_cast<std::size_t>(f)](k, k) +=
+                2.0 * node.body_drag[k] * std::abs(relative[k]);
+        }
+      }
+    }
+    add_seabed(i, f, q, std::max(contact_length_[i], 1e-3), tangent, out);
+  }
+}
+
+void CableSystem::add_seabed(int node, int f, const Eigen::Vector3d& tangent_dir, double contact_length,
+                             bool tangent, Loads& out) const {
+  const auto& bed = environment_.seabed;
+  const Eigen::Vector3d r = position_.col(node), v = velocity_.col(node);
+  const double z_bed = environment_.seabed_z(r.x(), r.y());
+  // Penetration measured along the normal of the (planar) seabed.
+  const double penetration = (z_bed - r.z()) * seabed_normal_.z();
+  if (penetration <= 0.0) return;
+  const Eigen::Vector3d& n = seabed_normal_;
+  const double k = bed.stiffness * contact_length;
+  const double m = out.mass[static_cast<std::size_t>(f)].trace() / 3.0;
+  const double c = 2.0 * bed.damping_ratio * std::sqrt(k * m);
+  const double vn = v.dot(n);
+  const double normal = std::max(0.0, k * penetration - c * vn);  // the seabed pushes, never pulls
+  out.force.col(f) += normal * n;
+  if (tangent) {
+    out.stiffness.diagonal[static_cast<std::size_t>(f)] += k * n * n.transpose();
+    out.damping.diagonal[static_cast<std::size_t>(f)] += c * n * n.transpose();
+  }
+  // Regularised Coulomb friction, axial and lateral to the line: viscous below friction_velocity.
+  const Eigen::Vector3d slip = v - vn * n;
+  Eigen::Vector3d axial_dir = tangent_dir - tangent_dir.dot(n) * n;
+  const double axial_norm = axial_dir.norm();
+  axial_dir = axial_norm > 1e-12 ? Eigen::Vector3d(axial_dir / axial_norm) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d lateral_dir = n.cross(axial_dir);
+  for (const auto& [dir, mu] :
+       {std::pair{axial_dir, bed.friction_axial}, std::pair{lateral_dir, bed.friction_lateral}}) {
+    if (mu <= 0.0) continue;
+    const double u = slip.dot(dir);
+    const double limit = mu * normal;
+    const double force = std::abs(u) < bed.friction_velocity ? limit * u / bed.friction_velocity
+                                                             : limit * (u > 0 ? 1.0 : -1.0);
+    out.force.col(f) -= force * dir;
+    if (tangent && std::abs(u) < bed.friction_velocity)
+      out.damping.diagonal[static_cast<std::size_t>(f)] +=
+          (limit / bed.friction_velocity) * dir * dir.transpose();
+  }
+}
+
+double CableSystem::energy(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v) {
+  Loads loads = make_loads();
+  evaluate(time_, x, v, false, loads);
+  double e = 0.0;
+  for (int f = 0; f < free_count(); ++f)
+    e += 0.5 * v.col(f).dot(loads.mass[static_cast<std::size_t>(f)] * v.col(f));
+  const auto& d = discretisation_;
+  const double rho = d.water_density, g = d.gravity;
+  for (const Segment& s : d.segments) {
+    const double l = (position_.col(s.b) - position_.col(s.a)).norm();
+    const double strain = l / s.unstretched_length - 1.0;
+    if (strain > 0.0 && s.curve == nullptr) e += 0.5 * s.ea * strain * strain * s.unstretched_length;
+    const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
+    const double wet = wetted_fraction(position_(2, s.a), position_(2, s.b));
+    const double half_weight = 0.5 * (s.mass_per_length - rho * area * wet) * s.unstretched_length * g;
+    for (const int end : {s.a, s.b})
+      if (d.nodes[static_cast<std::size_t>(end)].free_index >= 0) e += half_weight * position_(2, end);
+  }
+  for (const int i : d.free_nodes) {
+    const Node& n = d.nodes[static_cast<std::size_t>(i)];
+    e += (n.body_mass - (position_(2, i) <= 0.0 ? rho * n.body_volume : 0.0)) * g * position_(2, i);
+  }
+  return e;
+}
+
+}  // namespace seacable::cable
