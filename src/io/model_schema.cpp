@@ -344,6 +344,13 @@ TableSchema<SimulationSettings> simulation_schema() {
       .greater_than(0)
       .doc("Sampling interval of recorded time series")
       .example("0.1");
+  s.key("rho_infinity", &SimulationSettings::rho_infinity)
+      .unit("-")
+      .at_least(0)
+      .at_most(1)
+      .doc("Implicit scheme's spectral radius at infinite frequency: 0 damps the axial frequencies a long step "
+           "cannot resolve, 1 is free of numerical damping")
+      .example("0.5");
   return s;
 }
 

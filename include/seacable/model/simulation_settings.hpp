@@ -10,10 +10,13 @@ enum class Integrator { explicit_, implicit };
 
 struct SimulationSettings {
   double duration = 0.0;            ///< s: simulated time after statics
-  std::optional<double> time_step;  ///< s: none = chosen from the stiffest segment (explicit) or accuracy
+  std::optional<double> time_step{};  ///< s: none = chosen from the stiffest segment (explicit) or accuracy
   Integrator integrator = Integrator::implicit;
   double ramp = 0.0;             ///< s: time over which the excitation is ramped in
   double output_interval = 0.1;  ///< s: sampling interval of recorded time series
+  /// -: spectral radius at infinite frequency of the implicit scheme (generalised-alpha): 0 removes the
+  /// unresolved axial frequencies of a long step in one step, 1 keeps everything (no numerical damping).
+  double rho_infinity = 0.0;
 };
 
 }  // namespace seacable::model

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// The metrics of one run that a study collects: top tension statistics, extremes anywhere, slack and snap,
+// payload motion.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace seacable::cable {
+
+/// All in SI units; tensions are effective tensions. Taken over the record after the ramp.
+struct RunMetrics {
+  double top_tension_max = 0, top_tension_min = 0, top_tension_mean = 0, top_tension_std = 0;  ///< N
+  double max_tension = 0;          ///< N: largest segment tension anywhere, at any time
+  double min_tension = 0;          ///< N: smallest segment tension anywhere (0 when something went slack)
+  double slack_time_fraction = 0;  ///< -: fraction of the time during which some segment was slack
+  std::int64_t snap_count = 0;     ///< re-tensionings of a line after slack
+  double peak_snap_load = 0;       ///< N: largest tension of a line within snap_window of a re-tensioning
+  double payload_max_displacement = 0;  ///< m: from its static position
+  double payload_max_velocity = 0;      ///< m/s
+  double payload_max_acceleration = 0;  ///< m/s^2
+};
+
+/// Accumulates RunMetrics step by step, without allocating.
+class MetricsRecorder {
+ public:
+  /// A snap load is the line's largest tension within this time after it re-tensions [s].
+  static constexpr double snap_window = 1.0;
+
+  /// `segment_line[s]` is the line of segment s; statistics start at `start_time` (the end of the ramp).
+  MetricsRecorder(std::vector<int> segment_line, int lines, double start_time);
+
+  void record(double t, double dt, const Eigen::VectorXd& tension, double top_tension,
+              double payload_displacement, double payload_velocity, double payload_acceleration);
+  [[nodiscard]] RunMetrics finish() const;
+
+ private:
+  std::vector<int> segment_line_;
+  double start_;
+  double time_ = 0, slack_time_ = 0, sum_ = 0, sum_squares_ = 0;
+  std::int64_t samples_ = 0;
+  RunMetrics m_;
+  std::vector<char> line_slack_;      ///< per line: slack at the previous step
+  std::vector<double> snap_until_;    ///< per line: end of the open snap window, or -1
+  std::vector<double> line_max_;      ///< per line: scratch, largest tension this step
+  std::vector<char> line_slack_now_;  ///< per line: scratch
+};
+
+}  // namespace seacable::cable

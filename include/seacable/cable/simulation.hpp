@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// One run of one case: statics, then the time-domain simulation, with recorded series and run metrics.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seacable/cable/run_metrics.hpp"
+#include "seacable/cable/statics.hpp"
+#include "seacable/model/model.hpp"
+#include "seacable/waves/water_kinematics.hpp"
+
+namespace seacable::cable {
+
+/// Recorded samples at the output interval; matrices are row-major in spirit: one row per sample.
+struct TimeSeries {
+  std::vector<double> time;          ///< s
+  std::vector<double> top_tension;   ///< N: end B of the first line
+  Eigen::MatrixXd tension;           ///< N: samples x segments
+  Eigen::MatrixXd node_positions;    ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
+  Eigen::MatrixXd payload_position;  ///< m: samples x 3 (empty when there is no payload)
+};
+
+enum class RunStatus { ok, diverged };
+
+struct RunResult {
+  RunStatus status = RunStatus::ok;
+  std::string message;  ///< why a run failed; empty when ok
+  StaticsResult statics;
+  double static_top_tension = 0;  ///< N
+  std::string integrator;
+  double time_step = 0;            ///< s: the step used
+  double explicit_step_limit = 0;  ///< s: the stable explicit step of the model
+  std::int64_t steps = 0;
+  std::int64_t substeps = 0;  ///< steps that had to be split to converge (slack and snap events)
+  double wall_time = 0;       ///< s
+  RunMetrics metrics;
+  TimeSeries series;
+};
+
+struct SimulateOptions {
+  double explicit_safety = 0.8;  ///< fraction of the stable explicit step used when it is automatic
+  bool record_series = true;
+};
+
+/// The step an implicit run takes when none is given: set by accuracy, a fiftieth of the shortest
+/// excitation period, no longer than the output interval, and dividing it.
+[[nodiscard]] double automatic_implicit_step(const model::Model& model);
+
+/// Runs the model's simulation in the given water. Never throws for a run that diverges: the result then
+/// has status diverged and a message, with the metrics up to that time.
+[[nodiscard]] RunResult simulate(const model::Model& model, const waves::WaterKinematics& water,
+                                 const SimulateOptions& options = {});
+
+}  // namespace seacable::cable

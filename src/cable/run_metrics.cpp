@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Step-by-step accumulation of run metrics.
+#include "seacable/cable/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace seacable::cable {
+
+MetricsRecorder::MetricsRecorder(std::vector<int> segment_line, int lines, double start_time)
+    : segment_line_(std::move(segment_line)),
+      start_(start_time),
+      line_slack_(static_cast<std::size_t>(lines), 0),
+      snap_until_(static_cast<std::size_t>(lines), -1.0),
+      line_max_(static_cast<std::size_t>(lines), 0.0),
+      line_slack_now_(static_cast<std::size_t>(lines), 0) {
+  m_.top_tension_min = m_.min_tension = std::numeric_limits<double>::infinity();
+}
+
+void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension, double top_tension,
+                             double payload_displacement, double payload_velocity,
+                             double payload_acceleration) {
+  if (t < start_) return;
+  std::fill(line_max_.begin(), line_max_.end(), 0.0);
+  std::fill(line_slack_now_.begin(), line_slack_now_.end(), 0);
+  bool any_slack = false;
+  for (Eigen::Index s = 0; s < tension.size(); ++s) {
+    const double value = tension[s];
+    const auto line = static_cast<std::size_t>(segment_line_[static_cast<std::size_t>(s)]);
+    line_max_[line] = std::max(line_max_[line], value);
+    if (value <= 0.0) line_slack_now_[line] = 1, any_slack = true;
+    m_.max_tension = std::max(m_.max_tension, value);
+    m_.min_tension = std::min(m_.min_tension, value);
+  }
+  if (any_slack) slack_time_ += dt;
+  time_ += dt;
+  for (std::size_t l = 0; l < line_max_.size(); ++l) {
+    // A snap is the step at which a line that had a slack segment is taut all along again.
+    if (line_slack_[l] && !line_slack_now_[l]) {
+      ++m_.snap_count;
+      snap_until_[l] = t + snap_window;
+    }
+    if (snap_until_[l] >= t) m_.peak_snap_load = std::max(m_.peak_snap_load, line_max_[l]);
+    if (line_slack_now_[l]) snap_until_[l] = -1.0;
+    line_slack_[l] = line_slack_now_[l];
+  }
+  m_.top_tension_max = std::max(m_.top_tension_max, top_tension);
+  m_.top_tension_min = std::min(m_.top_tension_min, top_tension);
+  sum_ += top_tension * dt;
+  sum_squares_ += top_tension * top_tension * dt;
+  ++samples_;
+  m_.payload_max_displacement = std::max(m_.payload_max_displacement, payload_displacement);
+  m_.payload_max_velocity = std::max(m_.payload_max_velocity, payload_velocity);
+  m_.payload_max_acceleration = std::max(m_.payload_max_acceleration, payload_acceleration);
+}
+
+RunMetrics MetricsRecorder::finish() const {
+  RunMetrics m = m_;
+  if (samples_ == 0 || time_ <= 0.0) return RunMetrics{};
+  m.top_tension_mean = sum_ / time_;  // time-weighted, so that a variable step does not bias it
+  m.top_tension_std =
+      std::sqrt(std::max(0.0, sum_squares_ / time_ - m.top_tension_mean * m.top_tension_mean));
+  m.slack_time_fraction = slack_time_ / time_;
+  return m;
+}
+
+}  // namespace seacable::cable
