@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// `seacable simulate CASE -o out.h5`: statics and one time-domain run of one case.
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "seacable/cable/simulation.hpp"
+#include "seacable/io/diagnostics.hpp"
+#include "seacable/io/load_model.hpp"
+#include "seacable/io/results_file.hpp"
+#include "seacable/io/run_output.hpp"
+#include "seacable/waves/current.hpp"
+
+namespace seacable::cli {
+namespace {
+
+void print_summary(const cable::RunResult& r) {
+  const auto& m = r.metrics;
+  std::printf("  statics: top tension %.4g kN (%d iterations)\n", r.static_top_tension / 1e3,
+              r.statics.iterations);
+  std::printf("  %s integration, dt %.4g s (explicit stable step %.3g s), %lld steps, %.3g s wall\n",
+              r.integrator.c_str(), r.time_step, r.explicit_step_limit, static_cast<long long>(r.steps),
+              r.wall_time);
+  std::printf("  top tension: max %.4g kN, min %.4g kN, mean %.4g kN, std %.4g kN\n", m.top_tension_max / 1e3,
+              m.top_tension_min / 1e3, m.top_tension_mean / 1e3, m.top_tension_std / 1e3);
+  std::printf(
+      "  tension anywhere: max %.4g kN, min %.4g kN; slack %.3g %% of the time, %lld snaps (peak %.4g kN)\n",
+      m.max_tension / 1e3, m.min_tension / 1e3, 100.0 * m.slack_time_fraction,
+      static_cast<long long>(m.snap_count), m.peak_snap_load / 1e3);
+  std::printf("  payload: max displacement %.3g m, velocity %.3g m/s, acceleration %.3g m/s^2\n",
+              m.payload_max_displacement, m.payload_max_velocity, m.payload_max_acceleration);
+  if (r.status != cable::RunStatus::ok) std::printf("  run FAILED: %s\n", r.message.c_str());
+}
+
+}  // namespace
+
+Action add_simulate(CLI::App& app, const Invocation& invocation) {
+  auto* command = app.add_subcommand("simulate", "Run one case: statics, then the time-domain simulation");
+  struct Options {
+    std::string file;
+    std::string output;
+  };
+  auto options = std::make_shared<Options>();
+  command->add_option("case", options->file, "Model file (TOML)")->required();
+  command->add_option("-o,--output", options->output, "Results file (.h5)")->required();
+  return [options, invocation] {
+    const auto start = io::utc_now_iso8601();
+    io::ModelInput input;
+    try {
+      input = io::load_model(options->file);
+    } catch (const io::InputError& e) {
+      std::cerr << e.diagnostics().text();
+      return int{exit_input_error};
+    }
+    const waves::CurrentField water(input.model.environment.current, input.model.environment.water_depth);
+    io::ResultsFile results(
+        options->output, {input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "",
+                          start, 1, omp_get_max_threads()});
+    std::cout << options->file << ": " << input.model.title << "\n";
+    const cable::RunResult run = cable::simulate(input.model, water);
+    print_summary(run);
+    auto group = results.root().create_group("run");
+    io::write_run(group, input.model, run);
+    results.commit();  // a failed run is recorded, with its status and message, never lost
+    std::cout << "results: " << std::filesystem::absolute(options->output).string() << "\n";
+    return int{run.status == cable::RunStatus::ok ? exit_ok : exit_failure};
+  };
+}
+
+}  // namespace seacable::cli

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// Layout of a run in the results file.
+#include "seacable/io/run_output.hpp"
+
+#include <string>
+#include <vector>
+
+namespace seacable::io {
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+void write_matrix(hdf5::Group& g, const char* name, const Eigen::MatrixXd& m, const char* units) {
+  const RowMajor rows = m;
+  auto d = g.write_dataset(name, std::span<const double>(rows.data(), static_cast<std::size_t>(rows.size())),
+                           {static_cast<std::size_t>(rows.rows()), static_cast<std::size_t>(rows.cols())});
+  d.set_attribute("units", units);
+}
+
+void write_vector(hdf5::Group& g, const char* name, std::span<const double> v, const char* units) {
+  g.write_dataset(name, v).set_attribute("units", units);
+}
+
+}  // namespace
+
+hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
+  using M = cable::RunMetrics;
+  return hdf5::CompoundType<M>{}
+      .add("top_tension_max", &M::top_tension_max, "N")
+      .add("top_tension_min", &M::top_tension_min, "N")
+      .add("top_tension_mean", &M::top_tension_mean, "N")
+      .add("top_tension_std", &M::top_tension_std, "N")
+      .add("max_tension", &M::max_tension, "N")
+      .add("min_tension", &M::min_tension, "N")
+      .add("slack_time_fraction", &M::slack_time_fraction, "1")
+      .add("snap_count", &M::snap_count, "")
+      .add("peak_snap_load", &M::peak_snap_load, "N")
+      .add("payload_max_displacement", &M::payload_max_displacement, "m")
+      .add("payload_max_velocity", &M::payload_max_velocity, "m/s")
+      .add("payload_max_acceleration", &M::payload_max_acceleration, "m/s^2");
+}
+
+void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {
+  group.set_attribute("status", run.status == cable::RunStatus::ok ? "ok" : "diverged");
+  group.set_attribute("message", run.message);
+  group.set_attribute("integrator", run.integrator);
+  group.set_attribute("time_step", run.time_step);
+  group.set_attribute("explicit_step_limit", run.explicit_step_limit);
+  group.set_attribute("steps", run.steps);
+  group.set_attribute("split_steps", run.substeps);
+  group.set_attribute("wall_time", run.wall_time);
+
+  auto statics = group.create_group("statics");
+  statics.set_attribute("iterations", static_cast<std::int64_t>(run.statics.iterations));
+  statics.set_attribute("residual", run.statics.residual);
+  statics.set_attribute("top_tension", run.static_top_tension);
+  const std::vector<double> tension(run.statics.tension.data(),
+                                    run.statics.tension.data() + run.statics.tension.size());
+  write_vector(statics, "tension", tension, "N");
+  write_matrix(statics, "free_node_positions", run.statics.x.transpose(), "m");
+
+  const cable::RunMetrics metrics = run.metrics;
+  group.write_table("metrics", run_metrics_type(), std::span<const cable::RunMetrics>(&metrics, 1));
+
+  const auto& s = run.series;
+  if (s.time.empty()) return;
+  auto series = group.create_group("time_series");
+  series.set_attribute("output_interval", model.simulation.output_interval);
+  write_vector(series, "time", s.time, "s");
+  write_vector(series, "top_tension", s.top_tension, "N");
+  write_matrix(series, "tension", s.tension, "N");
+  write_matrix(series, "node_positions", s.node_positions, "m");
+  if (s.payload_position.size() > 0) write_matrix(series, "payload_position", s.payload_position, "m");
+}
+
+}  // namespace seacable::io
