@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// Free vibration of a taut string: transverse natural frequencies against n/(2L) sqrt(T/m), and energy
+// conservation of both integrators without damping, drag or seabed (issue 3, validations 4 and 5).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "cable_test_support.hpp"
+#include "seacable/cable/line_properties.hpp"
+#include "seacable/waves/water_kinematics.hpp"
+
+using Catch::Matchers::WithinRel;
+using namespace seacable;
+
+namespace {
+
+constexpr double frequency_tolerance = 0.01;  // issue 3, validation 4: within 1 % with 40 segments
+constexpr double energy_tolerance = 1e-3;     // issue 3, validation 5: drift < 0.1 % over 100 periods
+
+struct Vibration {
+  std::vector<double> time, probe, energy;
+};
+
+/// Releases the string from rest in the shape of transverse mode n (amplitude `amplitude` m, in y) and
+/// records the y of the node nearest the first antinode, and the energy.
+Vibration release(const model::Model& m, int mode, double amplitude, cable::Integrator& integrator,
+                  cable::CableSystem& system, double dt, double duration) {
+  const double span = m.points[1].position.x();
+  cable::MotionState s{0.0, system.initial_positions(), Eigen::Matrix3Xd::Zero(3, system.free_count()),
+                       Eigen::Matrix3Xd::Zero(3, system.free_count())};
+  for (int f = 0; f < system.free_count(); ++f)
+    s.x(1, f) = amplitude * std::sin(mode * std::numbers::pi * s.x(0, f) / span);
+  const int probe = (system.free_count() + 1) / (2 * mode) - 1;
+  cable::Loads loads = system.make_loads();
+  Vibration v;
+  const auto steps = static_cast<long>(std::llround(duration / dt));
+  for (long k = 0; k <= steps; ++k) {
+    if (k > 0) integrator.step(system, s, dt, loads);
+    v.time.push_back(s.t);
+    v.probe.push_back(s.x(1, probe));
+    if (k % 10 == 0) v.energy.push_back(system.energy(s.x, s.v));
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("taut string: first three transverse frequencies within 1 % of n/(2L) sqrt(T/m)",
+          "[cable][dynamics]") {
+  const double span = 100.0, unstretched = 99.0;  // 1 % strain: T = EA * 0.0101 = 158.6 kN
+  const model::Model m = testing::taut_string(span, unstretched, 40);
+  const waves::StillWater water;
+  cable::CableSystem system(cable::discretise(m), m.environment, water);
+  const double tension = 1.57e7 * (span / unstretched - 1.0);
+  const double mass_per_metre = 7.2 * unstretched / span;  // of the stretched string
+  const int mode = GENERATE(1, 2, 3);
+  const double exact = mode * std::numbers::pi / span * std::sqrt(tension / mass_per_metre);  // rad/s
+  cable::GeneralisedAlpha integrator(system, 1.0);
+  const double dt = 2.0 * std::numbers::pi / exact / 200.0;
+  const auto v = release(m, mode, 0.05, integrator, system, dt, 20.0 * 2.0 * std::numbers::pi / exact);
+  INFO("mode " << mode << ": exact " << exact << " rad/s");
+  CHECK_THAT(testing::crossing_frequency(v.time, v.probe), WithinRel(exact, frequency_tolerance));
+}
+
+TEST_CASE("energy is conserved over 100 periods by both integrators", "[cable][dynamics][slow]") {
+  const model::Model m = testing::taut_string(100.0, 99.0, 20);
+  const waves::StillWater water;
+  cable::CableSystem system(cable::discretise(m), m.environment, water);
+  const double period = 2.0 * 100.0 / std::sqrt(1.57e7 * (100.0 / 99.0 - 1.0) / (7.2 * 0.99));
+  const double equilibrium =
+      system.energy(system.initial_positions(), Eigen::Matrix3Xd::Zero(3, system.free_count()));
+  cable::SymplecticEuler explicit_scheme;
+  cable::GeneralisedAlpha trapezoidal(system, 1.0);  // rho_inf = 1: the scheme without numerical damping
+  const double explicit_dt = 0.8 * cable::explicit_step_limit(m);
+  for (auto [integrator, dt] : {std::pair<cable::Integrator*, double>{&explicit_scheme, explicit_dt},
+                                std::pair<cable::Integrator*, double>{&trapezoidal, period / 100.0}}) {
+    const auto v = release(m, 1, 0.5, *integrator, system, dt, 100.0 * period);
+    // Drift of the vibration energy (total minus the pre-strained equilibrium): the mean over the first
+    // tenth of the record against the mean over the last tenth, so that the bounded oscillation of a
+    // symplectic scheme's energy is not mistaken for drift.
+    const std::size_t tenth = v.energy.size() / 10;
+    double first = 0, last = 0;
+    for (std::size_t i = 0; i < tenth; ++i) {
+      first += v.energy[i] - equilibrium;
+      last += v.energy[v.energy.size() - 1 - i] - equilibrium;
+    }
+    INFO(integrator->name() << ": dt " << dt << ", first " << first / tenth << " J, last " << last / tenth
+                            << " J");
+    CHECK(std::abs(last / first - 1.0) < energy_tolerance);
+  }
+}
