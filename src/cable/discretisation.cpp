@@ -114,6 +114,7 @@ Discretisation discretise(const model::Model& model) {
         seg.cd_tangential = type.cd_tangential;
         seg.ca_normal = type.ca_normal;
         seg.ca_tangential = type.ca_tangential;
+        seg.ei = type.ei;
         seg.line = static_cast<int>(li);
         d.line_segments[li].push_back(static_cast<int>(d.segments.size()));
         d.segments.push_back(seg);

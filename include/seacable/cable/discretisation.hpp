@@ -22,6 +22,7 @@ struct Segment {
   double mass_per_length = 0;                                ///< kg/m
   double diameter = 0;                                       ///< m
   double cd_normal = 0, cd_tangential = 0, ca_normal = 0, ca_tangential = 0;
+  double ei = 0;                   ///< N m^2: bending stiffness, 0 for wire rope
   int line = 0;  ///< index of the model line it belongs to
 };
 
