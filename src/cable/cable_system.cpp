@@ -31,7 +31,15 @@ Matrix3 quadratic_drag_tangent(const Eigen::Vector3d& w, const Matrix3& projecto
 CableSystem::CableSystem(Discretisation discretisation, const model::Environment& environment,
                          const waves::WaterKinematics& water)
     : discretisation_(std::move(discretisation)), environment_(environment), water_(water) {
+  const double a = environment.seabed.slope, h = environment.seabed.slope_heading;
+  // The seabed deepens along the heading, so its upward normal leans back against it.
+  seabed_normal_ = Eigen::Vector3d(std::sin(a) * std::cos(h), std::sin(a) * std::sin(h), std::cos(a));
+  rebuild();
+}
+
+void CableSystem::rebuild() {
   const auto& d = discretisation_;
+  edges_.clear();
   segment_edge_.assign(d.segments.size(), -1);
   for (std::size_t s = 0; s < d.segments.size(); ++s) {
     const int fa = d.nodes[static_cast<std::size_t>(d.segments[s].a)].free_index;
@@ -53,9 +61,32 @@ CableSystem::CableSystem(Discretisation discretisation, const model::Environment
   for (Eigen::Index i = 0; i < n; ++i)
     position_.col(i) = d.nodes[static_cast<std::size_t>(i)].initial_position;
   velocity_.setZero();
-  const double a = environment.seabed.slope, h = environment.seabed.slope_heading;
-  // The seabed deepens along the heading, so its upward normal leans back against it.
-  seabed_normal_ = Eigen::Vector3d(std::sin(a) * std::cos(h), std::sin(a) * std::sin(h), std::cos(a));
+  for (auto& w : winches_) {
+    const auto& list = d.line_segments[static_cast<std::size_t>(w.line)];
+    w.other_segments_length = 0.0;
+    for (std::size_t k = 0; k + 1 < list.size(); ++k)
+      w.other_segments_length += d.segments[static_cast<std::size_t>(list[k])].unstretched_length;
+  }
+}
+
+void CableSystem::add_winch(int line, PayoutSchedule schedule) {
+  const auto& list = discretisation_.line_segments[static_cast<std::size_t>(line)];
+  double total = 0.0;
+  for (const int s : list)
+    total += discretisation_.segments[static_cast<std::size_t>(s)].unstretched_length;
+  winches_.push_back({line, std::move(schedule), total / static_cast<double>(list.size()), 0.0});
+  rebuild();
+}
+
+void CableSystem::apply_winches(double t) {
+  for (const auto& w : winches_) {
+    Segment& end = discretisation_.segments[static_cast<std::size_t>(
+        discretisation_.line_segments[static_cast<std::size_t>(w.line)].back())];
+    // The winch end takes all of the change: the rest of the line keeps its nodes and lengths.
+    end.unstretched_length =
+        std::max(1e-6 * w.nominal_length, w.schedule.length(t) - w.other_segments_length);
+    end.length_rate = w.schedule.speed(t);
+  }
 }
 
 Eigen::Matrix3Xd CableSystem::initial_positions() const {
@@ -125,6 +156,7 @@ double CableSystem::excitation(double t) const noexcept {
 
 void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, bool tangent,
                            Loads& out) {
+  apply_winches(t);
   place_nodes(t, x, v, excitation(t));
   time_ = t;
   out.force.setZero();
@@ -145,7 +177,10 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
     const double l = dr.norm();
     const Eigen::Vector3d t_hat = dr / l;
     const double strain = l / s.unstretched_length - 1.0;
-    const double strain_rate = t_hat.dot(velocity_.col(s.b) - velocity_.col(s.a)) / s.unstretched_length;
+    // d/dt (l / l0): the winch's change of l0 is not a stretching of the line.
+    const double strain_rate =
+        (t_hat.dot(velocity_.col(s.b) - velocity_.col(s.a)) - (l / s.unstretched_length) * s.length_rate) /
+        s.unstretched_length;
     const auto [tension_value, slope] = tension(s, strain, strain_rate);
     out.tension[static_cast<Eigen::Index>(si)] = tension_value;
 
@@ -192,7 +227,9 @@ void CableSystem::tensions(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
     const Segment& s = segments[si];
     const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
     const double l = dr.norm();
-    const double rate = dr.dot(velocity_.col(s.b) - velocity_.col(s.a)) / (l * s.unstretched_length);
+    const double rate =
+        (dr.dot(velocity_.col(s.b) - velocity_.col(s.a)) / l - (l / s.unstretched_length) * s.length_rate) /
+        s.unstretched_length;
     tension[static_cast<Eigen::Index>(si)] = this->tension(s, l / s.unstretched_length - 1.0, rate).first;
   }
 }

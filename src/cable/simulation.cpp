@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "seacable/cable/integrator.hpp"
 #include "seacable/cable/line_properties.hpp"
+#include "seacable/cable/payout.hpp"
 
 namespace seacable::cable {
 namespace {
@@ -65,27 +67,39 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   CableSystem system(discretise(model), model.environment, water);
   system.set_ramp(settings.ramp);
   const Discretisation& d = system.discretisation();
+  int length_line = 0;  // the line whose length is recorded
+  for (std::size_t li = model.lines.size(); li-- > 0;)
+    if (model.lines[li].payout) {
+      system.add_winch(static_cast<int>(li), PayoutSchedule(*model.lines[li].payout, model.lines[li].length));
+      length_line = static_cast<int>(li);
+    }
 
   result.explicit_step_limit = explicit_step_limit(model);
   const bool explicit_scheme = settings.integrator == model::Integrator::explicit_;
+  // A winch end segment ranges over 0.5 to 1.5 nominal lengths: a shorter segment is stiffer, so the
+  // explicit limit falls by up to 1 / sqrt(2) (Gershgorin on its lower node).
+  const double winch_factor = system.winches().empty() ? 1.0 : 0.7;
   double dt = settings.time_step ? *settings.time_step
-              : explicit_scheme  ? options.explicit_safety * result.explicit_step_limit
+              : explicit_scheme  ? options.explicit_safety * winch_factor * result.explicit_step_limit
                                  : automatic_implicit_step(model);
   if (!settings.time_step) dt = fit_step(dt, settings.output_interval);
   result.time_step = dt;
 
-  std::unique_ptr<Integrator> integrator;
-  if (explicit_scheme)
-    integrator = std::make_unique<SymplecticEuler>();
-  else
-    integrator = std::make_unique<GeneralisedAlpha>(system, settings.rho_infinity);
+  const auto make_integrator = [&]() -> std::unique_ptr<Integrator> {
+    if (explicit_scheme) return std::make_unique<SymplecticEuler>();
+    return std::make_unique<GeneralisedAlpha>(system, settings.rho_infinity);
+  };
+  std::unique_ptr<Integrator> integrator = make_integrator();
   result.integrator = integrator->name();
 
-  const int payload = payload_node(d);
-  std::vector<int> segment_line;
-  for (const auto& s : d.segments)
-    segment_line.push_back(s.line);
-  MetricsRecorder recorder(segment_line, static_cast<int>(model.lines.size()), settings.ramp);
+  int payload = payload_node(d);  // a node index: renewed when a winch end is regridded
+  const auto segment_lines = [&] {
+    std::vector<int> lines;
+    for (const auto& s : d.segments)
+      lines.push_back(s.line);
+    return lines;
+  };
+  MetricsRecorder recorder(segment_lines(), static_cast<int>(model.lines.size()), settings.ramp);
   Loads loads = system.make_loads();
 
   try {
@@ -106,9 +120,21 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   const std::int64_t per_output = std::max<std::int64_t>(1, std::llround(settings.output_interval / dt));
   const auto samples = static_cast<Eigen::Index>(steps / per_output + 1);
   TimeSeries& series = result.series;
+  // Room for the most segments the winches will pay out.
+  Eigen::Index max_segments = static_cast<Eigen::Index>(d.segments.size());
+  for (const auto& w : system.winches()) {
+    double longest = 0.0;
+    for (int k = 0; k <= 1000; ++k)
+      longest = std::max(longest, w.schedule.length(settings.duration * k / 1000.0));
+    const double initial = w.schedule.length(0.0);
+    if (longest > initial)
+      max_segments += static_cast<Eigen::Index>(std::ceil((longest - initial) / w.nominal_length)) + 2;
+  }
+  const Eigen::Index max_nodes = static_cast<Eigen::Index>(d.nodes.size()) +
+                                 (max_segments - static_cast<Eigen::Index>(d.segments.size()));
   if (options.record_series) {
-    series.tension.resize(samples, static_cast<Eigen::Index>(d.segments.size()));
-    series.node_positions.resize(samples, 3 * static_cast<Eigen::Index>(d.nodes.size()));
+    series.tension.setConstant(samples, max_segments, std::numeric_limits<double>::quiet_NaN());
+    series.node_positions.setConstant(samples, 3 * max_nodes, std::numeric_limits<double>::quiet_NaN());
     if (payload >= 0) series.payload_position.resize(samples, 3);
   }
   Eigen::Index sample = 0;
@@ -128,9 +154,18 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     if (!options.record_series || sample >= samples) return;
     series.time.push_back(t);
     series.top_tension.push_back(top);
-    series.tension.row(sample) = loads.tension.transpose();
+    // Segments and nodes in line order (the order of the model's lines, each from end A to end B).
+    Eigen::Index column = 0;
+    for (const auto& list : d.line_segments)
+      for (const int si : list)
+        if (column < series.tension.cols()) series.tension(sample, column++) = loads.tension[si];
     const auto& p = system.node_positions();
-    series.node_positions.row(sample) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), p.size());
+    const Eigen::Index values = std::min<Eigen::Index>(p.size(), series.node_positions.cols());
+    series.node_positions.row(sample).head(values) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), values);
+    double length = 0.0;
+    for (const int si : d.line_segments[static_cast<std::size_t>(length_line)])
+      length += d.segments[static_cast<std::size_t>(si)].unstretched_length;
+    series.line_length.push_back(length);
     if (payload >= 0) series.payload_position.row(sample) = p.col(payload).transpose();
     ++sample;
   };
@@ -143,6 +178,18 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       advance(*integrator, system, state, dt, loads, 0, result.substeps);
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);
+      bool regridded = false;
+      for (const auto& w : system.winches())
+        regridded |= regrid_winch_end(system.mutable_discretisation(), w.line, w.nominal_length,
+                                      system.node_positions(), system.node_velocities(), state);
+      if (regridded) {
+        system.rebuild();
+        loads = system.make_loads();
+        integrator = make_integrator();
+        system.tensions(state.t, state.x, state.v, loads.tension);
+        recorder.set_segment_lines(segment_lines());
+        payload = payload_node(d);
+      }
       const double top = record(state.t);
       if (k % per_output == 0) store(state.t, top);
       ++result.steps;

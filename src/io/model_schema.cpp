@@ -240,7 +240,32 @@ TableSchema<Point> point_schema(const TableSchema<RegularMotion>& motion) {
   return s;
 }
 
-TableSchema<Line> line_schema() {
+TableSchema<Payout> payout_schema() {
+  TableSchema<Payout> s(
+      "Winch payout (speed > 0) or haul-in (speed < 0) at end B: the line's unstretched length changes in "
+      "time; "
+      "nodes are inserted (or merged) at end B to keep segments near their nominal length.");
+  s.key("speed", &Payout::speed)
+      .unit("m/s")
+      .at_least(-10)
+      .at_most(10)
+      .doc("Constant winch speed, when no speed_history is given")
+      .example("1.0");
+  s.key("speed_history", &Payout::speed_history)
+      .default_text("none")
+      .doc("Speed against time as [time (s), speed (m/s)] points, linear between them, held after the last")
+      .example("[[0, 0], [10, 1.0], [400, 1.0], [410, 0]]");
+  s.key("start_time", &Payout::start_time).unit("s").at_least(0).doc("When the winch starts").example("20");
+  s.key("final_length", &Payout::final_length)
+      .unit("m")
+      .greater_than(0)
+      .default_text("none")
+      .doc("Length at which the winch stops")
+      .example("500");
+  return s;
+}
+
+TableSchema<Line> line_schema(const TableSchema<Payout>& payout) {
   TableSchema<Line> s("A line from point end_a (arc length 0) to point end_b.");
   s.key("name", &Line::name).required().nonempty().doc("Name that buoys refer to").example("\"lift_wire\"");
   s.key("line_type", &Line::line_type)
@@ -266,6 +291,7 @@ TableSchema<Line> line_schema() {
       .at_most(100000)
       .doc("Number of segments (nodes = segments + 1)")
       .example("50");
+  s.optional_table("payout", &Line::payout, payout);
   return s;
 }
 
@@ -348,8 +374,10 @@ TableSchema<SimulationSettings> simulation_schema() {
       .unit("-")
       .at_least(0)
       .at_most(1)
-      .doc("Implicit scheme's spectral radius at infinite frequency: 0 damps the axial frequencies a long step "
-           "cannot resolve, 1 is free of numerical damping")
+      .doc(
+          "Implicit scheme's spectral radius at infinite frequency: 0 damps the axial frequencies a long "
+          "step "
+          "cannot resolve, 1 is free of numerical damping")
       .example("0.5");
   return s;
 }
@@ -362,7 +390,8 @@ struct ModelSchemas {
   TableSchema<LineType> line_type = line_type_schema();
   TableSchema<RegularMotion> motion = motion_schema();
   TableSchema<Point> point = point_schema(motion);
-  TableSchema<Line> line = line_schema();
+  TableSchema<Payout> payout = payout_schema();
+  TableSchema<Line> line = line_schema(payout);
   TableSchema<Buoy> buoy = buoy_schema();
   TableSchema<SimulationSettings> simulation = simulation_schema();
   TableSchema<Model> model{"The top level of a model file."};

@@ -170,6 +170,7 @@ class Checker {
       reference(key("end_b"), l.end_b, model_.points, "points");
       if (!l.end_a.empty() && l.end_a == l.end_b)
         add(key("end_b"), quoted(l.end_b), "a point other than end_a");
+      if (l.payout) payout(l, i);
       const LineType* type = model_.find_line_type(l.line_type);
       const Point* a = model_.find_point(l.end_a);
       const Point* b = model_.find_point(l.end_b);
@@ -181,6 +182,22 @@ class Checker {
             ">= " + number(span / (1.0 + strain)) + " m: the end points are " + number(span) +
                 " m apart and the line breaks at strain " + number(strain));
     }
+  }
+
+  void payout(const Line& l, std::size_t i) {
+    const Payout& p = *l.payout;
+    const auto key = [&](const char* k) { return indexed("lines", i, k); };
+    if (const Point* b = model_.find_point(l.end_b); b != nullptr && b->kind == PointKind::free)
+      add(key("end_b"), quoted(l.end_b),
+          "a fixed or prescribed point at end B, where the winch of lines[" + std::to_string(i) +
+              "].payout is");
+    for (std::size_t j = 1; j < p.speed_history.size(); ++j)
+      if (!(p.speed_history[j][0] > p.speed_history[j - 1][0]))
+        add(key("payout.speed_history") + "[" + std::to_string(j) + "]", number(p.speed_history[j][0]),
+            "a time later than the point before (" + number(p.speed_history[j - 1][0]) + " s)");
+    for (const auto& b : model_.buoys)
+      if (b.line == l.name)
+        add(key("payout"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
   }
 
   void buoys() {

@@ -8,6 +8,7 @@
 
 #include "seacable/cable/block_system.hpp"
 #include "seacable/cable/discretisation.hpp"
+#include "seacable/cable/payout.hpp"
 #include "seacable/model/environment.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 
@@ -31,6 +32,21 @@ class CableSystem {
 
   [[nodiscard]] int free_count() const noexcept { return discretisation_.free_count(); }
   [[nodiscard]] const Discretisation& discretisation() const noexcept { return discretisation_; }
+  /// A winch at end B of `line`: its end segment's unstretched length follows the schedule.
+  void add_winch(int line, PayoutSchedule schedule);
+  /// The discretisation, for regridding at winch ends; call rebuild() after changing it.
+  [[nodiscard]] Discretisation& mutable_discretisation() noexcept { return discretisation_; }
+  /// Recomputes what depends on the node and segment sets (edges, adjacency, workspaces).
+  void rebuild();
+  /// Lines with a winch, and the nominal segment length of each [m].
+  struct Winch {
+    int line;
+    PayoutSchedule schedule;
+    double nominal_length;
+    double other_segments_length = 0.0;  ///< m: unstretched length of the line but its end segment
+  };
+  [[nodiscard]] const std::vector<Winch>& winches() const noexcept { return winches_; }
+
   /// Free-node edges (i < j) for the block pattern of the tangent matrices.
   [[nodiscard]] const std::vector<std::pair<int, int>>& edges() const noexcept { return edges_; }
 
@@ -71,6 +87,7 @@ class CableSystem {
   static std::pair<double, double> tension(const Segment& s, double strain, double strain_rate);
 
  private:
+  void apply_winches(double t);
   void place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale);
   void add_node_loads(bool tangent, Loads& out);
   void add_seabed(int node, int f, const Eigen::Vector3d& tangent_dir, double contact_length, bool tangent,
@@ -84,6 +101,7 @@ class CableSystem {
   std::vector<int> adjacent_segment_;  ///< per node, the first segment that touches it
   double time_ = 0.0;                  ///< time of the evaluation in progress
   double ramp_ = 0.0;
+  std::vector<Winch> winches_;
   Eigen::Matrix3Xd position_, velocity_;  ///< all nodes
   // Per-node accumulators filled by the segment pass.
   Eigen::Matrix3Xd node_tangent_;   ///< sum of adjacent unit tangents

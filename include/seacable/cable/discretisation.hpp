@@ -22,8 +22,9 @@ struct Segment {
   double mass_per_length = 0;                                ///< kg/m
   double diameter = 0;                                       ///< m
   double cd_normal = 0, cd_tangential = 0, ca_normal = 0, ca_tangential = 0;
-  double ei = 0;                   ///< N m^2: bending stiffness, 0 for wire rope
-  int line = 0;  ///< index of the model line it belongs to
+  double ei = 0;           ///< N m^2: bending stiffness, 0 for wire rope
+  double length_rate = 0;  ///< m/s: rate of change of the unstretched length (a winch end's)
+  int line = 0;            ///< index of the model line it belongs to
 };
 
 enum class NodeKind { free, fixed, prescribed };

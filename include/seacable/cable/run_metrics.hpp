@@ -31,6 +31,9 @@ class MetricsRecorder {
   /// `segment_line[s]` is the line of segment s; statistics start at `start_time` (the end of the ramp).
   MetricsRecorder(std::vector<int> segment_line, int lines, double start_time);
 
+  /// After a winch end is regridded: the line of each segment anew.
+  void set_segment_lines(std::vector<int> segment_line) { segment_line_ = std::move(segment_line); }
+
   void record(double t, double dt, const Eigen::VectorXd& tension, double top_tension,
               double payload_displacement, double payload_velocity, double payload_acceleration);
   [[nodiscard]] RunMetrics finish() const;

@@ -21,6 +21,9 @@ struct TimeSeries {
   Eigen::MatrixXd tension;           ///< N: samples x segments
   Eigen::MatrixXd node_positions;    ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
   Eigen::MatrixXd payload_position;  ///< m: samples x 3 (empty when there is no payload)
+  std::vector<double> line_length;   ///< m: unstretched length of the first line with a winch (or line 0)
+  // With a winch the node and segment counts change: `tension` and `node_positions` then have columns for
+  // the most there will be, in line order from end A, NaN where a segment or node does not exist yet.
 };
 
 enum class RunStatus { ok, diverged };

@@ -2,18 +2,31 @@
 // A line between two points, and the buoys and clumps clamped on it.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace seacable::model {
 
+/// Winch payout (positive speed) or haul-in (negative) at end B of a line: its unstretched length changes
+/// as L(t) = L0 + integral of the speed from start_time, until final_length is reached.
+struct Payout {
+  double speed = 0.0;                                  ///< m/s: constant speed, when no history is given
+  std::vector<std::array<double, 2>> speed_history{};  ///< (time s, speed m/s), piecewise linear, held after
+  double start_time = 0.0;                             ///< s
+  std::optional<double> final_length{};                ///< m: the winch stops when the length reaches it
+};
+
 struct Line {
   std::string name{};
-  std::string line_type{};    ///< name of a LineType
-  std::string end_a{};        ///< name of the Point at end A (arc length 0)
-  std::string end_b{};        ///< name of the Point at end B (arc length = length)
-  double length = 0.0;        ///< m: unstretched length
-  std::int64_t segments = 0;  ///< number of segments (nodes = segments + 1)
+  std::string line_type{};         ///< name of a LineType
+  std::string end_a{};             ///< name of the Point at end A (arc length 0)
+  std::string end_b{};             ///< name of the Point at end B (arc length = length)
+  double length = 0.0;             ///< m: unstretched length
+  std::int64_t segments = 0;       ///< number of segments (nodes = segments + 1)
+  std::optional<Payout> payout{};  ///< winch at end B; none = fixed length
 };
 
 /// A submerged buoy (or clump weight, with volume below mass/density) clamped on a line at an arc length.

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// Winch payout with node insertion at the winch end (issue 3, validation 7).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "cable_test_support.hpp"
+#include "seacable/cable/payout.hpp"
+#include "seacable/cable/simulation.hpp"
+#include "seacable/waves/water_kinematics.hpp"
+
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+using namespace seacable;
+
+namespace {
+
+constexpr double mass_tolerance = 1e-3;   // issue 3, validation 7: suspended mass = m L(t) within 0.1 %
+constexpr double spike_tolerance = 0.01;  // ... and no tension spike above 1 % of the local mean
+
+/// A 5 t unit lowered from 50 m to 500 m of wire at 1 m/s (the winch speeding up and slowing down over 5 s)
+/// from a still crane tip.
+model::Model lowering(std::int64_t segments) {
+  model::Model m;
+  m.environment.water_depth = 1000.0;
+  m.line_types.push_back(testing::wire(1.2, 0.008));
+  m.line_types[0].ca_normal = 1.0;
+  m.points.push_back({.name = "tip", .kind = model::PointKind::prescribed, .position = {0, 0, 10}});
+  m.points.push_back({.name = "unit",
+                      .kind = model::PointKind::free,
+                      .position = {0, 0, -40},
+                      .mass = 5000.0,
+                      .volume = 0.8,
+                      .added_mass = {6000, 6000, 8000},
+                      .drag_area = {4, 4, 6}});
+  m.lines.push_back(
+      {.name = "wire",
+       .line_type = "wire",
+       .end_a = "unit",
+       .end_b = "tip",
+       .length = 50.0,
+       .segments = segments,
+       .payout = model::Payout{.speed_history = {{0.0, 0.0}, {5.0, 1.0}, {450.0, 1.0}, {455.0, 0.0}},
+                               .final_length = 500.0}});
+  m.simulation = {.duration = 480.0, .integrator = model::Integrator::implicit, .output_interval = 0.1};
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("payout schedule: length is the integral of the speed, held at the final length",
+          "[cable][payout]") {
+  const cable::PayoutSchedule s(
+      model::Payout{.speed_history = {{0.0, 0.0}, {5.0, 1.0}}, .start_time = 10.0, .final_length = 500.0},
+      50.0);
+  CHECK(s.length(5.0) == 50.0);
+  CHECK_THAT(s.length(12.0), WithinAbs(50.0 + 0.5 * 0.2 * 2.0 * 2.0, 1e-12));  // 0.5 a t^2, a = 0.2 m/s^2
+  CHECK_THAT(s.length(25.0), WithinAbs(50.0 + 2.5 + 10.0, 1e-12));
+  CHECK(s.length(1000.0) == 500.0);
+  CHECK(s.speed(1000.0) == 0.0);
+  CHECK(s.speed(20.0) == 1.0);
+}
+
+TEST_CASE("paying out 50 m to 500 m: mass follows the length, no tension spike at insertions",
+          "[cable][payout][slow]") {
+  const waves::StillWater water;
+  const auto coarse = cable::simulate(lowering(10), water);
+  const auto fine = cable::simulate(lowering(20), water);  // nodes inserted twice as often, half as far apart
+  REQUIRE(coarse.status == cable::RunStatus::ok);
+  REQUIRE(fine.status == cable::RunStatus::ok);
+  const cable::PayoutSchedule schedule(*lowering(10).lines[0].payout, 50.0);
+  REQUIRE_THAT(schedule.length(460.0), WithinRel(500.0, 1e-12));
+  const auto& s = coarse.series;
+  double worst_mass = 0.0, worst_spike = 0.0;
+  for (std::size_t k = 0; k < s.time.size(); ++k) {
+    // The line's mass is m times the sum of its segments' unstretched lengths (recorded as line_length).
+    worst_mass = std::max(worst_mass, std::abs(s.line_length[k] / schedule.length(s.time[k]) - 1.0));
+    if (k < 20 || k + 20 >= s.time.size()) continue;
+    // Local mean over +-2 s; the coarse run against the fine one.
+    double mean = 0.0;
+    for (std::size_t j = k - 20; j <= k + 20; ++j)
+      mean += fine.series.top_tension[j] / 41.0;
+    worst_spike = std::max(worst_spike, std::abs(s.top_tension[k] - fine.series.top_tension[k]) / mean);
+  }
+  INFO("largest mass error " << worst_mass << ", largest departure from the finer run " << worst_spike
+                             << ", top tension at the end " << s.top_tension.back() << " N");
+  CHECK(worst_mass < mass_tolerance);
+  CHECK(worst_spike < spike_tolerance);
+  // The winch stopped at the final length; the unit hangs in equilibrium again (490 m of wet wire below
+  // the surface, 10 m in air).
+  CHECK_THAT(s.line_length.back(), WithinRel(500.0, 1e-12));
+  const double wet = (7.2 - 1025.0 * 3.14159265358979 / 4 * 0.047 * 0.047) * 9.80665;
+  double settled = 0.0;  // mean over the last 20 s
+  for (std::size_t k = s.time.size() - 200; k < s.time.size(); ++k)
+    settled += s.top_tension[k] / 200.0;
+  CHECK_THAT(settled,
+             WithinRel((5000.0 - 1025.0 * 0.8) * 9.80665 + wet * 490.0 + 7.2 * 9.80665 * 10.0, 0.01));
+}
