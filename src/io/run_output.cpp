@@ -68,6 +68,7 @@ void write_run(hdf5::Group& group, const model::Model& model, const cable::RunRe
   series.set_attribute("output_interval", model.simulation.output_interval);
   write_vector(series, "time", s.time, "s");
   write_vector(series, "top_tension", s.top_tension, "N");
+  if (!s.line_length.empty()) write_vector(series, "line_length", s.line_length, "m");
   write_matrix(series, "tension", s.tension, "N");
   write_matrix(series, "node_positions", s.node_positions, "m");
   if (s.payload_position.size() > 0) write_matrix(series, "payload_position", s.payload_position, "m");
