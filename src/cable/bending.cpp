@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+// Discrete bending: hinge energy (EI / lbar)(1 - cos theta) at interior line nodes, gradient, Hessian.
+#include "seacable/cable/bending.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace seacable::cable {
+namespace {
+
+/// An interior line node i with bending stiffness, between nodes `prev` (i-1, towards end A) and `next`.
+struct Hinge {
+  int prev, node, next;
+  int segment_a, segment_b;  ///< segments (prev, node) and (node, next)
+  double stiffness;          ///< EI_i / lbar_i [N m]
+};
+
+/// Calls f(hinge) for every hinge of every line (the nodes that bending_energy documents).
+template <class F>
+void for_each_hinge(const Discretisation& d, F&& f) {
+  for (const auto& line : d.line_segments) {
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const int sa = line[k - 1], sb = line[k];
+      const Segment& a = d.segments[static_cast<std::size_t>(sa)];
+      const Segment& b = d.segments[static_cast<std::size_t>(sb)];
+      if (a.ei <= 0.0 || b.ei <= 0.0) continue;
+      const double la = a.unstretched_length, lb = b.unstretched_length;
+      const double lbar = 0.5 * (la + lb);
+      const double ei = (a.ei * la + b.ei * lb) / (la + lb);
+      f(Hinge{a.a, a.b, b.b, sa, sb, ei / lbar});
+    }
+  }
+}
+
+/// Adds a block of the Hessian between nodes p and q (rows p, columns q) to the coupling of their segment,
+/// stored at (row min, column max) of the two free indices.
+void add_coupling(BlockSystem& k, int edge, int fp, int fq, const Matrix3& h_pq) {
+  if (edge < 0) return;
+  if (fp < fq)
+    k.coupling[static_cast<std::size_t>(edge)] += h_pq;
+  else
+    k.coupling[static_cast<std::size_t>(edge)] += h_pq.transpose();
+}
+
+}  // namespace
+
+double bending_energy(const Discretisation& d, const Eigen::Matrix3Xd& positions) {
+  double e = 0.0;
+  for_each_hinge(d, [&](const Hinge& h) {
+    const Eigen::Vector3d t1 = (positions.col(h.node) - positions.col(h.prev)).normalized();
+    const Eigen::Vector3d t2 = (positions.col(h.next) - positions.col(h.node)).normalized();
+    // 1 - cos theta = |t2 - t1|^2 / 2 for unit vectors, without the cancellation of 1 - t1.t2 at small
+    // angles.
+    e += 0.5 * h.stiffness * (t2 - t1).squaredNorm();
+  });
+  return e;
+}
+
+void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions,
+                 const std::vector<int>& segment_edge, bool tangent, Loads& out) {
+  const Matrix3 identity = Matrix3::Identity();
+  for_each_hinge(d, [&](const Hinge& h) {
+    // E = c (1 - t1.t2), t = e / |e| for the segment vectors e1 = x_i - x_{i-1}, e2 = x_{i+1} - x_i;
+    // dt1/de1 = P1 / l1 with P = I - t t^T and l the current lengths, so
+    //   dE/de1 = -(c / l1) P1 t2,  dE/de2 = -(c / l2) P2 t1,
+    // and F_{i-1} = dE/de1, F_{i+1} = -dE/de2, F_i = -(F_{i-1} + F_{i+1}).
+    const Eigen::Vector3d e1 = positions.col(h.node) - positions.col(h.prev);
+    const Eigen::Vector3d e2 = positions.col(h.next) - positions.col(h.node);
+    const double l1 = e1.norm(), l2 = e2.norm();
+    const Eigen::Vector3d t1 = e1 / l1, t2 = e2 / l2;
+    const Eigen::Vector3d dt = t2 - t1;
+    // P1 t2 = P1 (t2 - t1) and P2 t1 = -P2 (t2 - t1): both are O(theta) and computed without cancellation.
+    const Eigen::Vector3d w1 = dt - t1 * t1.dot(dt);
+    const Eigen::Vector3d w2 = -(dt - t2 * t2.dot(dt));
+    const double c = h.stiffness;
+    const Eigen::Vector3d f_prev = -(c / l1) * w1;
+    const Eigen::Vector3d f_next = (c / l2) * w2;
+    const int fp = d.nodes[static_cast<std::size_t>(h.prev)].free_index;
+    const int fi = d.nodes[static_cast<std::size_t>(h.node)].free_index;
+    const int fq = d.nodes[static_cast<std::size_t>(h.next)].free_index;
+    if (fp >= 0) out.force.col(fp) += f_prev;
+    if (fi >= 0) out.force.col(fi) -= f_prev + f_next;
+    if (fq >= 0) out.force.col(fq) += f_next;
+    if (!tangent) return;
+
+    // Second derivatives in the segment vectors (A21 = A12^T):
+    //   A11 = (c / l1^2) (w1 t1^T + t1 w1^T + cos theta P1),  A22 likewise with 2 for 1,
+    //   A12 = -(c / (l1 l2)) P1 P2,
+    // and with e1 = x_i - x_{i-1}, e2 = x_{i+1} - x_i the node blocks H = d2E/dx dx = -dF/dx are
+    //   H_pp = A11, H_pi = A12 - A11, H_ii = A11 - A12 - A21 + A22, H_iq = A12 - A22, H_qq = A22,
+    //   H_pq = -A12.
+    const double cos_theta = t1.dot(t2);
+    const Matrix3 p1 = identity - t1 * t1.transpose(), p2 = identity - t2 * t2.transpose();
+    const Matrix3 a11 = (c / (l1 * l1)) * (w1 * t1.transpose() + t1 * w1.transpose() + cos_theta * p1);
+    const Matrix3 a22 = (c / (l2 * l2)) * (w2 * t2.transpose() + t2 * w2.transpose() + cos_theta * p2);
+    const Matrix3 a12 = -(c / (l1 * l2)) * (p1 * p2);
+    auto& k = out.stiffness;
+    if (fp >= 0) k.diagonal[static_cast<std::size_t>(fp)] += a11;
+    if (fi >= 0) k.diagonal[static_cast<std::size_t>(fi)] += a11 - a12 - a12.transpose() + a22;
+    if (fq >= 0) k.diagonal[static_cast<std::size_t>(fq)] += a22;
+    add_coupling(k, segment_edge[static_cast<std::size_t>(h.segment_a)], fp, fi, a12 - a11);
+    add_coupling(k, segment_edge[static_cast<std::size_t>(h.segment_b)], fi, fq, a12 - a22);
+
+    // H_pq = -A12 = b P1 P2 (b = c / (l1 l2)) joins i-1 and i+1 and has no place in the block-tridiagonal
+    // pattern. Dropping it would leave the matrix indefinite: on a straight line the exact bending stiffness
+    // of a transverse mode of wavenumber q is (EI / l^3)(2 - 2 cos ql)^2, O(q^4) by cancellation, and without
+    // H_pq it is (EI / l^3)(6 - 8 cos ql) < 0 for smooth modes, which a slack bending region would hand to
+    // the block solver. Instead B = H_pq is bounded on the diagonal: [[|B^T|, B], [B^T, |B|]] >= 0 with
+    // |B| = (B^T B)^(1/2), so |B^T| at i-1 and |B| at i+1 in its place give a matrix >= the exact Hessian,
+    // positive definite wherever that is, and Newton a contraction near the solution. On a straight line
+    // this is (EI / l^3)(8 - 8 cos ql), the least tridiagonal bound that leaves translations free.
+    // The singular values of P1 P2 are 1 along n = t1 x t2, |cos theta| in the bending plane and 0 along t2:
+    //   |B^T| = b (|cos theta| P1 + n n^T / (1 + |cos theta|)), |B| the same with P2,
+    // smooth through theta = 0 (the binormal n / |n| has no limit there, but n n^T / (1 + |cos theta|) has).
+    if (fp < 0 || fq < 0) return;  // i-1 or i+1 constrained: H_pq is not in the free system at all
+    const double b = c / (l1 * l2), ac = std::abs(cos_theta);
+    const Eigen::Vector3d n = t1.cross(t2);
+    const Matrix3 binormal = (n * n.transpose()) / (1.0 + ac);
+    k.diagonal[static_cast<std::size_t>(fp)] += b * (ac * p1 + binormal);
+    k.diagonal[static_cast<std::size_t>(fq)] += b * (ac * p2 + binormal);
+  });
+}
+
+}  // namespace seacable::cable
