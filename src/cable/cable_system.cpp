@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "seacable/cable/bending.hpp"
+
 namespace seacable::cable {
 namespace {
 
@@ -109,7 +111,13 @@ Loads CableSystem::make_loads() const {
 }
 
 std::pair<double, double> CableSystem::tension(const Segment& s, double strain, double strain_rate) {
-  if (strain <= 0.0) return {0.0, 0.0};  // slack: a line carries no compression
+  // A line with bending stiffness (umbilical, jumper, rod) carries compression with its initial axial
+  // stiffness, as a beam does: without it nothing would hold its nodes apart while it bends. A cable
+  // without bending stiffness goes slack and carries none.
+  if (strain <= 0.0) {
+    if (s.ei <= 0.0) return {0.0, 0.0};
+    return {s.ea * strain + s.damping * strain_rate, s.ea};
+  }
   double elastic, slope;
   if (s.curve == nullptr) {
     elastic = s.ea * strain;
@@ -123,7 +131,7 @@ std::pair<double, double> CableSystem::tension(const Segment& s, double strain, 
     elastic = c[hi - 1][1] + slope * (strain - c[hi - 1][0]);
   }
   const double total = elastic + s.damping * strain_rate;
-  if (total <= 0.0) return {0.0, 0.0};
+  if (total <= 0.0 && s.ei <= 0.0) return {0.0, 0.0};
   return {total, slope};
 }
 
@@ -194,7 +202,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
                                rho * area * wet * (s.ca_normal * (identity - tt) + s.ca_tangential * tt));
     const Eigen::Vector3d axial = tension_value * t_hat;
     Matrix3 k_seg = Matrix3::Zero(), c_seg = Matrix3::Zero();
-    if (tangent && tension_value > 0.0) {
+    if (tangent && (tension_value > 0.0 || s.ei > 0.0)) {
       k_seg = (slope / s.unstretched_length) * tt + (tension_value / l) * (identity - tt);
       c_seg = (s.damping / s.unstretched_length) * tt;
     }
@@ -216,6 +224,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
       out.damping.coupling[static_cast<std::size_t>(segment_edge_[si])] -= c_seg;
     }
   }
+  add_bending(d, position_, segment_edge_, tangent, out);
   add_node_loads(tangent, out);
 }
 
@@ -356,7 +365,8 @@ double CableSystem::energy(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v)
   for (const Segment& s : d.segments) {
     const double l = (position_.col(s.b) - position_.col(s.a)).norm();
     const double strain = l / s.unstretched_length - 1.0;
-    if (strain > 0.0 && s.curve == nullptr) e += 0.5 * s.ea * strain * strain * s.unstretched_length;
+    if ((strain > 0.0 || s.ei > 0.0) && s.curve == nullptr)
+      e += 0.5 * s.ea * strain * strain * s.unstretched_length;
     const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
     const double wet = wetted_fraction(position_(2, s.a), position_(2, s.b));
     const double half_weight = 0.5 * (s.mass_per_length - rho * area * wet) * s.unstretched_length * g;
@@ -367,6 +377,7 @@ double CableSystem::energy(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v)
     const Node& n = d.nodes[static_cast<std::size_t>(i)];
     e += (n.body_mass - (position_(2, i) <= 0.0 ? rho * n.body_volume : 0.0)) * g * position_(2, i);
   }
+  e += bending_energy(d, position_);
   return e;
 }
 

@@ -43,7 +43,10 @@ LineProperties line_properties(const model::Model& model, const model::Line& lin
   // Structural mass only: axial added mass is small, and leaving it out keeps the limit on the safe side.
   const double node_mass = type->mass_per_length * p.segment_length;
   p.highest_axial_frequency = 2.0 * std::sqrt(p.segment_stiffness / node_mass);
-  p.explicit_step_limit = 2.0 / p.highest_axial_frequency;
+  // Bending adds the fourth-difference operator, whose rows sum to 16 EI / l^3 on a node of mass m l:
+  // by Gershgorin the chain's spectrum is bounded by the sum of the two operators' bounds.
+  const double bending = 16.0 * type->ei / (type->mass_per_length * std::pow(p.segment_length, 4));
+  p.explicit_step_limit = 2.0 / std::sqrt(p.highest_axial_frequency * p.highest_axial_frequency + bending);
   p.breaking_strain = type->breaking_strain();
   return p;
 }

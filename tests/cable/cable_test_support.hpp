@@ -2,6 +2,7 @@
 // Small builders and probes shared by the cable model's validation tests.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -41,12 +42,22 @@ inline model::Model taut_string(double span, double unstretched, std::int64_t se
   return m;
 }
 
-/// Times of upward zero crossings of a sampled signal, by linear interpolation.
+/// Times of upward zero crossings of a sampled signal, by linear interpolation. A crossing counts only
+/// after the signal has been below -10 % of its largest magnitude since the last one, so that small
+/// high-frequency ripple (axial vibration riding on a transverse mode) is not counted as extra cycles.
 inline std::vector<double> upward_crossings(const std::vector<double>& t, const std::vector<double>& y) {
+  double peak = 0.0;
+  for (const double v : y)
+    peak = std::max(peak, std::abs(v));
   std::vector<double> out;
-  for (std::size_t i = 1; i < y.size(); ++i)
-    if (y[i - 1] < 0.0 && y[i] >= 0.0)
+  bool armed = false;
+  for (std::size_t i = 1; i < y.size(); ++i) {
+    if (y[i] < -0.1 * peak) armed = true;
+    if (armed && y[i - 1] < 0.0 && y[i] >= 0.0) {
       out.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-y[i - 1]) / (y[i] - y[i - 1]));
+      armed = false;
+    }
+  }
   return out;
 }
 

@@ -89,3 +89,26 @@ TEST_CASE("energy is conserved over 100 periods by both integrators", "[cable][d
     CHECK(std::abs(last / first - 1.0) < energy_tolerance);
   }
 }
+
+TEST_CASE("pinned-pinned umbilical: first frequency k sqrt(T/m + EI k^2/m) in the full solver",
+          "[cable][dynamics][bending]") {
+  // Weightless 10 m span, EI 1e4 N m^2, strain 1e-4 (T = 1570 N): a tensioned beam with pinned ends,
+  // omega_1 = k sqrt(T/m + EI k^2/m), k = pi/L (seed-000 digest section 2.8, Huang 1992 Appendix). The
+  // lumped chain's own error for mode 1 of 40 segments is about (pi/N)^2 / 12 = 5e-4 (test_bending.cpp).
+  const double span = 10.0, unstretched = span / (1.0 + 1e-4);
+  model::Model m = testing::taut_string(span, unstretched, 40);
+  m.line_types[0].ei = 1e4;
+  const waves::StillWater water;
+  cable::CableSystem system(cable::discretise(m), m.environment, water);
+  const double k = std::numbers::pi / span, mass = 7.2 * unstretched / span, tension = 1.57e7 * 1e-4;
+  const double exact = k * std::sqrt(tension / mass + 1e4 * k * k / mass);
+  cable::SymplecticEuler explicit_scheme;
+  cable::GeneralisedAlpha trapezoidal(system, 1.0);
+  for (auto [integrator, dt] :
+       {std::pair<cable::Integrator*, double>{&explicit_scheme, 0.8 * cable::explicit_step_limit(m)},
+        std::pair<cable::Integrator*, double>{&trapezoidal, 2.0 * std::numbers::pi / exact / 200.0}}) {
+    const auto v = release(m, 1, 0.001, *integrator, system, dt, 10.0 * 2.0 * std::numbers::pi / exact);
+    INFO(integrator->name() << ": dt " << dt << " s, exact " << exact << " rad/s");
+    CHECK_THAT(testing::crossing_frequency(v.time, v.probe), WithinRel(exact, 2e-3));
+  }
+}
