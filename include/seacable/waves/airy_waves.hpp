@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// Linear (Airy) wave kinematics of a sum of components, finite or infinite depth, stretched to the surface.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "seacable/waves/water_kinematics.hpp"
+#include "seacable/waves/wave_components.hpp"
+
+namespace seacable::waves {
+
+/// What the kinematics are above the mean level (linear theory defines them only up to z = 0).
+enum class Stretching {
+  wheeler,  ///< evaluated at z' = h (z - eta) / (h + eta) (z' = z - eta in deep water): the surface maps to 0
+  vertical,  ///< linear theory below z = 0, the z = 0 values held up to the surface
+};
+
+/// Per component, with psi = omega t - k (x cos b + y sin b) + phase, C = cosh k(z'+h) / sinh kh and
+/// S = sinh k(z'+h) / sinh kh (both e^(k z') in deep water):
+///   eta = a cos psi,  u_h = a w C cos psi,  w = -a w S sin psi,
+///   du_h/dt = -a w^2 C sin psi,  dw/dt = -a w^2 S cos psi   (local accelerations, linear theory).
+/// Zero above the free surface. Components are kept sorted by k, and a point at z' skips those with
+/// k |z'| > 30 (a depth factor below 1e-13): deep nodes evaluate only the long waves that reach them.
+/// Immutable after construction, so safe to call from many threads.
+class AiryWaves final : public WaterKinematics {
+ public:
+  explicit AiryWaves(const WaveComponents& sea, Stretching stretching = Stretching::wheeler);
+
+  [[nodiscard]] WaterMotion at(const Eigen::Vector3d& position, double t) const override;
+  [[nodiscard]] double elevation(double x, double y, double t) const override;
+  /// The kinematics at a point under a surface of known elevation `eta` there (computed once by the
+  /// caller when it needs it too, e.g. to stretch a current profile).
+  [[nodiscard]] WaterMotion at_elevation(const Eigen::Vector3d& position, double t, double eta) const;
+  /// The kinematics and the elevation above the point, in one pass over the components when there are at
+  /// most 512 of them (the phases are kept on the stack), in two otherwise.
+  [[nodiscard]] std::pair<WaterMotion, double> with_elevation(const Eigen::Vector3d& position,
+                                                              double t) const;
+  /// The depth coordinate at which linear theory is evaluated for a point at z under elevation eta [m].
+  [[nodiscard]] double stretched_z(double z, double eta) const;
+  [[nodiscard]] double depth() const { return depth_; }
+  [[nodiscard]] std::size_t size() const { return omega_.size(); }
+
+ private:
+  /// Sums the kinematics of the first n components (sorted by k) at stretched depth zs, given cos psi and
+  /// sin psi of each (or null: computed here).
+  [[nodiscard]] WaterMotion sum(const Eigen::Vector3d& p, double t, double zs, std::size_t n,
+                                const double* cos_psi, const double* sin_psi) const;
+  [[nodiscard]] std::size_t reaching(double zs) const;
+
+  double depth_;
+  bool deep_;
+  Stretching stretching_;
+  // Structure of arrays, sorted by k, for a vectorisable inner loop.
+  std::vector<double> omega_, k_, kx_, ky_, amplitude_, phase_, cos_heading_, sin_heading_, e2kh_, inv_den_;
+};
+
+}  // namespace seacable::waves

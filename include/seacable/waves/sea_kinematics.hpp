@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// The water the cable sees: wave kinematics plus the steady current, the current stretched to the surface.
+#pragma once
+
+#include <memory>
+
+#include "seacable/waves/airy_waves.hpp"
+#include "seacable/waves/current.hpp"
+
+namespace seacable::waves {
+
+/// Waves plus current. Under a crest or trough the current profile is stretched like the waves
+/// (evaluated at the same z'), so that the surface speed is found at the moving surface and the seabed
+/// speed at the seabed; above the surface there is no water and no motion.
+class WavesAndCurrent final : public WaterKinematics {
+ public:
+  WavesAndCurrent(std::shared_ptr<const AiryWaves> waves, CurrentField current);
+  [[nodiscard]] WaterMotion at(const Eigen::Vector3d& position, double t) const override;
+  [[nodiscard]] double elevation(double x, double y, double t) const override;
+
+ private:
+  std::shared_ptr<const AiryWaves> waves_;
+  CurrentField current_;
+};
+
+}  // namespace seacable::waves
