@@ -132,9 +132,9 @@ Discretisation discretise(const model::Model& model) {
     } else if (n.kind == NodeKind::prescribed) {
       const auto& p = model.points[static_cast<std::size_t>(n.point)];
       if (p.motion)
-        d.motions[i] = std::make_unique<vessel::RegularPointMotion>(p.position, *p.motion);
+        d.motions[i] = std::make_shared<vessel::RegularPointMotion>(p.position, *p.motion);
       else
-        d.motions[i] = std::make_unique<vessel::Stationary>(p.position);
+        d.motions[i] = std::make_shared<vessel::Stationary>(p.position);
     }
   }
   return d;

@@ -64,7 +64,11 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   const auto& settings = model.simulation;
-  CableSystem system(discretise(model), model.environment, water);
+  Discretisation discretisation = discretise(model);
+  for (const auto& [point, motion] : options.point_motions)
+    for (std::size_t i = 0; i < discretisation.nodes.size(); ++i)
+      if (discretisation.nodes[i].point == point) discretisation.motions[i] = motion;
+  CableSystem system(std::move(discretisation), model.environment, water);
   system.set_ramp(settings.ramp);
   const Discretisation& d = system.discretisation();
   int length_line = 0;  // the line whose length is recorded

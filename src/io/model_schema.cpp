@@ -3,6 +3,8 @@
 // come from here.
 #include "model_schema.hpp"
 
+#include "sea_schema.hpp"
+
 namespace seacable::io::detail {
 namespace {
 
@@ -408,6 +410,8 @@ struct ModelSchemas {
     model.array("lines", &Model::lines, line, 1);
     model.array("buoys", &Model::buoys, buoy, 0);
     model.table("simulation", &Model::simulation, simulation, true);
+    model.optional_table("sea", &Model::sea, sea_schema());
+    model.optional_table("vessel", &Model::vessel, vessel_schema());
   }
 };
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "seacable/model/sea_check.hpp"
 #include "seacable/model/spelling.hpp"
 
 namespace seacable::model {
@@ -55,6 +56,7 @@ class Checker {
     buoys();
     current();
     simulation();
+    sea_and_vessel();
     return std::move(findings_);
   }
 
@@ -221,6 +223,22 @@ class Checker {
       if (!(c.depths[j] > c.depths[j - 1]))
         add("current.depths[" + std::to_string(j) + "]", number(c.depths[j]),
             "a depth greater than the one before (" + number(c.depths[j - 1]) + " m)");
+  }
+
+  void sea_and_vessel() {
+    if (model_.sea)
+      for (auto& f : check(*model_.sea, "sea")) findings_.push_back(std::move(f));
+    if (!model_.vessel) return;
+    const Vessel& v = *model_.vessel;
+    for (auto& f : check(v, "vessel")) findings_.push_back(std::move(f));
+    reference("vessel.point", v.point, model_.points, "points");
+    if (const Point* p = model_.find_point(v.point)) {
+      if (p->kind != PointKind::prescribed)
+        add("vessel.point", quoted(v.point), "a prescribed point (the vessel moves it)");
+      if (p->motion) add("vessel.point", quoted(v.point), "a point without its own [points.motion]: the vessel moves it");
+    }
+    if (!v.rao_file.empty() && !model_.sea)
+      add("vessel.rao_file", quoted(v.rao_file), "a [sea] for the RAOs to respond to");
   }
 
   void simulation() {

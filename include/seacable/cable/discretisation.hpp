@@ -48,7 +48,7 @@ struct Discretisation {
   std::vector<Node> nodes;
   std::vector<Segment> segments;
   std::vector<int> free_nodes;  ///< node index of each free node, in unknown order
-  std::vector<std::unique_ptr<vessel::PointMotion>> motions;  ///< per node; set for prescribed nodes
+  std::vector<std::shared_ptr<const vessel::PointMotion>> motions;  ///< per node; set for prescribed nodes
   std::vector<std::vector<int>> line_segments;                ///< segment indices of each model line, A to B
   double water_density = 1025, gravity = 9.80665;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "seacable/cable/run_metrics.hpp"
 #include "seacable/cable/statics.hpp"
 #include "seacable/model/model.hpp"
+#include "seacable/vessel/point_motion.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 
 namespace seacable::cable {
@@ -46,6 +48,8 @@ struct RunResult {
 struct SimulateOptions {
   double explicit_safety = 0.8;  ///< fraction of the stable explicit step used when it is automatic
   bool record_series = true;
+  /// Motions that replace those of the model's points (by point index): a vessel's crane tip.
+  std::vector<std::pair<int, std::shared_ptr<const vessel::PointMotion>>> point_motions{};
 };
 
 /// The step an implicit run takes when none is given: set by accuracy, a fiftieth of the shortest

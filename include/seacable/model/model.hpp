@@ -2,6 +2,7 @@
 // The whole physical system of one run: environment, line types, points, lines, buoys, settings.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "seacable/model/line.hpp"
 #include "seacable/model/line_type.hpp"
 #include "seacable/model/point.hpp"
+#include "seacable/model/sea.hpp"
 #include "seacable/model/simulation_settings.hpp"
 
 namespace seacable::model {
@@ -22,6 +24,8 @@ struct Model {
   std::vector<Line> lines{};
   std::vector<Buoy> buoys{};
   SimulationSettings simulation{};
+  std::optional<Sea> sea{};        ///< [sea]: waves; none = still water (the current still applies)
+  std::optional<Vessel> vessel{};  ///< [vessel]: what moves a prescribed point
 
   [[nodiscard]] const LineType* find_line_type(const std::string& name) const;
   [[nodiscard]] const Point* find_point(const std::string& name) const;
