@@ -31,8 +31,8 @@ Matrix3 quadratic_drag_tangent(const Eigen::Vector3d& w, const Matrix3& projecto
 }  // namespace
 
 CableSystem::CableSystem(Discretisation discretisation, const model::Environment& environment,
-                         const waves::WaterKinematics& water)
-    : discretisation_(std::move(discretisation)), environment_(environment), water_(water) {
+                         const waves::WaterKinematics& water, const waves::WaterKinematics* steady)
+    : discretisation_(std::move(discretisation)), environment_(environment), water_(water), steady_(steady) {
   const double a = environment.seabed.slope, h = environment.seabed.slope_heading;
   // The seabed deepens along the heading, so its upward normal leans back against it.
   seabed_normal_ = Eigen::Vector3d(std::sin(a) * std::cos(h), std::sin(a) * std::sin(h), std::cos(a));
@@ -63,6 +63,8 @@ void CableSystem::rebuild() {
   for (Eigen::Index i = 0; i < n; ++i)
     position_.col(i) = d.nodes[static_cast<std::size_t>(i)].initial_position;
   velocity_.setZero();
+  water_cache_.assign(d.nodes.size(), waves::WaterMotion{});
+  water_cache_time_.assign(d.nodes.size(), std::numeric_limits<double>::quiet_NaN());
   for (auto& w : winches_) {
     const auto& list = d.line_segments[static_cast<std::size_t>(w.line)];
     w.other_segments_length = 0.0;
@@ -243,6 +245,22 @@ void CableSystem::tensions(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   }
 }
 
+waves::WaterMotion CableSystem::water_at(int node, const Eigen::Vector3d& r) {
+  if (static_) return steady_ != nullptr ? steady_->at(r, 0.0) : water_.at(r, 0.0);
+  auto& cached = water_cache_[static_cast<std::size_t>(node)];
+  double& cached_time = water_cache_time_[static_cast<std::size_t>(node)];
+  if (time_ == cached_time) return cached;
+  cached_time = time_;
+  waves::WaterMotion w = water_.at(r, time_);
+  const double e = excitation(time_);
+  if (steady_ != nullptr && e < 1.0) {  // ramp the waves in on top of the steady current
+    const waves::WaterMotion c = steady_->at(r, time_);
+    w.velocity = c.velocity + e * (w.velocity - c.velocity);
+    w.acceleration = c.acceleration + e * (w.acceleration - c.acceleration);
+  }
+  return cached = w;
+}
+
 double CableSystem::end_tension(int line, bool end_b, const Eigen::VectorXd& tension) const {
   const auto& d = discretisation_;
   const auto& list = d.line_segments[static_cast<std::size_t>(line)];
@@ -268,7 +286,7 @@ void CableSystem::add_node_loads(bool tangent, Loads& out) {
     const Node& node = d.nodes[static_cast<std::size_t>(i)];
     const Eigen::Vector3d r = position_.col(i);
     if (r.z() > 0.0 && node.body_mass == 0.0 && contact_length_[i] == 0.0) continue;
-    const waves::WaterMotion w = water_.at(r, time_);
+    const waves::WaterMotion w = water_at(i, r);
     const Eigen::Vector3d relative = w.velocity - velocity_.col(i);
     const bool submerged = r.z() <= 0.0;
 

@@ -68,7 +68,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   for (const auto& [point, motion] : options.point_motions)
     for (std::size_t i = 0; i < discretisation.nodes.size(); ++i)
       if (discretisation.nodes[i].point == point) discretisation.motions[i] = motion;
-  CableSystem system(std::move(discretisation), model.environment, water);
+  CableSystem system(std::move(discretisation), model.environment, water, options.steady_water);
   system.set_ramp(settings.ramp);
   const Discretisation& d = system.discretisation();
   int length_line = 0;  // the line whose length is recorded

@@ -18,6 +18,12 @@ StaticsResult solve_statics(CableSystem& system, const StaticsOptions& options) 
   BlockSystem matrix;
   matrix.resize(n, system.edges());
   const Eigen::Matrix3Xd still = Eigen::Matrix3Xd::Zero(3, n);
+  // The equilibrium is that of the mean environment: current, no waves.
+  struct StaticScope {
+    CableSystem& s;
+    explicit StaticScope(CableSystem& system) : s(system) { s.set_static(true); }
+    ~StaticScope() { s.set_static(false); }
+  } scope(system);
 
   // Force scale: the heaviest node's weight, so that the tolerance means the same for a wire and a chain.
   system.evaluate(0.0, result.x, still, false, loads);

@@ -59,16 +59,19 @@ Action add_simulate(CLI::App& app, const Invocation& invocation) {
     }
     // The sea of a single run is realisation `sea.realisation.realisation` of sea state 0, design 0.
     const model::Model& m = input.model;
+    const waves::CurrentField current(m.environment.current, m.environment.water_depth);
     std::shared_ptr<const waves::WaterKinematics> water =
         std::make_shared<waves::CurrentField>(m.environment.current, m.environment.water_depth);
     waves::WaveComponents sea;
     if (m.sea) {
       sea = waves::realise_sea(
           *m.sea, m.environment, m.simulation.duration,
-          waves::realisation_key(m.sea->realisation, 0, static_cast<std::uint64_t>(m.sea->realisation.realisation), 0));
+          waves::realisation_key(m.sea->realisation, 0,
+                                 static_cast<std::uint64_t>(m.sea->realisation.realisation), 0));
       water = waves::make_water(*m.sea, m.environment, sea);
     }
     cable::SimulateOptions run_options;
+    run_options.steady_water = &current;
     if (m.vessel) {
       const auto* point = m.find_point(m.vessel->point);
       const auto base = std::filesystem::path(input.path).parent_path();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "seacable/cable/block_system.hpp"
@@ -27,8 +28,13 @@ struct Loads {
 /// Owns its workspace: evaluate() allocates nothing.
 class CableSystem {
  public:
+  /// `water` is the full water motion (current and waves); `steady`, when given, its steady part (the
+  /// current): statics sees only that, and the unsteady part is ramped in with the excitation.
   CableSystem(Discretisation discretisation, const model::Environment& environment,
-              const waves::WaterKinematics& water);
+              const waves::WaterKinematics& water, const waves::WaterKinematics* steady = nullptr);
+
+  /// While true (statics), loads use the steady water only and nothing is cached.
+  void set_static(bool value) noexcept { static_ = value; }
 
   [[nodiscard]] int free_count() const noexcept { return discretisation_.free_count(); }
   [[nodiscard]] const Discretisation& discretisation() const noexcept { return discretisation_; }
@@ -90,12 +96,20 @@ class CableSystem {
   void apply_winches(double t);
   void place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale);
   void add_node_loads(bool tangent, Loads& out);
+  [[nodiscard]] waves::WaterMotion water_at(int node, const Eigen::Vector3d& r);
   void add_seabed(int node, int f, const Eigen::Vector3d& tangent_dir, double contact_length, bool tangent,
                   Loads& out) const;
 
   Discretisation discretisation_;
   model::Environment environment_;
   const waves::WaterKinematics& water_;
+  const waves::WaterKinematics* steady_;
+  bool static_ = false;
+  /// Water motion at each node, kept for the Newton iterations of one implicit step: they evaluate the
+  /// loads at one time with positions that differ by the iteration's corrections (millimetres), and the
+  /// wave kinematics, the costliest part of a run in waves, need not follow them.
+  std::vector<waves::WaterMotion> water_cache_;
+  std::vector<double> water_cache_time_;  ///< per node: the time its cached water motion is for
   std::vector<std::pair<int, int>> edges_;
   std::vector<int> segment_edge_;      ///< edge index per segment, -1 when an end is constrained
   std::vector<int> adjacent_segment_;  ///< per node, the first segment that touches it

@@ -48,6 +48,9 @@ struct RunResult {
 struct SimulateOptions {
   double explicit_safety = 0.8;  ///< fraction of the stable explicit step used when it is automatic
   bool record_series = true;
+  /// The steady part of the water (the current) when `water` also has waves: statics sees only it, and
+  /// the waves are ramped in with the excitation. Null: `water` is steady.
+  const waves::WaterKinematics* steady_water = nullptr;
   /// Motions that replace those of the model's points (by point index): a vessel's crane tip.
   std::vector<std::pair<int, std::shared_ptr<const vessel::PointMotion>>> point_motions{};
 };
