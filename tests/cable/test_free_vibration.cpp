@@ -91,7 +91,7 @@ TEST_CASE("energy is conserved over 100 periods by both integrators", "[cable][d
 }
 
 TEST_CASE("pinned-pinned umbilical: first frequency k sqrt(T/m + EI k^2/m) in the full solver",
-          "[cable][dynamics][bending]") {
+          "[cable][dynamics][bending][slow]") {
   // Weightless 10 m span, EI 1e4 N m^2, strain 1e-4 (T = 1570 N): a tensioned beam with pinned ends,
   // omega_1 = k sqrt(T/m + EI k^2/m), k = pi/L (seed-000 digest section 2.8, Huang 1992 Appendix). The
   // lumped chain's own error for mode 1 of 40 segments is about (pi/N)^2 / 12 = 5e-4 (test_bending.cpp).
