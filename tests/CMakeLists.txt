@@ -33,12 +33,18 @@ foreach(module IN ITEMS model io waves vessel cable study cli)
   endif()
 endforeach()
 
-# Every shipped study is validated by the program itself, as a user would.
+# Every shipped study is validated and run by the program itself, as a user would (MFEM's habit: examples
+# that are not run go stale). A run that fails exits non-zero.
 file(GLOB shipped_studies CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/studies/*.toml")
 foreach(study IN LISTS shipped_studies)
   get_filename_component(name "${study}" NAME_WE)
   add_test(NAME studies.validate.${name} COMMAND seacable_cli validate "${study}")
   set_tests_properties(studies.validate.${name} PROPERTIES LABELS "studies;sanitize")
+  if(NOT SEACABLE_SANITIZE)
+    add_test(NAME studies.simulate.${name}
+             COMMAND seacable_cli simulate "${study}" -o "${CMAKE_CURRENT_BINARY_DIR}/study_${name}.h5")
+    set_tests_properties(studies.simulate.${name} PROPERTIES LABELS studies)
+  endif()
 endforeach()
 
 # The Python analysis scripts read what the program writes (Debian's h5py lives under /usr/bin/python3).
