@@ -285,10 +285,10 @@ void CableSystem::add_node_loads(bool tangent, Loads& out) {
     const int i = d.free_nodes[static_cast<std::size_t>(f)];
     const Node& node = d.nodes[static_cast<std::size_t>(i)];
     const Eigen::Vector3d r = position_.col(i);
-    if (r.z() > 0.0 && node.body_mass == 0.0 && contact_length_[i] == 0.0) continue;
-    const waves::WaterMotion w = water_at(i, r);
-    const Eigen::Vector3d relative = w.velocity - velocity_.col(i);
+    // Only a submerged node meets the water: in air there is no drag, inertia or buoyancy to evaluate.
     const bool submerged = r.z() <= 0.0;
+    const waves::WaterMotion w = submerged ? water_at(i, r) : waves::WaterMotion{};
+    const Eigen::Vector3d relative = w.velocity - velocity_.col(i);
 
     // Morison drag and fluid inertia of the half segments on either side, about the node's mean tangent.
     Eigen::Vector3d q = node_tangent_.col(i);
