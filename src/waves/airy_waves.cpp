@@ -7,12 +7,88 @@
 #include <cmath>
 #include <numeric>
 
+#include "vector_math.hpp"
+
 namespace seacable::waves {
 namespace {
 /// Depth factors below e^-30 = 9e-14 are dropped.
 constexpr double max_decay_exponent = 30.0;
-/// Phases kept on the stack for a one-pass evaluation: 2 x 4 KiB.
+/// Phases evaluated per pass, kept on the stack: 2 x 2 KiB.
+constexpr std::size_t chunk = 256;
+/// Phases kept for a one-pass evaluation of elevation and kinematics: 2 x 4 KiB.
 constexpr std::size_t max_cached_phases = 512;
+/// e^{-2kh} below this is set to 0: its share of a depth factor is then below 1e-174 (k|z'| <= 30), and
+/// no subnormal numbers slow the sums.
+constexpr double negligible_e2kh = 1e-200;
+/// Past k (h + z') = 20 the image term e^{-k(z'+2h)} is below 4e-18 of e^{kz'}: under half an ulp.
+constexpr double image_decay_exponent = 20.0;
+
+// The kernels below are compiled for AVX-512, AVX2 + FMA and baseline x86-64, chosen once at load time
+// for the machine (as glibc chooses its own sin and cos): 2 to 4 times faster than baseline SSE2. On one
+// machine the same variant always runs, so results do not depend on threads or ranks there.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define SEACABLE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SEACABLE_VECTOR_CLONES
+#endif
+
+/// cos and sin of psi_j = w_j t - kx_j x - ky_j y + phase_j, j < n (|psi| within the reduction's range).
+SEACABLE_VECTOR_CLONES void phase_kernel(std::size_t n, const double* omega, const double* kx,
+                                         const double* ky, const double* phase, double x, double y, double t,
+                                         double* cos_psi, double* sin_psi) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j)
+    detail::sin_cos(omega[j] * t - kx[j] * x - ky[j] * y + phase[j], sin_psi[j], cos_psi[j]);
+}
+
+SEACABLE_VECTOR_CLONES double dot_kernel(std::size_t n, const double* a, const double* b) {
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (std::size_t j = 0; j < n; ++j)
+    sum += a[j] * b[j];
+  return sum;
+}
+
+/// Per-component arrays of the kinematics sum, from the first component summed.
+struct SumTerms {
+  const double *k, *e2kh, *inv_den, *a_omega, *a_omega2, *cos_heading, *sin_heading, *cos_psi, *sin_psi;
+};
+
+/// Adds the n components' velocity (u_x, u_y, w) and acceleration (a_x, a_y, a_z) at stretched depth zs
+/// into out; with `image`, the depth factors include the seabed's image term e^{-k(z'+2h)}.
+template <bool image>
+[[gnu::always_inline]] inline void sum_kernel_body(std::size_t n, const SumTerms& in, double zs,
+                                                   double* out) {
+  double uh_x = 0.0, uh_y = 0.0, w = 0.0, ah_x = 0.0, ah_y = 0.0, aw = 0.0;
+#pragma omp simd reduction(+ : uh_x, uh_y, w, ah_x, ah_y, aw)
+  for (std::size_t j = 0; j < n; ++j) {
+    const double e = detail::exp_nonpositive(in.k[j] * zs);
+    double fc = e, fs = e;
+    if constexpr (image) {
+      const double back = in.e2kh[j] / e;  // e^{-k z'} e^{-2kh} <= e^{-kh}
+      fc = (e + back) * in.inv_den[j], fs = (e - back) * in.inv_den[j];
+    }
+    const double horizontal_u = in.a_omega[j] * fc * in.cos_psi[j];
+    const double horizontal_a = -in.a_omega2[j] * fc * in.sin_psi[j];
+    uh_x += horizontal_u * in.cos_heading[j];
+    uh_y += horizontal_u * in.sin_heading[j];
+    ah_x += horizontal_a * in.cos_heading[j];
+    ah_y += horizontal_a * in.sin_heading[j];
+    w -= in.a_omega[j] * fs * in.sin_psi[j];
+    aw -= in.a_omega2[j] * fs * in.cos_psi[j];
+  }
+  const double sums[6] = {uh_x, uh_y, w, ah_x, ah_y, aw};
+  for (int i = 0; i < 6; ++i)
+    out[i] += sums[i];
+}
+
+SEACABLE_VECTOR_CLONES void sum_kernel_image(std::size_t n, const SumTerms& in, double zs, double* out) {
+  sum_kernel_body<true>(n, in, zs, out);
+}
+
+SEACABLE_VECTOR_CLONES void sum_kernel_deep(std::size_t n, const SumTerms& in, double zs, double* out) {
+  sum_kernel_body<false>(n, in, zs, out);
+}
 }  // namespace
 
 AiryWaves::AiryWaves(const WaveComponents& sea, Stretching stretching)
@@ -31,19 +107,46 @@ AiryWaves::AiryWaves(const WaveComponents& sea, Stretching stretching)
     phase_.push_back(c.phase);
     cos_heading_.push_back(std::cos(c.heading));
     sin_heading_.push_back(std::sin(c.heading));
+    a_omega_.push_back(c.amplitude * c.omega);
+    a_omega2_.push_back(c.amplitude * c.omega * c.omega);
     // cosh k(z+h) / sinh kh = (e^{kz} + e^{-kz} e^{-2kh}) / (1 - e^{-2kh}), and likewise for sinh with a
-    // minus.
-    // Where e^{-2kh} < 1e-300 (kh > 345) the deep-water factors are exact in double precision.
+    // minus: neither overflows nor cancels at large kh.
     const double e2kh = deep_ ? 0.0 : std::exp(-2.0 * c.k * depth_);
-    e2kh_.push_back(e2kh);
-    inv_den_.push_back(1.0 / (1.0 - e2kh));
+    e2kh_.push_back(e2kh < negligible_e2kh ? 0.0 : e2kh);
+    inv_den_.push_back(1.0 / (1.0 - e2kh_.back()));
+  }
+  for (const auto& c : sea.components) {
+    max_omega_ = std::max(max_omega_, std::abs(c.omega));
+    max_k_ = std::max(max_k_, std::abs(c.k));
+    max_phase_ = std::max(max_phase_, std::abs(c.phase));
   }
 }
 
+void AiryWaves::phases(const Eigen::Vector3d& p, double t, std::size_t begin, std::size_t n, double* cos_psi,
+                       double* sin_psi) const {
+  const double x = p.x(), y = p.y();
+  const double *omega = omega_.data() + begin, *kx = kx_.data() + begin, *ky = ky_.data() + begin,
+               *phase = phase_.data() + begin;
+  if (max_omega_ * std::abs(t) + max_k_ * (std::abs(x) + std::abs(y)) + max_phase_ >
+      detail::sin_cos_max_argument) {
+    for (std::size_t j = 0; j < n; ++j) {  // beyond the vectorised reduction's range: the C library
+      const double psi = omega[j] * t - kx[j] * x - ky[j] * y + phase[j];
+      cos_psi[j] = std::cos(psi);
+      sin_psi[j] = std::sin(psi);
+    }
+    return;
+  }
+  phase_kernel(n, omega, kx, ky, phase, x, y, t, cos_psi, sin_psi);
+}
+
 double AiryWaves::elevation(double x, double y, double t) const {
+  std::array<double, chunk> c, s;
   double eta = 0.0;
-  for (std::size_t j = 0; j < omega_.size(); ++j)
-    eta += amplitude_[j] * std::cos(omega_[j] * t - kx_[j] * x - ky_[j] * y + phase_[j]);
+  for (std::size_t begin = 0; begin < omega_.size(); begin += chunk) {
+    const std::size_t n = std::min(chunk, omega_.size() - begin);
+    phases({x, y, 0.0}, t, begin, n, c.data(), s.data());
+    eta += dot_kernel(n, amplitude_.data() + begin, c.data());
+  }
   return eta;
 }
 
@@ -69,13 +172,9 @@ std::pair<WaterMotion, double> AiryWaves::with_elevation(const Eigen::Vector3d& 
   }
   // One evaluation of each phase serves the elevation and the kinematics.
   std::array<double, max_cached_phases> cos_psi, sin_psi;
-  double eta = 0.0;
-  for (std::size_t j = 0; j < omega_.size(); ++j) {
-    const double psi = omega_[j] * t - kx_[j] * p.x() - ky_[j] * p.y() + phase_[j];
-    cos_psi[j] = std::cos(psi);
-    sin_psi[j] = std::sin(psi);
-    eta += amplitude_[j] * cos_psi[j];
-  }
+  const std::size_t n = omega_.size();
+  phases(p, t, 0, n, cos_psi.data(), sin_psi.data());
+  const double eta = dot_kernel(n, amplitude_.data(), cos_psi.data());
   if (p.z() > eta) return {WaterMotion{}, eta};
   const double zs = std::min(stretched_z(p.z(), eta), 0.0);
   return {sum(p, t, zs, reaching(zs), cos_psi.data(), sin_psi.data()), eta};
@@ -89,36 +188,40 @@ WaterMotion AiryWaves::at_elevation(const Eigen::Vector3d& p, double t, double e
 
 WaterMotion AiryWaves::sum(const Eigen::Vector3d& p, double t, double zs, std::size_t n,
                            const double* cos_psi, const double* sin_psi) const {
-  double uh_x = 0.0, uh_y = 0.0, w = 0.0, ah_x = 0.0, ah_y = 0.0, aw = 0.0;
-  for (std::size_t j = 0; j < n; ++j) {
-    double c, s;
-    if (cos_psi) {
-      c = cos_psi[j], s = sin_psi[j];
-    } else {
-      const double psi = omega_[j] * t - kx_[j] * p.x() - ky_[j] * p.y() + phase_[j];
-      c = std::cos(psi), s = std::sin(psi);
+  // Components [0, n_image) need the seabed's image term at this depth; the shorter ones do not.
+  const std::size_t n_image =
+      deep_ ? 0
+            : std::min(n, static_cast<std::size_t>(
+                              std::upper_bound(k_.begin(), k_.end(), image_decay_exponent / (depth_ + zs)) -
+                              k_.begin()));
+  double out[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  std::array<double, chunk> c_buffer, s_buffer;
+  for (std::size_t begin = 0; begin < n; begin += chunk) {
+    const std::size_t m = std::min(chunk, n - begin);
+    SumTerms in{k_.data() + begin,
+                e2kh_.data() + begin,
+                inv_den_.data() + begin,
+                a_omega_.data() + begin,
+                a_omega2_.data() + begin,
+                cos_heading_.data() + begin,
+                sin_heading_.data() + begin,
+                cos_psi ? cos_psi + begin : nullptr,
+                sin_psi ? sin_psi + begin : nullptr};
+    if (cos_psi == nullptr) {
+      phases(p, t, begin, m, c_buffer.data(), s_buffer.data());
+      in.cos_psi = c_buffer.data(), in.sin_psi = s_buffer.data();
     }
-    const double e = std::exp(k_[j] * zs);
-    double fc = e, fs = e;
-    if (e2kh_[j] > 0.0) {
-      const double back = e2kh_[j] / e;  // e^{-k z'} e^{-2kh} <= e^{-kh}
-      fc = (e + back) * inv_den_[j];
-      fs = (e - back) * inv_den_[j];
-    }
-    const double aw1 = amplitude_[j] * omega_[j];
-    const double aw2 = aw1 * omega_[j];
-    const double horizontal_u = aw1 * fc * c, horizontal_a = -aw2 * fc * s;
-    uh_x += horizontal_u * cos_heading_[j];
-    uh_y += horizontal_u * sin_heading_[j];
-    ah_x += horizontal_a * cos_heading_[j];
-    ah_y += horizontal_a * sin_heading_[j];
-    w -= aw1 * fs * s;
-    aw -= aw2 * fs * c;
+    const std::size_t with_image = std::clamp(n_image, begin, begin + m) - begin;
+    sum_kernel_image(with_image, in, zs, out);
+    for (auto* array : {&in.k, &in.e2kh, &in.inv_den, &in.a_omega, &in.a_omega2, &in.cos_heading,
+                        &in.sin_heading, &in.cos_psi, &in.sin_psi})
+      *array += with_image;
+    sum_kernel_deep(m - with_image, in, zs, out);
   }
-  WaterMotion m;
-  m.velocity = {uh_x, uh_y, w};
-  m.acceleration = {ah_x, ah_y, aw};
-  return m;
+  WaterMotion motion;
+  motion.velocity = {out[0], out[1], out[2]};
+  motion.acceleration = {out[3], out[4], out[5]};
+  return motion;
 }
 
 }  // namespace seacable::waves

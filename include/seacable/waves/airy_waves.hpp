@@ -22,7 +22,9 @@ enum class Stretching {
 ///   du_h/dt = -a w^2 C sin psi,  dw/dt = -a w^2 S cos psi   (local accelerations, linear theory).
 /// Zero above the free surface. Components are kept sorted by k, and a point at z' skips those with
 /// k |z'| > 30 (a depth factor below 1e-13): deep nodes evaluate only the long waves that reach them.
-/// Immutable after construction, so safe to call from many threads.
+/// The sums run over contiguous arrays with sin, cos and exp written to vectorise
+/// (src/waves/vector_math.hpp); they agree with the C library's to a few ulp per term (tested against the
+/// direct sum). Immutable after construction, so safe to call from many threads.
 class AiryWaves final : public WaterKinematics {
  public:
   explicit AiryWaves(const WaveComponents& sea, Stretching stretching = Stretching::wheeler);
@@ -47,12 +49,18 @@ class AiryWaves final : public WaterKinematics {
   [[nodiscard]] WaterMotion sum(const Eigen::Vector3d& p, double t, double zs, std::size_t n,
                                 const double* cos_psi, const double* sin_psi) const;
   [[nodiscard]] std::size_t reaching(double zs) const;
+  /// cos psi and sin psi of components [begin, begin + n) at (p.x, p.y) and t.
+  void phases(const Eigen::Vector3d& p, double t, std::size_t begin, std::size_t n, double* cos_psi,
+              double* sin_psi) const;
 
   double depth_;
   bool deep_;
   Stretching stretching_;
   // Structure of arrays, sorted by k, for a vectorisable inner loop.
-  std::vector<double> omega_, k_, kx_, ky_, amplitude_, phase_, cos_heading_, sin_heading_, e2kh_, inv_den_;
+  std::vector<double> omega_, k_, kx_, ky_, amplitude_, phase_, cos_heading_, sin_heading_, a_omega_,
+      a_omega2_, e2kh_, inv_den_;
+  // Bounds of |psi| = |w t - k . x + phase| for the vectorised argument reduction.
+  double max_omega_ = 0.0, max_k_ = 0.0, max_phase_ = 0.0;
 };
 
 }  // namespace seacable::waves
