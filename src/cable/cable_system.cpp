@@ -73,7 +73,7 @@ void CableSystem::rebuild() {
   }
 }
 
-void CableSystem::add_winch(int line, PayoutSchedule schedule) {
+void CableSystem::add_winch(int line, std::shared_ptr<const LineLength> schedule) {
   const auto& list = discretisation_.line_segments[static_cast<std::size_t>(line)];
   double total = 0.0;
   for (const int s : list)
@@ -88,8 +88,8 @@ void CableSystem::apply_winches(double t) {
         discretisation_.line_segments[static_cast<std::size_t>(w.line)].back())];
     // The winch end takes all of the change: the rest of the line keeps its nodes and lengths.
     end.unstretched_length =
-        std::max(1e-6 * w.nominal_length, w.schedule.length(t) - w.other_segments_length);
-    end.length_rate = w.schedule.speed(t);
+        std::max(1e-6 * w.nominal_length, w.schedule->length(t) - w.other_segments_length);
+    end.length_rate = w.schedule->speed(t);
   }
 }
 

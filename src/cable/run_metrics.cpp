@@ -55,6 +55,12 @@ void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension
   m_.payload_max_acceleration = std::max(m_.payload_max_acceleration, payload_acceleration);
 }
 
+void MetricsRecorder::record_winch(double drum_speed, double motor_torque, double motor_power) {
+  m_.winch_max_drum_speed = std::max(m_.winch_max_drum_speed, std::abs(drum_speed));
+  m_.winch_max_motor_torque = std::max(m_.winch_max_motor_torque, std::abs(motor_torque));
+  m_.winch_max_power = std::max(m_.winch_max_power, std::abs(motor_power));
+}
+
 RunMetrics MetricsRecorder::finish() const {
   RunMetrics m = m_;
   if (samples_ == 0 || time_ <= 0.0) return RunMetrics{};

@@ -11,6 +11,7 @@
 #include "seacable/cable/integrator.hpp"
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/cable/payout.hpp"
+#include "seacable/winch/drum.hpp"
 
 namespace seacable::cable {
 namespace {
@@ -49,6 +50,31 @@ void advance(Integrator& integrator, CableSystem& system, MotionState& state, do
   }
 }
 
+/// A drum winch at end B of a line, and the length it sets in the cable model.
+struct DrumWinch {
+  int line;
+  winch::Drum drum;
+  std::shared_ptr<SteppedLength> length;
+};
+
+/// An upper bound of the length a drum can pay out to over the run [m], for sizing the recorded series.
+double longest_drum_length(const model::Winch& w, const winch::Drum& drum, double duration) {
+  const double initial = drum.length();
+  switch (w.control) {
+    case model::WinchControl::length:
+      return std::max(initial, *w.target_length);
+    case model::WinchControl::speed:
+      if (w.speed <= 0.0) return initial;
+      if (w.final_length) return std::max(initial, *w.final_length);
+      return initial + w.speed * duration;
+    case model::WinchControl::tension:
+      break;
+  }
+  double paid = drum.radius() * w.max_speed / w.gear_ratio * duration;
+  if (w.spooled_length > 0.0) paid = std::min(paid, w.spooled_length);
+  return initial + paid;
+}
+
 }  // namespace
 
 double automatic_implicit_step(const model::Model& model) {
@@ -72,11 +98,21 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   system.set_ramp(settings.ramp);
   const Discretisation& d = system.discretisation();
   int length_line = 0;  // the line whose length is recorded
-  for (std::size_t li = model.lines.size(); li-- > 0;)
-    if (model.lines[li].payout) {
-      system.add_winch(static_cast<int>(li), PayoutSchedule(*model.lines[li].payout, model.lines[li].length));
+  std::vector<DrumWinch> drums;
+  for (std::size_t li = model.lines.size(); li-- > 0;) {
+    const model::Line& line = model.lines[li];
+    if (line.payout) {
+      system.add_winch(static_cast<int>(li), std::make_shared<PayoutSchedule>(*line.payout, line.length));
+      length_line = static_cast<int>(li);
+    } else if (line.winch) {
+      auto length = std::make_shared<SteppedLength>(line.length);
+      system.add_winch(static_cast<int>(li), length);
+      drums.push_back({static_cast<int>(li),
+                       winch::Drum(*line.winch, model.find_line_type(line.line_type)->diameter, line.length),
+                       length});
       length_line = static_cast<int>(li);
     }
+  }
 
   result.explicit_step_limit = explicit_step_limit(model);
   const bool explicit_scheme = settings.integrator == model::Integrator::explicit_;
@@ -86,6 +122,15 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   double dt = settings.time_step ? *settings.time_step
               : explicit_scheme  ? options.explicit_safety * winch_factor * result.explicit_step_limit
                                  : automatic_implicit_step(model);
+  // A drum's coupling to the tension is explicit: keep the automatic step within its stable limit on the
+  // stiffest end segment (half a nominal length).
+  if (!settings.time_step)
+    for (const auto& dw : drums) {
+      const auto& line = model.lines[static_cast<std::size_t>(dw.line)];
+      const double ea = line_properties(model, line).axial_stiffness;
+      for (const auto& w : system.winches())
+        if (w.line == dw.line) dt = std::min(dt, dw.drum.stable_step(ea / (0.5 * w.nominal_length)));
+    }
   if (!settings.time_step) dt = fit_step(dt, settings.output_interval);
   result.time_step = dt;
 
@@ -128,9 +173,15 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   Eigen::Index max_segments = static_cast<Eigen::Index>(d.segments.size());
   for (const auto& w : system.winches()) {
     double longest = 0.0;
-    for (int k = 0; k <= 1000; ++k)
-      longest = std::max(longest, w.schedule.length(settings.duration * k / 1000.0));
-    const double initial = w.schedule.length(0.0);
+    const auto drum =
+        std::find_if(drums.begin(), drums.end(), [&](const DrumWinch& dw) { return dw.line == w.line; });
+    if (drum != drums.end())
+      longest = longest_drum_length(*model.lines[static_cast<std::size_t>(w.line)].winch, drum->drum,
+                                    settings.duration);
+    else
+      for (int k = 0; k <= 1000; ++k)
+        longest = std::max(longest, w.schedule->length(settings.duration * k / 1000.0));
+    const double initial = w.schedule->length(0.0);
     if (longest > initial)
       max_segments += static_cast<Eigen::Index>(std::ceil((longest - initial) / w.nominal_length)) + 2;
   }
@@ -182,6 +233,11 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       advance(*integrator, system, state, dt, loads, 0, result.substeps);
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);
+      for (auto& dw : drums) {
+        dw.drum.step(state.t, dt, system.end_tension(dw.line, true, loads.tension));
+        dw.length->set(state.t, dw.drum.length(), dw.drum.line_speed());
+        recorder.record_winch(dw.drum.drum_speed(), dw.drum.motor_torque(), dw.drum.motor_power());
+      }
       bool regridded = false;
       for (const auto& w : system.winches())
         regridded |= regrid_winch_end(system.mutable_discretisation(), w.line, w.nominal_length,
@@ -208,6 +264,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     if (payload >= 0) series.payload_position.conservativeResize(sample, Eigen::NoChange);
   }
   result.metrics = recorder.finish();
+  if (!system.winches().empty()) {
+    double length = 0.0;
+    for (const int si : d.line_segments[static_cast<std::size_t>(length_line)])
+      length += d.segments[static_cast<std::size_t>(si)].unstretched_length;
+    result.metrics.winch_payout = length - model.lines[static_cast<std::size_t>(length_line)].length;
+  }
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

@@ -34,6 +34,9 @@ void print_summary(const cable::RunResult& r) {
       static_cast<long long>(m.snap_count), m.peak_snap_load / 1e3);
   std::printf("  payload: max displacement %.3g m, velocity %.3g m/s, acceleration %.3g m/s^2\n",
               m.payload_max_displacement, m.payload_max_velocity, m.payload_max_acceleration);
+  if (m.winch_max_drum_speed > 0.0 || m.winch_payout != 0.0)
+    std::printf("  winch: payout %.4g m, max drum speed %.3g rad/s, motor torque %.4g N m, power %.4g kW\n",
+                m.winch_payout, m.winch_max_drum_speed, m.winch_max_motor_torque, m.winch_max_power / 1e3);
   if (r.status != cable::RunStatus::ok) std::printf("  run FAILED: %s\n", r.message.c_str());
 }
 

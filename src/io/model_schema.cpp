@@ -267,7 +267,126 @@ TableSchema<Payout> payout_schema() {
   return s;
 }
 
-TableSchema<Line> line_schema(const TableSchema<Payout>& payout) {
+TableSchema<Winch> winch_schema() {
+  TableSchema<Winch> s(
+      "A drum winch at end B, instead of a prescribed payout: the line tension loads the drum, the drum's "
+      "rotation pays out (or hauls in) the line; drum, gearbox, motor, brake and the drive's control "
+      "(docs/winch-and-compensation.md).");
+  s.key("drum_radius", &Winch::drum_radius)
+      .unit("m")
+      .required()
+      .greater_than(0)
+      .doc("Radius of the wire's centre on the empty drum (core plus half the wire diameter)")
+      .example("0.68");
+  s.key("drum_width", &Winch::drum_width)
+      .unit("m")
+      .at_least(0)
+      .doc("Width between the flanges; > 0 makes the radius grow with the spooled wire, 0 keeps it constant")
+      .example("1.2");
+  s.key("spooled_length", &Winch::spooled_length)
+      .unit("m")
+      .at_least(0)
+      .doc("Wire on the drum at the start, besides the line's length (sets the radius with drum_width)")
+      .example("1500");
+  s.key("drum_inertia", &Winch::drum_inertia)
+      .unit("kg m^2")
+      .required()
+      .greater_than(0)
+      .doc("Rotational inertia of the drum and its shaft (with the spooled wire)")
+      .example("1600");
+  s.key("motor_inertia", &Winch::motor_inertia)
+      .unit("kg m^2")
+      .at_least(0)
+      .doc("Rotor inertia of the motor, reflected to the drum by gear_ratio^2")
+      .example("0.1");
+  s.key("gear_ratio", &Winch::gear_ratio)
+      .unit("-")
+      .greater_than(0)
+      .doc("Motor turns per drum turn")
+      .example("141");
+  s.key("efficiency", &Winch::efficiency)
+      .unit("-")
+      .greater_than(0)
+      .at_most(1)
+      .doc("Gearbox efficiency: drum torque = efficiency gear_ratio motor torque")
+      .example("0.925");
+  s.key("max_torque", &Winch::max_torque)
+      .unit("N m")
+      .required()
+      .greater_than(0)
+      .doc("Motor torque limit, either way")
+      .example("10000");
+  s.key("max_speed", &Winch::max_speed)
+      .unit("rad/s")
+      .required()
+      .greater_than(0)
+      .doc("Motor speed limit, either way")
+      .example("157");
+  s.key("max_power", &Winch::max_power)
+      .unit("W")
+      .greater_than(0)
+      .default_text("none")
+      .doc("Motor power limit, driving or braking")
+      .example("5.0e5");
+  s.key("brake_torque", &Winch::brake_torque)
+      .unit("N m")
+      .at_least(0)
+      .doc("Holding brake at the drum, applied when the drive stops; 0 = the motor holds the drum")
+      .example("2.0e5");
+  s.key("speed_loop_bandwidth", &Winch::speed_loop_bandwidth)
+      .unit("rad/s")
+      .greater_than(0)
+      .doc("Bandwidth of the drive's speed loop (speed and length control)")
+      .example("5");
+  s.choice("control", &Winch::control,
+           {{"speed", WinchControl::speed},
+            {"length", WinchControl::length},
+            {"tension", WinchControl::tension}})
+      .doc("What the drive follows: a payout speed profile, a target length, or a constant tension")
+      .example("\"tension\"");
+  s.key("speed", &Winch::speed)
+      .unit("m/s")
+      .at_least(-10)
+      .at_most(10)
+      .doc("Line speed of the profile (speed control, > 0 pays out); largest approach speed (length control)")
+      .example("1.0");
+  s.key("acceleration", &Winch::acceleration)
+      .unit("m/s^2")
+      .greater_than(0)
+      .doc("Acceleration and deceleration of the trapezoidal speed profile")
+      .example("0.2");
+  s.key("start_time", &Winch::start_time)
+      .unit("s")
+      .at_least(0)
+      .doc("When the drive starts the profile (held before)")
+      .example("20");
+  s.key("final_length", &Winch::final_length)
+      .unit("m")
+      .greater_than(0)
+      .default_text("none")
+      .doc("Speed control: length at which the drum comes to rest, decelerating to it")
+      .example("500");
+  s.key("target_length", &Winch::target_length)
+      .unit("m")
+      .greater_than(0)
+      .default_text("required for length control")
+      .doc("Length control: the length to reach and hold")
+      .example("300");
+  s.key("tension", &Winch::tension)
+      .unit("N")
+      .greater_than(0)
+      .default_text("required for tension control")
+      .doc("Tension control: set tension at end B")
+      .example("1.2e5");
+  s.key("tension_deadband", &Winch::tension_deadband)
+      .unit("N")
+      .at_least(0)
+      .doc("Tension control: the drum is held while the tension is within this of the set tension")
+      .example("5000");
+  return s;
+}
+
+TableSchema<Line> line_schema(const TableSchema<Payout>& payout, const TableSchema<Winch>& winch) {
   TableSchema<Line> s("A line from point end_a (arc length 0) to point end_b.");
   s.key("name", &Line::name).required().nonempty().doc("Name that buoys refer to").example("\"lift_wire\"");
   s.key("line_type", &Line::line_type)
@@ -294,6 +413,7 @@ TableSchema<Line> line_schema(const TableSchema<Payout>& payout) {
       .doc("Number of segments (nodes = segments + 1)")
       .example("50");
   s.optional_table("payout", &Line::payout, payout);
+  s.optional_table("winch", &Line::winch, winch);
   return s;
 }
 
@@ -381,6 +501,12 @@ TableSchema<SimulationSettings> simulation_schema() {
           "step "
           "cannot resolve, 1 is free of numerical damping")
       .example("0.5");
+  s.key("statistics_start", &SimulationSettings::statistics_start)
+      .unit("s")
+      .at_least(0)
+      .default_text("the end of the ramp")
+      .doc("Time from which run metrics are taken, to leave out the ramp and the start-up transient")
+      .example("60.0");
   return s;
 }
 
@@ -393,7 +519,8 @@ struct ModelSchemas {
   TableSchema<RegularMotion> motion = motion_schema();
   TableSchema<Point> point = point_schema(motion);
   TableSchema<Payout> payout = payout_schema();
-  TableSchema<Line> line = line_schema(payout);
+  TableSchema<Winch> winch = winch_schema();
+  TableSchema<Line> line = line_schema(payout, winch);
   TableSchema<Buoy> buoy = buoy_schema();
   TableSchema<SimulationSettings> simulation = simulation_schema();
   TableSchema<Model> model{"The top level of a model file."};

@@ -37,7 +37,11 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("peak_snap_load", &M::peak_snap_load, "N")
       .add("payload_max_displacement", &M::payload_max_displacement, "m")
       .add("payload_max_velocity", &M::payload_max_velocity, "m/s")
-      .add("payload_max_acceleration", &M::payload_max_acceleration, "m/s^2");
+      .add("payload_max_acceleration", &M::payload_max_acceleration, "m/s^2")
+      .add("winch_max_drum_speed", &M::winch_max_drum_speed, "rad/s")
+      .add("winch_max_motor_torque", &M::winch_max_motor_torque, "N m")
+      .add("winch_max_power", &M::winch_max_power, "W")
+      .add("winch_payout", &M::winch_payout, "m");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {

@@ -173,6 +173,7 @@ class Checker {
       if (!l.end_a.empty() && l.end_a == l.end_b)
         add(key("end_b"), quoted(l.end_b), "a point other than end_a");
       if (l.payout) payout(l, i);
+      if (l.winch) winch(l, i);
       const LineType* type = model_.find_line_type(l.line_type);
       const Point* a = model_.find_point(l.end_a);
       const Point* b = model_.find_point(l.end_b);
@@ -200,6 +201,25 @@ class Checker {
     for (const auto& b : model_.buoys)
       if (b.line == l.name)
         add(key("payout"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
+  }
+
+  void winch(const Line& l, std::size_t i) {
+    const Winch& w = *l.winch;
+    const auto key = [&](const char* k) { return indexed("lines", i, k); };
+    if (l.payout) add(key("winch"), "", "either [lines.payout] or [lines.winch], not both");
+    if (const Point* b = model_.find_point(l.end_b); b != nullptr && b->kind == PointKind::free)
+      add(key("end_b"), quoted(l.end_b),
+          "a fixed or prescribed point at end B, where the winch of lines[" + std::to_string(i) +
+              "].winch is");
+    if (w.control == WinchControl::length && !w.target_length)
+      add(key("winch.target_length"), "", "a target length for control = \"length\"");
+    if (w.control == WinchControl::tension && !w.tension)
+      add(key("winch.tension"), "", "a set tension for control = \"tension\"");
+    if (w.control == WinchControl::length && !(std::abs(w.speed) > 0.0))
+      add(key("winch.speed"), number(w.speed), "a non-zero approach speed for control = \"length\"");
+    for (const auto& b : model_.buoys)
+      if (b.line == l.name)
+        add(key("winch"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
   }
 
   void buoys() {
@@ -247,6 +267,9 @@ class Checker {
     if (s.time_step && *s.time_step > s.duration)
       add("simulation.time_step", number(*s.time_step),
           "a time step <= simulation.duration (" + number(s.duration) + " s)");
+    if (s.statistics_start && *s.statistics_start >= s.duration)
+      add("simulation.statistics_start", number(*s.statistics_start),
+          "a time < simulation.duration (" + number(s.duration) + " s), so that some record is left");
     if (s.ramp > s.duration)
       add("simulation.ramp", number(s.ramp), "a ramp <= simulation.duration (" + number(s.duration) + " s)");
     if (s.output_interval > s.duration)

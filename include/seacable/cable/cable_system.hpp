@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "seacable/cable/block_system.hpp"
@@ -39,7 +40,7 @@ class CableSystem {
   [[nodiscard]] int free_count() const noexcept { return discretisation_.free_count(); }
   [[nodiscard]] const Discretisation& discretisation() const noexcept { return discretisation_; }
   /// A winch at end B of `line`: its end segment's unstretched length follows the schedule.
-  void add_winch(int line, PayoutSchedule schedule);
+  void add_winch(int line, std::shared_ptr<const LineLength> schedule);
   /// The discretisation, for regridding at winch ends; call rebuild() after changing it.
   [[nodiscard]] Discretisation& mutable_discretisation() noexcept { return discretisation_; }
   /// Recomputes what depends on the node and segment sets (edges, adjacency, workspaces).
@@ -47,7 +48,7 @@ class CableSystem {
   /// Lines with a winch, and the nominal segment length of each [m].
   struct Winch {
     int line;
-    PayoutSchedule schedule;
+    std::shared_ptr<const LineLength> schedule;
     double nominal_length;
     double other_segments_length = 0.0;  ///< m: unstretched length of the line but its end segment
   };

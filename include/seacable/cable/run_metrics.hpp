@@ -20,6 +20,11 @@ struct RunMetrics {
   double payload_max_displacement = 0;  ///< m: from its static position
   double payload_max_velocity = 0;      ///< m/s
   double payload_max_acceleration = 0;  ///< m/s^2
+  // Drum winches (0 without one), over the whole run: the drive must cope with the start-up too.
+  double winch_max_drum_speed = 0;    ///< rad/s: largest drum speed, either way
+  double winch_max_motor_torque = 0;  ///< N m: largest motor torque, either way
+  double winch_max_power = 0;         ///< W: largest motor shaft power, driving or braking
+  double winch_payout = 0;  ///< m: change of the winch line's unstretched length (< 0 hauled in); also payout
 };
 
 /// Accumulates RunMetrics step by step, without allocating.
@@ -36,6 +41,8 @@ class MetricsRecorder {
 
   void record(double t, double dt, const Eigen::VectorXd& tension, double top_tension,
               double payload_displacement, double payload_velocity, double payload_acceleration);
+  /// A drum winch's state after a step (whole run, not only after the ramp).
+  void record_winch(double drum_speed, double motor_torque, double motor_power);
   [[nodiscard]] RunMetrics finish() const;
 
  private:

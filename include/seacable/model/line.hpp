@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "seacable/model/winch.hpp"
+
 namespace seacable::model {
 
 /// Winch payout (positive speed) or haul-in (negative) at end B of a line: its unstretched length changes
@@ -27,6 +29,7 @@ struct Line {
   double length = 0.0;             ///< m: unstretched length
   std::int64_t segments = 0;       ///< number of segments (nodes = segments + 1)
   std::optional<Payout> payout{};  ///< winch at end B; none = fixed length
+  std::optional<Winch> winch{};    ///< drum winch at end B, instead of a prescribed payout
 };
 
 /// A submerged buoy (or clump weight, with volume below mass/density) clamped on a line at an arc length.
