@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace seacable::cable {
 
@@ -47,6 +48,11 @@ void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension
   }
   m_.top_tension_max = std::max(m_.top_tension_max, top_tension);
   m_.top_tension_min = std::min(m_.top_tension_min, top_tension);
+  if (samples_ > 0 && dt > 0.0) {
+    const double rate = (top_tension - previous_top_) / dt;
+    rate_squares_ += rate * rate * dt;
+  }
+  previous_top_ = top_tension;
   sum_ += top_tension * dt;
   sum_squares_ += top_tension * top_tension * dt;
   ++samples_;
@@ -68,6 +74,8 @@ RunMetrics MetricsRecorder::finish() const {
   m.top_tension_std =
       std::sqrt(std::max(0.0, sum_squares_ / time_ - m.top_tension_mean * m.top_tension_mean));
   m.slack_time_fraction = slack_time_ / time_;
+  const double rate_std = std::sqrt(rate_squares_ / time_);
+  m.top_tension_tz = rate_std > 0.0 ? 2.0 * std::numbers::pi * m.top_tension_std / rate_std : 0.0;
   return m;
 }
 

@@ -148,7 +148,8 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       lines.push_back(s.line);
     return lines;
   };
-  MetricsRecorder recorder(segment_lines(), static_cast<int>(model.lines.size()), settings.ramp);
+  MetricsRecorder recorder(segment_lines(), static_cast<int>(model.lines.size()),
+                           settings.metrics_start());
   Loads loads = system.make_loads();
 
   try {
@@ -230,6 +231,11 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   store(0.0, record(0.0));
   try {
     for (std::int64_t k = 1; k <= steps; ++k) {
+      if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+        result.status = RunStatus::cancelled;
+        result.message = "cancelled at t = " + std::to_string(state.t) + " s";
+        break;
+      }
       advance(*integrator, system, state, dt, loads, 0, result.substeps);
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);

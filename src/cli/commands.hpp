@@ -26,5 +26,6 @@ struct Invocation {
 Action add_validate(CLI::App& app);
 Action add_info(CLI::App& app, const Invocation& invocation);
 Action add_simulate(CLI::App& app, const Invocation& invocation);
+Action add_run(CLI::App& app, const Invocation& invocation);
 
 }  // namespace seacable::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const auto remember = [&](Action action) { actions.emplace_back(app.get_subcommands({}).back(), action); };
   remember(add_validate(app));
   remember(add_simulate(app, invocation));
+  remember(add_run(app, invocation));
   remember(add_info(app, invocation));
   try {
     app.parse(argc, argv);

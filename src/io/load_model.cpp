@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "model_reader.hpp"
 #include "model_schema.hpp"
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/model/check.hpp"
@@ -34,16 +35,10 @@ std::string element_of(const std::string& key) {
 
 }  // namespace
 
-model::Model parse_model(std::string_view text, const std::string& file_name) {
+namespace detail {
+
+model::Model parse_model_table(const toml::table& root, const std::string& file_name) {
   Diagnostics diagnostics;
-  toml::table root;
-  try {
-    root = toml::parse(text, file_name);
-  } catch (const toml::parse_error& e) {
-    diagnostics.add(
-        {file_name, e.source().begin.line, "", "", "TOML syntax error: " + std::string(e.description())});
-    throw InputError(std::move(diagnostics));
-  }
   std::unordered_map<std::string, std::size_t> key_lines;
   const detail::Context ctx{file_name, &diagnostics, &key_lines};
   model::Model model;
@@ -61,7 +56,26 @@ model::Model parse_model(std::string_view text, const std::string& file_name) {
   return model;
 }
 
-ModelInput load_model(const std::filesystem::path& file) {
+toml::table parse_toml(std::string_view text, const std::string& file_name) {
+  try {
+    return toml::parse(text, file_name);
+  } catch (const toml::parse_error& e) {
+    Diagnostics diagnostics;
+    diagnostics.add(
+        {file_name, e.source().begin.line, "", "", "TOML syntax error: " + std::string(e.description())});
+    throw InputError(std::move(diagnostics));
+  }
+}
+
+}  // namespace detail
+
+model::Model parse_model(std::string_view text, const std::string& file_name) {
+  toml::table root = detail::parse_toml(text, file_name);
+  root.erase("study");  // a study file's base model is a model file; its [study] is load_study's
+  return detail::parse_model_table(root, file_name);
+}
+
+std::string read_input_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     Diagnostics d;
@@ -70,8 +84,13 @@ ModelInput load_model(const std::filesystem::path& file) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  ModelInput input{parse_model(text.str(), file.string()), file.string(), text.str()};
-  return input;
+  return text.str();
+}
+
+ModelInput load_model(const std::filesystem::path& file) {
+  std::string text = read_input_file(file);
+  model::Model model = parse_model(text, file.string());
+  return {std::move(model), file.string(), std::move(text)};
 }
 
 }  // namespace seacable::io

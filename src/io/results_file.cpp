@@ -69,6 +69,14 @@ ResultsFile::ResultsFile(std::filesystem::path final_path, const Provenance& pro
   file_->flush();
 }
 
+ResultsFile ResultsFile::reopen(std::filesystem::path final_path) {
+  ResultsFile results;
+  results.final_path_ = std::move(final_path);
+  results.partial_path_ = partial_path_for(results.final_path_);
+  results.file_.emplace(hdf5::File::open(results.partial_path_, hdf5::File::Access::read_write));
+  return results;
+}
+
 hdf5::File& ResultsFile::root() {
   if (committed_ || !file_) {
     throw ResultsError("results file '" + final_path_.string() +

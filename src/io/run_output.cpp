@@ -38,6 +38,7 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("payload_max_displacement", &M::payload_max_displacement, "m")
       .add("payload_max_velocity", &M::payload_max_velocity, "m/s")
       .add("payload_max_acceleration", &M::payload_max_acceleration, "m/s^2")
+      .add("top_tension_tz", &M::top_tension_tz, "s")
       .add("winch_max_drum_speed", &M::winch_max_drum_speed, "rad/s")
       .add("winch_max_motor_torque", &M::winch_max_motor_torque, "N m")
       .add("winch_max_power", &M::winch_max_power, "W")

@@ -267,6 +267,9 @@ class Checker {
     if (s.time_step && *s.time_step > s.duration)
       add("simulation.time_step", number(*s.time_step),
           "a time step <= simulation.duration (" + number(s.duration) + " s)");
+    if (s.statistics_start && *s.statistics_start >= s.duration)
+      add("simulation.statistics_start", number(*s.statistics_start),
+          "a time < simulation.duration (" + number(s.duration) + " s), so that some record is left");
     if (s.ramp > s.duration)
       add("simulation.ramp", number(s.ramp), "a ramp <= simulation.duration (" + number(s.duration) + " s)");
     if (s.output_interval > s.duration)

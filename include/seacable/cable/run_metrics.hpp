@@ -20,6 +20,9 @@ struct RunMetrics {
   double payload_max_displacement = 0;  ///< m: from its static position
   double payload_max_velocity = 0;      ///< m/s
   double payload_max_acceleration = 0;  ///< m/s^2
+  /// s: mean zero-up-crossing period of the top tension about its mean, 2 pi sigma_T / sigma_dT/dt (the
+  /// spectral estimate sqrt(m0/m2)); the n = duration / Tz of the Rayleigh most probable maximum.
+  double top_tension_tz = 0;
   // Drum winches (0 without one), over the whole run: the drive must cope with the start-up too.
   double winch_max_drum_speed = 0;    ///< rad/s: largest drum speed, either way
   double winch_max_motor_torque = 0;  ///< N m: largest motor torque, either way
@@ -49,6 +52,7 @@ class MetricsRecorder {
   std::vector<int> segment_line_;
   double start_;
   double time_ = 0, slack_time_ = 0, sum_ = 0, sum_squares_ = 0;
+  double rate_squares_ = 0, previous_top_ = 0;  ///< of dT/dt, for top_tension_tz
   std::int64_t samples_ = 0;
   RunMetrics m_;
   std::vector<char> line_slack_;      ///< per line: slack at the previous step

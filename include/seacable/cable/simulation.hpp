@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,7 +29,8 @@ struct TimeSeries {
   // the most there will be, in line order from end A, NaN where a segment or node does not exist yet.
 };
 
-enum class RunStatus { ok, diverged };
+/// cancelled: stopped from outside (a study shutting down on SIGTERM); its results are not kept.
+enum class RunStatus { ok, diverged, cancelled };
 
 struct RunResult {
   RunStatus status = RunStatus::ok;
@@ -53,6 +55,8 @@ struct SimulateOptions {
   const waves::WaterKinematics* steady_water = nullptr;
   /// Motions that replace those of the model's points (by point index): a vessel's crane tip.
   std::vector<std::pair<int, std::shared_ptr<const vessel::PointMotion>>> point_motions{};
+  /// Checked before every step: when it becomes true the run stops with status cancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The step an implicit run takes when none is given: set by accuracy, a fiftieth of the shortest

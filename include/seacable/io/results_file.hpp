@@ -26,6 +26,8 @@ class ResultsFile {
   /// Creates `final_path` + ".partial" (replacing a stale one) and writes the provenance attributes.
   /// The directory must exist; mpi_ranks and threads must be >= 1. Throws ResultsError.
   ResultsFile(std::filesystem::path final_path, const Provenance& provenance);
+  /// Reopens the NAME.partial that an interrupted study left, to go on writing it. Throws ResultsError.
+  [[nodiscard]] static ResultsFile reopen(std::filesystem::path final_path);
   ResultsFile(ResultsFile&&) noexcept = default;
   ResultsFile& operator=(ResultsFile&&) noexcept = default;
   ~ResultsFile() = default;
@@ -50,6 +52,7 @@ class ResultsFile {
   static constexpr int format_version = 1;
 
  private:
+  ResultsFile() = default;
   std::filesystem::path final_path_;
   std::filesystem::path partial_path_;
   std::optional<hdf5::File> file_;

@@ -9,7 +9,7 @@ namespace seacable::model {
 enum class Integrator { explicit_, implicit };
 
 struct SimulationSettings {
-  double duration = 0.0;            ///< s: simulated time after statics
+  double duration = 0.0;              ///< s: simulated time after statics
   std::optional<double> time_step{};  ///< s: none = chosen from the stiffest segment (explicit) or accuracy
   Integrator integrator = Integrator::implicit;
   double ramp = 0.0;             ///< s: time over which the excitation is ramped in
@@ -17,6 +17,10 @@ struct SimulationSettings {
   /// -: spectral radius at infinite frequency of the implicit scheme (generalised-alpha): 0 removes the
   /// unresolved axial frequencies of a long step in one step, 1 keeps everything (no numerical damping).
   double rho_infinity = 0.0;
+  /// s: run metrics (extremes, statistics, slack, snaps) are taken from this time on, leaving out the
+  /// ramp and the start-up transient; none = the end of the ramp.
+  std::optional<double> statistics_start{};
+  [[nodiscard]] double metrics_start() const { return statistics_start.value_or(ramp); }
 };
 
 }  // namespace seacable::model

@@ -7,7 +7,7 @@
 #include "seacable/io/hdf5/group.hpp"
 
 namespace seacable::io::hdf5 {
-namespace {
+namespace detail {
 
 Handle member_type(const CompoundMember& member, std::string_view where) {
   const auto copy = [&](hid_t predefined) {
@@ -78,7 +78,12 @@ void check_layout(const CompoundLayout& layout, std::string_view where) {
   }
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::check_layout;
+using detail::column_units;
+using detail::file_type;
+using detail::memory_type;
 
 Dataset Group::write_compound(std::string_view name, const CompoundLayout& layout, const void* rows,
                               std::size_t n_rows) {

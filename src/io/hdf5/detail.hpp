@@ -7,10 +7,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "seacable/io/hdf5/appendable.hpp"
+#include "seacable/io/hdf5/compound.hpp"
 #include "seacable/io/hdf5/handle.hpp"
 #include "seacable/io/hdf5/object.hpp"
 
@@ -56,5 +59,16 @@ Handle write_new_dataset(const Object& parent, std::string_view name, hid_t file
 /// `columns` is 0, else 2-D with `columns` fixed columns.
 Handle create_extendible_dataset(const Object& parent, std::string_view name, hid_t file_type,
                                  std::size_t columns, const StreamOptions& options);
+
+/// The HDF5 type of one compound member.
+Handle member_type(const CompoundMember& member, std::string_view where);
+/// The row struct as it lies in memory, padding included.
+Handle memory_type(const CompoundLayout& layout, std::string_view where);
+/// The same fields packed, as stored in the file.
+Handle file_type(const Handle& memory, std::string_view where);
+/// One SI unit per column, or none when no column has one.
+std::vector<std::string> column_units(const CompoundLayout& layout);
+/// Refuses a compound type without members.
+void check_layout(const CompoundLayout& layout, std::string_view where);
 
 }  // namespace seacable::io::hdf5::detail

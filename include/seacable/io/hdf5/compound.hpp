@@ -104,6 +104,23 @@ class CompoundType {
     return *this;
   }
 
+  /// Adds every member of `inner`, the type of the struct stored at `member`, as columns of this row,
+  /// named `prefix` + the inner name: a run row embeds the run metrics without repeating their columns.
+  template <class M>
+  CompoundType& embed(M Row::*member, const CompoundType<M>& inner, std::string_view prefix = {}) {
+    const Row probe{};
+    const auto base =
+        static_cast<std::size_t>(reinterpret_cast<const std::byte*>(std::addressof(probe.*member)) -
+                                 reinterpret_cast<const std::byte*>(std::addressof(probe)));
+    for (const auto& m : inner.layout().members()) {
+      CompoundMember copy = m;
+      copy.name = std::string(prefix) + m.name;
+      copy.offset += base;
+      layout_.add(std::move(copy));
+    }
+    return *this;
+  }
+
   [[nodiscard]] const CompoundLayout& layout() const noexcept { return layout_; }
 
  private:

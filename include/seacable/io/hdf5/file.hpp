@@ -15,6 +15,9 @@ class File : public Group {
  public:
   /// Creates `path`, replacing any file of that name (the directory must exist).
   static File create(const std::filesystem::path& path);
+  /// Opens an existing file, to read only or to read and write (a study resumed from its .partial file).
+  enum class Access { read_only, read_write };
+  static File open(const std::filesystem::path& path, Access access);
 
   /// Pushes everything written so far to the operating system, so that it survives a crash of this process.
   void flush();

@@ -11,6 +11,7 @@
 #include "seacable/io/hdf5/compound.hpp"
 #include "seacable/io/hdf5/dataset.hpp"
 #include "seacable/io/hdf5/matrix_stream.hpp"
+#include "seacable/io/hdf5/row_table.hpp"
 #include "seacable/io/hdf5/table.hpp"
 
 namespace seacable::io::hdf5 {
@@ -47,6 +48,20 @@ class Group : public Object {
                           const StreamOptions& options = {}) {
     return Table<Row>(create_appendable_table(name, type.layout(), options));
   }
+  /// A table of `rows` rows, allocated now and zero-filled, written in any order (RowTable).
+  template <class Row>
+  RowTable<Row> create_row_table(std::string_view name, const CompoundType<Row>& type, std::uint64_t rows) {
+    return RowTable<Row>(create_row_store(name, type.layout(), rows));
+  }
+  /// Opens an existing row table; its fields are matched to Row's by name (the file may hold more).
+  template <class Row>
+  [[nodiscard]] RowTable<Row> open_row_table(std::string_view name, const CompoundType<Row>& type) const {
+    return RowTable<Row>(open_row_store(name, &type.layout()));
+  }
+  /// A `rows` x `columns` double dataset, allocated now and NaN-filled, written by rows in any order.
+  RowMatrix create_row_matrix(std::string_view name, std::uint64_t rows, std::size_t columns);
+  [[nodiscard]] RowMatrix open_row_matrix(std::string_view name) const;
+
   /// An empty 2-D double dataset of `columns` columns that grows by MatrixStream::append.
   MatrixStream create_matrix_stream(std::string_view name, std::size_t columns,
                                     const StreamOptions& options = {});
@@ -56,6 +71,9 @@ class Group : public Object {
                          std::size_t n_rows);
   AppendableDataset create_appendable_table(std::string_view name, const CompoundLayout& layout,
                                             const StreamOptions& options);
+  RowStore create_row_store(std::string_view name, const CompoundLayout& layout, std::uint64_t rows);
+  /// `layout` null: a 2-D double matrix.
+  [[nodiscard]] RowStore open_row_store(std::string_view name, const CompoundLayout* layout) const;
 };
 
 }  // namespace seacable::io::hdf5

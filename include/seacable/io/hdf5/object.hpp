@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "seacable/io/hdf5/handle.hpp"
 #include "seacable/io/results_error.hpp"
@@ -41,6 +42,15 @@ class Object {
     }
     set_attribute(name, static_cast<std::int64_t>(value));
   }
+
+  /// Whether the attribute `name` exists.
+  [[nodiscard]] bool has_attribute(std::string_view name) const;
+  /// Reads a scalar attribute; throws ResultsError if it is missing or of another kind.
+  [[nodiscard]] double double_attribute(std::string_view name) const;
+  [[nodiscard]] std::int64_t int_attribute(std::string_view name) const;
+  [[nodiscard]] std::string string_attribute(std::string_view name) const;
+  [[nodiscard]] std::vector<std::string> strings_attribute(std::string_view name) const;
+  [[nodiscard]] std::vector<double> doubles_attribute(std::string_view name) const;
 
   /// The path inside the file, e.g. "/runs/tension".
   [[nodiscard]] const std::string& path() const noexcept { return path_; }

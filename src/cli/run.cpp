@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+// `seacable run STUDY -o results.h5`: every run of a study on all ranks and threads, streamed to the
+// results file, resumable after a kill, with the case statistics at the end.
+#include <omp.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "seacable/io/diagnostics.hpp"
+#include "seacable/io/load_study.hpp"
+#include "seacable/io/results_error.hpp"
+#include "seacable/io/study_results.hpp"
+#include "seacable/study/executor.hpp"
+#include "seacable/study/parallel.hpp"
+#include "seacable/study/run_case.hpp"
+#include "study_summary.hpp"
+
+namespace seacable::cli {
+namespace {
+
+/// Set by SIGTERM (a Slurm time limit, a requeue) or SIGINT (Ctrl-C): finish cleanly, keep what is done.
+std::atomic<bool> stop_signal{false};
+extern "C" void on_stop_signal(int) {
+  stop_signal.store(true);
+}
+
+struct Options {
+  std::string file;
+  std::string output;
+  bool resume = false;
+  bool dry_run = false;
+  bool quiet = false;
+  int threads = 0;
+};
+
+/// A progress bar on a terminal, a log line every few seconds otherwise.
+class Progress {
+ public:
+  Progress(std::int64_t already_done, std::int64_t total, bool quiet)
+      : base_(already_done),
+        total_(total),
+        quiet_(quiet),
+        terminal_(::isatty(STDERR_FILENO) != 0),
+        start_(std::chrono::steady_clock::now()) {}
+
+  void update(std::int64_t done_now, bool last) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (!terminal_ && !last && std::chrono::duration<double>(now - last_log_).count() < 5.0) return;
+    last_log_ = now;
+    const std::int64_t done = base_ + done_now;
+    const double rate = elapsed > 0 ? static_cast<double>(done_now) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    char text[160];
+    if (terminal_) {
+      const int width = 30;
+      const int filled = total_ > 0 ? static_cast<int>(width * done / total_) : width;
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(width, '.');
+      std::snprintf(text, sizeof text, "\r  [%s] %lld/%lld runs, %.3g runs/s, ETA %.0f s   ", bar.c_str(),
+                    static_cast<long long>(done), static_cast<long long>(total_), rate, eta);
+      std::cerr << text << (last ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(text, sizeof text, "  %lld/%lld runs done, %.3g runs/s, ETA %.0f s\n",
+                    static_cast<long long>(done), static_cast<long long>(total_), rate, eta);
+      std::cerr << text << std::flush;
+    }
+  }
+
+ private:
+  std::int64_t base_, total_;
+  bool quiet_, terminal_;
+  std::chrono::steady_clock::time_point start_, last_log_{};
+};
+
+int run_study(const Options& o, const Invocation& invocation) {
+  int argc = invocation.argc;
+  char** argv = invocation.argv;
+  const study::MpiSession mpi(argc, argv);
+  const bool lead = mpi.rank() == 0;
+  const auto start_time = io::utc_now_iso8601();
+
+  io::StudyInput input;
+  try {
+    input = io::load_study(o.file);
+  } catch (const io::InputError& e) {
+    if (lead) std::cerr << e.diagnostics().text();
+    return exit_input_error;  // every rank read the same file and agrees
+  }
+  const study::Plan plan(input.study);
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  const double run_cost = study::estimated_run_seconds(input.base);
+  if (lead) {
+    std::printf("%s: %s\n", o.file.c_str(), input.base.title.c_str());
+    std::printf("  plan: %lld design variants x %lld sea states x %lld realisations = %lld runs\n",
+                static_cast<long long>(plan.designs()), static_cast<long long>(plan.sea_states()),
+                static_cast<long long>(plan.realisations()), static_cast<long long>(plan.runs()));
+    const double core_seconds = run_cost * static_cast<double>(plan.runs());
+    std::printf("  estimated cost: %.3g s per run, %.3g core-hours; %.3g min on %d rank(s) x %d thread(s)\n",
+                run_cost, core_seconds / 3600.0, core_seconds / 60.0 / (mpi.size() * threads), mpi.size(),
+                threads);
+    std::fflush(stdout);
+  }
+  if (o.dry_run) return exit_ok;
+
+  // Rank 0 owns the file; the others learn from it whether it opened and which runs are left.
+  std::optional<io::StudyResults> results;
+  std::vector<std::int64_t> pending;
+  std::int64_t opened = 1;
+  if (lead) {
+    try {
+      const auto final_path = std::filesystem::path(o.output);
+      if (o.resume && std::filesystem::exists(final_path) &&
+          !std::filesystem::exists(io::ResultsFile::partial_path_for(final_path))) {
+        std::printf("  %s is complete already; nothing to resume\n", o.output.c_str());
+        opened = 2;
+      } else if (o.resume) {
+        results.emplace(io::StudyResults::resume(final_path, input, plan));
+        pending = results->pending_runs();
+        std::printf("  resuming: %lld of %lld runs on disk, %zu to run\n",
+                    static_cast<long long>(results->progress().done()), static_cast<long long>(plan.runs()),
+                    pending.size());
+      } else {
+        const io::Provenance provenance{
+            input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "", start_time,
+            mpi.size(), threads};
+        results.emplace(io::StudyResults::create(final_path, provenance, input, plan));
+        for (std::int64_t r = 0; r < plan.runs(); ++r)
+          pending.push_back(r);
+      }
+    } catch (const io::ResultsError& e) {
+      std::cerr << "seacable: error: " << e.what() << "\n";
+      opened = 0;
+    }
+  }
+  opened = mpi.broadcast(opened);
+  if (opened == 0) return o.resume ? exit_input_error : exit_failure;
+  if (opened == 2) {
+    if (lead) print_study_summary(o.output, std::cout);
+    return exit_ok;
+  }
+  pending = mpi.broadcast(std::move(pending));
+
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_stop_signal);
+  const auto base_directory = std::filesystem::path(input.path).parent_path();
+  const double record = input.base.simulation.duration - input.base.simulation.metrics_start();
+  const auto model_of = [&](const study::RunSpec& spec) {
+    model::Model m = input.models.model_for(plan.design_point(spec.design));
+    if (!input.study.sea_states.empty())
+      io::apply_sea_state(m, input.study.sea_states[static_cast<std::size_t>(spec.sea_state)]);
+    return m;
+  };
+  const study::RunFunction run = [&](const study::RunSpec& spec, const std::atomic<bool>& cancel) {
+    const model::Model m = model_of(spec);
+    const auto key = study::run_key(m, input.study.seed, spec);
+    try {
+      const auto result = study::run_model(m, base_directory, key, false, &cancel);
+      if (result.status == cable::RunStatus::cancelled) return study::RunRow{};  // pending: not done
+      return study::make_run_row(spec, key, result, record);
+    } catch (const std::exception& e) {
+      return study::failed_run_row(spec, key, e.what());
+    }
+  };
+  std::vector<study::RunSpec> runs;
+  runs.reserve(pending.size());
+  for (const auto id : pending)
+    runs.push_back(plan.run(id));
+
+  Progress progress(lead && results ? results->progress().done() : 0, plan.runs(), o.quiet);
+  study::ExecutorOptions options;
+  options.threads = threads;
+  options.stop_requested = [] { return stop_signal.load(); };
+  options.on_progress = [&](std::int64_t done, std::int64_t) { progress.update(done, false); };
+  const study::RowSink sink = [&](std::size_t, const study::RunRow& row) { results->write(row); };
+  const auto summary = study::execute(mpi, runs, run, sink, options);
+  if (!lead) return exit_ok;
+  progress.update(summary.completed, true);
+  results->flush();
+  std::printf("  %lld runs in %.3g s (%.3g runs/s); driver busy %.2g %% of the time\n",
+              static_cast<long long>(summary.completed), summary.seconds,
+              summary.seconds > 0 ? static_cast<double>(summary.completed) / summary.seconds : 0.0,
+              summary.seconds > 0 ? 100.0 * summary.driver_seconds / summary.seconds : 0.0);
+  if (summary.stopped) {
+    std::printf("  stopped by a signal: %lld of %lld runs are on disk in %s; continue with --resume\n",
+                static_cast<long long>(results->progress().done()), static_cast<long long>(plan.runs()),
+                io::ResultsFile::partial_path_for(o.output).c_str());
+    return exit_failure;
+  }
+  const auto rerun = [&](const study::RunSpec& spec) {
+    const model::Model m = model_of(spec);
+    return study::run_model(m, base_directory, study::run_key(m, input.study.seed, spec), true);
+  };
+  results->finish(input, plan, rerun);
+  print_study_summary(o.output, std::cout);
+  std::cout << "results: " << std::filesystem::absolute(o.output).string() << "\n";
+  const auto& p = results->progress();
+  return p.ok == 0 && p.failed > 0 ? exit_failure : exit_ok;
+}
+
+}  // namespace
+
+Action add_run(CLI::App& app, const Invocation& invocation) {
+  auto* command = app.add_subcommand(
+      "run", "Run a study: every design variant, sea state and realisation, on all ranks and threads");
+  auto options = std::make_shared<Options>();
+  command->add_option("study", options->file, "Study file (TOML): a model with a [study] table")->required();
+  command->add_option("-o,--output", options->output, "Results file (.h5)");
+  command->add_flag("--resume", options->resume,
+                    "Continue an interrupted study from its .partial file, running only what is missing");
+  command->add_flag("--dry-run", options->dry_run, "Print the plan and its estimated cost, run nothing");
+  command->add_option("--threads", options->threads, "Worker threads per rank (default: OMP_NUM_THREADS)")
+      ->check(CLI::Range(1, 4096));
+  command->add_flag("-q,--quiet", options->quiet, "No progress display");
+  return [options, invocation]() -> int {
+    if (options->output.empty() && !options->dry_run) {
+      std::cerr << "seacable run: -o/--output is required (unless --dry-run)\n";
+      return int{exit_input_error};
+    }
+    return run_study(*options, invocation);
+  };
+}
+
+}  // namespace seacable::cli

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: MIT
+// Study file reading: the base model, the [study] table, and every design variant's model, all checked
+// before anything runs, all faults reported at once.
+#include "seacable/io/load_study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "model_override.hpp"
+#include "model_reader.hpp"
+#include "seacable/io/diagnostics.hpp"
+#include "seacable/io/run_output.hpp"
+#include "seacable/study/plan.hpp"
+#include "study_schema.hpp"
+
+namespace seacable::io {
+
+struct CaseModels::Document {
+  toml::table base;  ///< the file without [study]
+  std::string file_name;
+  std::vector<std::string> paths;  ///< one per factor
+};
+
+model::Model CaseModels::model_for(std::span<const study::FactorValue> values) const {
+  toml::table document = document_->base;
+  for (std::size_t i = 0; i < values.size() && i < document_->paths.size(); ++i)
+    if (const auto error = detail::set_key(document, document_->paths[i], values[i])) {
+      Diagnostics d;
+      d.add({document_->file_name, 0, document_->paths[i], "", *error});
+      throw InputError(std::move(d));
+    }
+  return detail::parse_model_table(document, document_->file_name);
+}
+
+std::vector<std::string> study_metric_names() {
+  std::vector<std::string> names{"static_top_tension", "dynamic_amplification", "top_tension_rayleigh_mpm"};
+  const auto type = run_metrics_type();  // the range below views it: it must outlive the loop
+  for (const auto& m : type.layout().members())
+    names.push_back(m.name);
+  return names;
+}
+
+void apply_sea_state(model::Model& model, const study::SeaState& sea_state) {
+  auto& spectrum = model.sea.value().spectrum.value();
+  spectrum.hs = sea_state.hs;
+  spectrum.tp = sea_state.tp;
+  spectrum.tz.reset();
+  spectrum.t1.reset();
+  spectrum.heading = sea_state.heading;
+}
+
+namespace {
+
+std::string value_text(const study::FactorValue& v) {
+  if (const auto* s = std::get_if<std::string>(&v)) return "\"" + *s + "\"";
+  return detail::number_text(std::get<double>(v));
+}
+
+/// Collects the faults of [study] with their lines.
+class StudyReader {
+ public:
+  StudyReader(std::string file, Diagnostics& diagnostics,
+              const std::unordered_map<std::string, std::size_t>& lines)
+      : file_(std::move(file)), diagnostics_(diagnostics), lines_(lines) {}
+
+  void error(const std::string& key, const std::string& value, const std::string& message) {
+    diagnostics_.add({file_, line(key), key, value, message});
+  }
+  [[nodiscard]] std::size_t line(std::string key) const {
+    while (!key.empty()) {
+      if (const auto it = lines_.find(key); it != lines_.end()) return it->second;
+      const auto cut = key.find_last_of(".[");
+      key = cut == std::string::npos ? "" : key.substr(0, cut);
+    }
+    return 1;
+  }
+
+ private:
+  std::string file_;
+  Diagnostics& diagnostics_;
+  const std::unordered_map<std::string, std::size_t>& lines_;
+};
+
+study::Factor make_factor(const detail::FactorInput& in, study::DesignRule design, const std::string& key,
+                          StudyReader& reader) {
+  study::Factor f;
+  f.path = in.path;
+  f.line = reader.line(key);
+  f.distribution = in.distribution;
+  const bool sampled = design == study::DesignRule::latin_hypercube || design == study::DesignRule::sobol;
+  if (!in.values.empty() && (!in.range.empty() || in.count))
+    reader.error(key + ".values", "", "expected either values or range and count, not both");
+  if (!in.range.empty() && in.range.size() != 2)
+    reader.error(key + ".range", "", "expected [first, last], two numbers");
+  if (!in.range.empty() != in.count.has_value())
+    reader.error(key + (in.count ? ".count" : ".range"), "", "expected range and count together");
+  if (!in.values.empty()) {
+    f.values = in.values;
+  } else if (in.range.size() == 2 && in.count) {
+    const auto n = *in.count;
+    for (std::int64_t i = 0; i < n; ++i)
+      f.values.emplace_back(n == 1 ? in.range[0]
+                                   : in.range[0] + (in.range[1] - in.range[0]) * static_cast<double>(i) /
+                                                       static_cast<double>(n - 1));
+  }
+  if (sampled) {
+    using study::Distribution;
+    const bool uniform = f.distribution == Distribution::uniform;
+    f.low = in.low.value_or(in.range.size() == 2 ? in.range[0] : NAN);
+    f.high = in.high.value_or(in.range.size() == 2 ? in.range[1] : NAN);
+    f.mean = in.mean.value_or(NAN);
+    f.std = in.std.value_or(NAN);
+    if (uniform && !(f.low < f.high))
+      reader.error(key, "", "expected low < high (or range = [low, high]) for a uniform distribution");
+    if (!uniform && !(std::isfinite(f.mean) && f.std > 0))
+      reader.error(key, "",
+                   "expected mean and std > 0 for a " +
+                       std::string(f.distribution == Distribution::normal ? "normal" : "lognormal") +
+                       " distribution");
+    if (f.distribution == Distribution::lognormal && !(f.mean > 0))
+      reader.error(key + ".mean", detail::number_text(f.mean), "expected a mean > 0 for a lognormal");
+  } else if (f.values.empty() && design == study::DesignRule::grid) {
+    reader.error(key, "", "expected values, or range and count, for a grid design");
+  }
+  return f;
+}
+
+std::vector<study::SeaState> make_sea_states(const detail::SeaStatesInput& in, const model::Model& base,
+                                             StudyReader& reader) {
+  const std::string key = "study.sea_states";
+  std::vector<study::SeaState> out;
+  if (!base.sea || !base.sea->spectrum || base.sea->spectrum->kind == model::SpectrumKind::table) {
+    reader.error(
+        key, "",
+        "expected a [sea.spectrum] (JONSWAP, Pierson-Moskowitz or Torsethaugen) in the model for the "
+        "sea states to set; its kind, gamma and spreading apply to every sea state");
+    return out;
+  }
+  std::vector<double> headings = in.heading;
+  if (headings.empty()) headings.push_back(base.sea->spectrum->heading);
+  std::vector<std::array<double, 3>> rows = in.scatter;
+  if (!in.scatter.empty() && (!in.hs.empty() || !in.tp.empty()))
+    reader.error(key + ".scatter", "", "expected either scatter or hs and tp, not both");
+  if (in.scatter.empty()) {
+    if (in.hs.empty() || in.tp.empty())
+      reader.error(key, "", "expected hs and tp (lists), or a scatter table");
+    for (double hs : in.hs)
+      for (double tp : in.tp)
+        rows.push_back({hs, tp, 1.0});
+  }
+  for (std::size_t i = 0; i < in.scatter.size(); ++i) {
+    const auto& r = in.scatter[i];
+    if (!(r[0] > 0 && r[1] > 0 && r[2] >= 0 && r[2] <= 1))
+      reader.error(detail::index_key(key + ".scatter", i), "",
+                   "expected hs > 0, tp > 0, probability in [0, 1]");
+  }
+  for (const auto& r : rows)
+    for (double heading : headings)
+      out.push_back({r[0], r[1], heading, r[2]});
+  return out;
+}
+
+}  // namespace
+
+StudyInput parse_study(const std::string& text, const std::string& file_name) {
+  toml::table root = detail::parse_toml(text, file_name);
+  const toml::node* study_node = root.get("study");
+  Diagnostics diagnostics;
+  if (study_node == nullptr || !study_node->is_table()) {
+    diagnostics.add({file_name, 1, "study", "",
+                     "expected a [study] table: the file is a model; run it with `seacable simulate`, or add "
+                     "[study] (docs/input-format.md, Studies)"});
+    throw InputError(std::move(diagnostics));
+  }
+  const toml::table study_table = *study_node->as_table();
+  root.erase("study");
+
+  // The base model first: its faults are reported with the study's, in one pass.
+  model::Model base;
+  bool base_ok = true;
+  try {
+    base = detail::parse_model_table(root, file_name);
+  } catch (const InputError& e) {
+    for (const auto& d : e.diagnostics().sorted())
+      diagnostics.add(d);
+    base_ok = false;
+  }
+
+  std::unordered_map<std::string, std::size_t> lines;
+  const detail::Context ctx{file_name, &diagnostics, &lines};
+  detail::StudyTable in;
+  const std::size_t errors_before = diagnostics.size();
+  detail::study_schema().parse(study_table, in, ctx, "study");
+  lines.emplace("study", detail::line_of(study_table));
+  StudyReader reader(file_name, diagnostics, lines);
+  const bool study_keys_ok = diagnostics.size() == errors_before;
+
+  study::Study s;
+  s.name = in.name;
+  s.seed = in.seed;
+  s.realisations = in.realisations;
+  s.design = in.design;
+  s.samples = in.samples;
+  s.cases = in.cases;
+  s.metrics = in.metrics;
+  s.percentiles = in.percentiles;
+  s.confidence = in.confidence;
+  s.bootstrap_resamples = in.bootstrap_resamples;
+  s.time_series_runs = in.time_series_runs;
+  for (std::size_t i = 0; i < in.factors.size(); ++i) {
+    const std::string key = detail::index_key("study.factors", i);
+    s.factors.push_back(make_factor(in.factors[i], in.design, key, reader));
+    if (const auto error = detail::check_key_path(root, in.factors[i].path))
+      reader.error(key + ".path", "\"" + in.factors[i].path + "\"", *error);
+  }
+  const bool sampled = s.design == study::DesignRule::latin_hypercube || s.design == study::DesignRule::sobol;
+  if (sampled && s.samples < 1)
+    reader.error("study.samples", "",
+                 "expected samples >= 1 for a " +
+                     std::string(s.design == study::DesignRule::sobol ? "sobol" : "latin_hypercube") +
+                     " design");
+  if (s.design == study::DesignRule::cases) {
+    if (s.cases.empty()) reader.error("study.cases", "", "expected a list of cases for design = \"cases\"");
+    for (std::size_t i = 0; i < s.cases.size(); ++i)
+      if (s.cases[i].size() != s.factors.size())
+        reader.error(detail::index_key("study.cases", i), "",
+                     "expected " + std::to_string(s.factors.size()) + " values, one per factor, found " +
+                         std::to_string(s.cases[i].size()));
+  }
+  const auto names = study_metric_names();
+  for (std::size_t i = 0; i < s.metrics.size(); ++i)
+    if (std::find(names.begin(), names.end(), s.metrics[i]) == names.end()) {
+      std::string message = "unknown metric";
+      if (const auto guess = model::nearest(s.metrics[i], names))
+        message += "; did you mean \"" + *guess + "\"?";
+      reader.error(detail::index_key("study.metrics", i), "\"" + s.metrics[i] + "\"", message);
+    }
+  if (in.sea_states && base_ok) s.sea_states = make_sea_states(*in.sea_states, base, reader);
+
+  auto document = std::make_shared<CaseModels::Document>();
+  document->base = root;
+  document->file_name = file_name;
+  for (const auto& f : s.factors)
+    document->paths.push_back(f.path);
+  CaseModels models(document);
+
+  // Every design variant is read now, so that a value that breaks the model stops the study before it
+  // starts, not hours later on some rank.
+  if (diagnostics.empty() && study_keys_ok) {
+    const study::Plan plan(s);
+    for (std::size_t i = 0; i < s.time_series_runs.size(); ++i)
+      if (s.time_series_runs[i] >= plan.runs())
+        reader.error(detail::index_key("study.time_series_runs", i), std::to_string(s.time_series_runs[i]),
+                     "expected a run id < " + std::to_string(plan.runs()) + ", the number of runs");
+    for (std::int64_t d = 0; d < plan.designs(); ++d) {
+      const auto& point = plan.design_point(d);
+      try {
+        (void)models.model_for(point);
+      } catch (const InputError& e) {
+        std::string values;
+        for (std::size_t k = 0; k < point.size(); ++k)
+          values += (k ? ", " : "") + s.factors[k].path + " = " + value_text(point[k]);
+        for (const auto& d2 : e.diagnostics().sorted()) {
+          auto it = std::find_if(s.factors.begin(), s.factors.end(), [&](const study::Factor& f) {
+            return d2.key.starts_with(f.path.substr(0, f.path.find('.')));
+          });
+          const std::size_t line = it != s.factors.end() ? it->line : d2.line;
+          diagnostics.add({file_name, line, d2.key, d2.value,
+                           "in design variant " + std::to_string(d) + " (" + values + "): " + d2.message});
+        }
+        if (diagnostics.size() > 50) break;  // one bad range makes many bad variants; the first tell it
+      }
+    }
+  }
+  if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+  return {std::move(s), std::move(base), std::move(models), file_name, text};
+}
+
+StudyInput load_study(const std::filesystem::path& file) {
+  return parse_study(read_input_file(file), file.string());
+}
+
+}  // namespace seacable::io

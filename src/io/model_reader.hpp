@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// The steps of reading a model that a study file shares with a model file (private to io).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "schema_field.hpp"
+#include "seacable/model/model.hpp"
+
+namespace seacable::io {
+
+/// The whole text of an input file; InputError if it cannot be read.
+[[nodiscard]] std::string read_input_file(const std::filesystem::path& file);
+
+namespace detail {
+/// TOML syntax only; InputError with the line of a syntax error.
+[[nodiscard]] toml::table parse_toml(std::string_view text, const std::string& file_name);
+/// The schema and the whole-model checks on a parsed document; InputError listing every problem.
+[[nodiscard]] model::Model parse_model_table(const toml::table& root, const std::string& file_name);
+}  // namespace detail
+
+}  // namespace seacable::io
