@@ -94,8 +94,8 @@ TEST_CASE("Torsethaugen: energy split between the peaks, primary peak at Tp", "[
     const auto& pk = s.peaks();
     CHECK_THAT(pk[0].hs * pk[0].hs + pk[1].hs * pk[1].hs, WithinRel(c.hs * c.hs, 1e-12));
     CHECK(pk[0].tp == c.tp);
-    // The parametric normalisation (G0, A_gamma) leaves 4 sqrt(m0) 0.1 to 1.4 % above Hs over the model's
-    // range.
+    // The published normalisation (G0, A_gamma) leaves 4 sqrt(m0) 0.1 to 1.4 % above Hs in these cases
+    // (up to 1.8 % over the model's range: test_torsethaugen.cpp).
     CHECK_THAT(spectral_parameters(s).hm0, WithinRel(c.hs, 1.5e-2));
     // The primary peak dominates near 2 pi / Tp.
     const double wp = 2.0 * std::numbers::pi / c.tp;

@@ -20,7 +20,8 @@ struct SpectralPeak {
 /// above; the primary peak is at Tp, H_1^2 + H_2^2 = Hs^2. The sea is wind dominated for Tp <= Tf = 6.6
 /// Hs^(1/3) and swell dominated above. The constants (6.6, 2, 25, 0.7, 0.5, 35, 2, 0.6, 0.3, 6) are those of
 /// Torsethaugen's model fitted to Statfjord (North Sea) data; valid for Hs up to about 11 m and Tp in
-/// [3, 20] s. The parametric normalisation leaves 4 sqrt(m0) up to 1.5 % above Hs (tests/waves).
+/// [3, 20] s. The published normalisation (G0, A_g) leaves 4 sqrt(m0) up to 1.8 % above Hs, as the standard's
+/// formulation does (tests/waves/test_torsethaugen.cpp).
 class Torsethaugen final : public Spectrum {
  public:
   /// hs [m] > 0, tp [s] > 0, gravity [m/s^2] (enters the wind-sea steepness).
