@@ -22,7 +22,8 @@ foreach(module IN ITEMS model io waves vessel cable winch study cli)
   target_compile_definitions(${target} PRIVATE
     SEACABLE_TEST_DATA="${SEACABLE_TEST_DATA}"
     SEACABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SEACABLE_EXECUTABLE="$<TARGET_FILE:seacable_cli>")
+    SEACABLE_EXECUTABLE="$<TARGET_FILE:seacable_cli>"
+    SEACABLE_MPIEXEC="$<$<BOOL:${SEACABLE_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(${target} seacable_cli)
   seacable_target_options(${target})
   if(SEACABLE_SANITIZE)

@@ -14,6 +14,7 @@
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/io/results_file.hpp"
+#include "study_summary.hpp"
 
 namespace seacable::cli {
 namespace {
@@ -110,16 +111,31 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
     bool keys = false;
     std::string file;
     std::optional<std::string> output;
+    bool csv = false;
   };
   auto options = std::make_shared<Options>();
   command->add_flag("--input-keys", options->keys, "Print the reference of every input key (Markdown)");
-  command->add_option("file", options->file, "A model file to describe: lines, discretisation, stable step");
+  command->add_option("file", options->file,
+                      "A model file to describe (lines, discretisation, stable step), or a study's results "
+                      "file (.h5) to summarise");
+  command->add_flag("--csv", options->csv, "With a study's results file: print its case table as CSV");
   command->add_option("-o,--output", options->output,
                       "Also write the description to this results file (.h5)");
   return [options, invocation] {
     if (options->keys) {
       std::cout << io::input_reference_markdown();
       return int{exit_ok};
+    }
+    if (!options->file.empty() && is_study_results(options->file)) {
+      if (options->csv)
+        write_case_csv(options->file, std::cout);
+      else
+        print_study_summary(options->file, std::cout);
+      return int{exit_ok};
+    }
+    if (options->csv) {
+      std::cerr << "seacable info: --csv needs a study's results file (.h5), not " << options->file << "\n";
+      return int{exit_input_error};
     }
     if (!options->file.empty()) return describe_model(options->file, options->output, invocation);
     std::cout << "seacable " << version() << " (" << git_describe() << ")\n";

@@ -120,7 +120,7 @@ int run_study(const Options& o, const Invocation& invocation) {
           !std::filesystem::exists(io::ResultsFile::partial_path_for(final_path))) {
         std::printf("  %s is complete already; nothing to resume\n", o.output.c_str());
         opened = 2;
-      } else if (o.resume) {
+      } else if (o.resume && std::filesystem::exists(io::ResultsFile::partial_path_for(final_path))) {
         results.emplace(io::StudyResults::resume(final_path, input, plan));
         pending = results->pending_runs();
         std::printf("  resuming: %lld of %lld runs on disk, %zu to run\n",
@@ -213,7 +213,8 @@ Action add_run(CLI::App& app, const Invocation& invocation) {
   command->add_option("study", options->file, "Study file (TOML): a model with a [study] table")->required();
   command->add_option("-o,--output", options->output, "Results file (.h5)");
   command->add_flag("--resume", options->resume,
-                    "Continue an interrupted study from its .partial file, running only what is missing");
+                    "Continue an interrupted study from its .partial file, running only what is missing "
+                    "(with no .partial, start afresh: a requeued job passes it every time)");
   command->add_flag("--dry-run", options->dry_run, "Print the plan and its estimated cost, run nothing");
   command->add_option("--threads", options->threads, "Worker threads per rank (default: OMP_NUM_THREADS)")
       ->check(CLI::Range(1, 4096));

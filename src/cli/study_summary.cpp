@@ -98,12 +98,12 @@ void print_study_summary(const std::filesystem::path& results, std::ostream& out
     return rows;
   };
   const auto top = read_summary("top_tension_max");
-  const auto payload = read_summary("payload_max_displacement");
+  const auto payload = read_summary("payload_max_velocity");
   const auto design_values = s.open_row_matrix("design_values");
   const std::size_t nf = v.factors.size();
   out << "\n"
       << "  case  design        Hs m   Tp s  dir deg   ok/runs   Tmax mean kN  Tmax MPM kN [interval]      "
-         "payload max m   P(slack)  P(snap)\n";
+         "payload vmax m/s  P(slack)  P(snap)\n";
   for (std::size_t i = 0; i < v.cases.size(); ++i) {
     const auto& c = v.cases[i];
     std::string design = std::to_string(c.design);

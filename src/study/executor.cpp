@@ -159,11 +159,10 @@ class Driver {
     ++summary_.completed;
   }
 
-  void progress(bool force) {
+  void progress() {
     if (!options_.on_progress) return;
     const auto now = Clock::now();
-    if (!force && std::chrono::duration<double>(now - last_progress_).count() < options_.progress_interval)
-      return;
+    if (std::chrono::duration<double>(now - last_progress_).count() < options_.progress_interval) return;
     last_progress_ = now;
     options_.on_progress(summary_.completed, static_cast<std::int64_t>(runs_.size()));
   }
@@ -197,7 +196,7 @@ class Driver {
         local_.push(next++, 1);
       if (next >= total && !stopping) local_.close(false);
 #ifdef SEACABLE_WITH_MPI
-      serve(next, total, total_workers, followers_done);
+      if (ranks > 1) serve(next, total, total_workers, followers_done);
 #else
       (void)total_workers;
 #endif
@@ -208,11 +207,10 @@ class Driver {
       const auto deliver_start = Clock::now();
       for (const auto& c : batch)
         deliver(c);
-      if (!batch.empty()) progress(false);
+      if (!batch.empty()) progress();
       summary_.driver_seconds += std::chrono::duration<double>(Clock::now() - deliver_start).count();
       if (next >= total && followers_done == ranks - 1 && local_.idle()) break;
     }
-    progress(true);
   }
 
 #ifdef SEACABLE_WITH_MPI
@@ -238,7 +236,7 @@ class Driver {
         MPI_Recv(rows.data(), bytes, MPI_BYTE, source, tag_results, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         for (const auto& c : rows)
           deliver(c);
-        progress(false);
+        progress();
       } else if (status.MPI_TAG == tag_done) {
         MPI_Recv(nullptr, 0, MPI_BYTE, source, tag_done, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         ++followers_done;

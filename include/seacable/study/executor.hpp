@@ -30,7 +30,7 @@ struct ExecutorOptions {
   /// Polled by each rank's driver thread; once true, no run starts, runs in flight are cancelled, and
   /// every rank returns after handing over what had finished.
   std::function<bool()> stop_requested{};
-  /// Called on rank 0's driver thread as results arrive (at most every `progress_interval` s) and at the end.
+  /// Called on rank 0's driver thread as results arrive, at most every `progress_interval` s.
   std::function<void(std::int64_t done, std::int64_t total)> on_progress{};
   double progress_interval = 0.5;  ///< s
 };

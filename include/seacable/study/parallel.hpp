@@ -12,6 +12,8 @@ namespace seacable::study {
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);
+  /// One rank without touching MPI: for library callers and tests that run in a single process.
+  MpiSession() = default;
   ~MpiSession();
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
