@@ -12,6 +12,7 @@
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/cable/payout.hpp"
 #include "seacable/winch/drum.hpp"
+#include "seacable/winch/passive_compensator.hpp"
 
 namespace seacable::cable {
 namespace {
@@ -113,6 +114,20 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       length_line = static_cast<int>(li);
     }
   }
+  // A passive compensator at a line's end B: its stroke lengthens the line (set after statics).
+  int compensator_line = -1, compensator_tip = -1;
+  std::shared_ptr<SteppedLength> compensator_length;
+  if (model.compensator) {
+    for (std::size_t li = 0; li < model.lines.size(); ++li)
+      if (model.lines[li].name == model.compensator->line) compensator_line = static_cast<int>(li);
+    const model::Line& line = model.lines[static_cast<std::size_t>(compensator_line)];
+    compensator_length = std::make_shared<SteppedLength>(line.length);
+    system.add_winch(compensator_line, compensator_length);
+    const model::Point* tip = model.find_point(line.end_b);
+    for (std::size_t i = 0; i < d.nodes.size(); ++i)
+      if (d.nodes[i].point >= 0 && &model.points[static_cast<std::size_t>(d.nodes[i].point)] == tip)
+        compensator_tip = static_cast<int>(i);
+  }
 
   result.explicit_step_limit = explicit_step_limit(model);
   const bool explicit_scheme = settings.integrator == model::Integrator::explicit_;
@@ -131,6 +146,14 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       for (const auto& w : system.winches())
         if (w.line == dw.line) dt = std::min(dt, dw.drum.stable_step(ea / (0.5 * w.nominal_length)));
     }
+  if (!settings.time_step && model.compensator)
+    for (const auto& w : system.winches())
+      if (w.line == compensator_line) {
+        const double ea =
+            line_properties(model, model.lines[static_cast<std::size_t>(w.line)]).axial_stiffness;
+        const auto& c = *model.compensator;
+        dt = std::min(dt, std::sqrt(c.piston_mass / (ea / (0.5 * w.nominal_length) + c.end_stop_stiffness)));
+      }
   if (!settings.time_step) dt = fit_step(dt, settings.output_interval);
   result.time_step = dt;
 
@@ -160,6 +183,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     return result;
   }
   result.static_top_tension = system.end_tension(0, true, result.statics.tension);
+  std::optional<winch::PassiveCompensator> compensator;
+  double stroke_min = std::numeric_limits<double>::infinity(), stroke_max = -stroke_min;
+  if (model.compensator)
+    compensator.emplace(*model.compensator,
+                        system.end_tension(compensator_line, true, result.statics.tension),
+                        model.environment.gravity);
   MotionState state{0.0, result.statics.x, Eigen::Matrix3Xd::Zero(3, system.free_count()),
                     Eigen::Matrix3Xd::Zero(3, system.free_count())};
   const Eigen::Vector3d payload_static =
@@ -244,6 +273,18 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
         dw.length->set(state.t, dw.drum.length(), dw.drum.line_speed());
         recorder.record_winch(dw.drum.drum_speed(), dw.drum.motor_torque(), dw.drum.motor_power());
       }
+      if (compensator) {
+        const bool hit = compensator->step(dt, system.end_tension(compensator_line, true, loads.tension),
+                                           system.node_velocities()(2, compensator_tip));
+        const double offset = compensator->stroke() - compensator->static_stroke();
+        const double initial = model.lines[static_cast<std::size_t>(compensator_line)].length;
+        compensator_length->set(state.t, initial + offset, compensator->stroke_rate());
+        if (state.t >= settings.metrics_start()) {
+          stroke_min = std::min(stroke_min, compensator->stroke());
+          stroke_max = std::max(stroke_max, compensator->stroke());
+          if (hit) ++result.metrics.compensator_end_stop_hits;
+        }
+      }
       bool regridded = false;
       for (const auto& w : system.winches())
         regridded |= regrid_winch_end(system.mutable_discretisation(), w.line, w.nominal_length,
@@ -269,8 +310,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     series.node_positions.conservativeResize(sample, Eigen::NoChange);
     if (payload >= 0) series.payload_position.conservativeResize(sample, Eigen::NoChange);
   }
+  const std::int64_t end_stop_hits = result.metrics.compensator_end_stop_hits;
   result.metrics = recorder.finish();
-  if (!system.winches().empty()) {
+  result.metrics.compensator_end_stop_hits = end_stop_hits;
+  if (stroke_max >= stroke_min) result.metrics.compensator_stroke_used = stroke_max - stroke_min;
+  const auto has_winch = [](const model::Line& l) { return l.payout || l.winch; };
+  if (std::any_of(model.lines.begin(), model.lines.end(), has_winch)) {
     double length = 0.0;
     for (const int si : d.line_segments[static_cast<std::size_t>(length_line)])
       length += d.segments[static_cast<std::size_t>(si)].unstretched_length;

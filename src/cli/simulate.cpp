@@ -37,6 +37,9 @@ void print_summary(const cable::RunResult& r) {
   if (m.winch_max_drum_speed > 0.0 || m.winch_payout != 0.0)
     std::printf("  winch: payout %.4g m, max drum speed %.3g rad/s, motor torque %.4g N m, power %.4g kW\n",
                 m.winch_payout, m.winch_max_drum_speed, m.winch_max_motor_torque, m.winch_max_power / 1e3);
+  if (m.compensator_stroke_used > 0.0)
+    std::printf("  compensator: stroke used %.3g m, %lld end-stop hits\n", m.compensator_stroke_used,
+                static_cast<long long>(m.compensator_end_stop_hits));
   if (r.status != cable::RunStatus::ok) std::printf("  run FAILED: %s\n", r.message.c_str());
 }
 

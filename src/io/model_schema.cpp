@@ -386,6 +386,66 @@ TableSchema<Winch> winch_schema() {
   return s;
 }
 
+TableSchema<Compensator> compensator_schema() {
+  TableSchema<Compensator> s(
+      "A passive heave compensator at end B of a line: a cylinder on a gas accumulator carrying the line "
+      "below the crane tip; the stroke (compressing the gas) lengthens the line between tip and load "
+      "(docs/winch-and-compensation.md).");
+  s.key("line", &Compensator::line).required().nonempty().doc("Name of the line it carries at end B").example(
+      "\"lift_wire\"");
+  s.key("piston_area", &Compensator::piston_area)
+      .unit("m^2")
+      .required()
+      .greater_than(0)
+      .doc("Area of the piston the gas pressure acts on")
+      .example("0.05");
+  s.key("accumulator_volume", &Compensator::accumulator_volume)
+      .unit("m^3")
+      .required()
+      .greater_than(0)
+      .doc("Gas volume with the rod fully out (stroke 0)")
+      .example("0.5");
+  s.key("precharge_pressure", &Compensator::precharge_pressure)
+      .unit("Pa")
+      .required()
+      .greater_than(0)
+      .doc("Gas pressure with the rod fully out (stroke 0)")
+      .example("1.5e6");
+  s.key("polytropic_exponent", &Compensator::polytropic_exponent)
+      .unit("-")
+      .at_least(1)
+      .at_most(1.67)
+      .doc("n of p V^n = constant: 1 isothermal, 1.4 adiabatic nitrogen")
+      .example("1.3");
+  s.key("stroke", &Compensator::stroke)
+      .unit("m")
+      .required()
+      .greater_than(0)
+      .doc("Usable stroke between the end stops")
+      .example("3.0");
+  s.key("piston_mass", &Compensator::piston_mass)
+      .unit("kg")
+      .greater_than(0)
+      .doc("Mass moving with the piston: piston, rod, sheave")
+      .example("500");
+  s.key("damping", &Compensator::damping)
+      .unit("N s/m")
+      .at_least(0)
+      .doc("Viscous damping of the stroke (orifice, linearised)")
+      .example("5000");
+  s.key("friction", &Compensator::friction)
+      .unit("N")
+      .at_least(0)
+      .doc("Coulomb friction of the seals")
+      .example("2000");
+  s.key("end_stop_stiffness", &Compensator::end_stop_stiffness)
+      .unit("N/m")
+      .greater_than(0)
+      .doc("Contact stiffness of either end stop")
+      .example("1.0e7");
+  return s;
+}
+
 TableSchema<Line> line_schema(const TableSchema<Payout>& payout, const TableSchema<Winch>& winch) {
   TableSchema<Line> s("A line from point end_a (arc length 0) to point end_b.");
   s.key("name", &Line::name).required().nonempty().doc("Name that buoys refer to").example("\"lift_wire\"");
@@ -520,6 +580,7 @@ struct ModelSchemas {
   TableSchema<Point> point = point_schema(motion);
   TableSchema<Payout> payout = payout_schema();
   TableSchema<Winch> winch = winch_schema();
+  TableSchema<Compensator> compensator = compensator_schema();
   TableSchema<Line> line = line_schema(payout, winch);
   TableSchema<Buoy> buoy = buoy_schema();
   TableSchema<SimulationSettings> simulation = simulation_schema();
@@ -539,6 +600,7 @@ struct ModelSchemas {
     model.table("simulation", &Model::simulation, simulation, true);
     model.optional_table("sea", &Model::sea, sea_schema());
     model.optional_table("vessel", &Model::vessel, vessel_schema());
+    model.optional_table("compensator", &Model::compensator, compensator);
   }
 };
 

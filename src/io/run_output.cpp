@@ -42,7 +42,9 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("winch_max_drum_speed", &M::winch_max_drum_speed, "rad/s")
       .add("winch_max_motor_torque", &M::winch_max_motor_torque, "N m")
       .add("winch_max_power", &M::winch_max_power, "W")
-      .add("winch_payout", &M::winch_payout, "m");
+      .add("winch_payout", &M::winch_payout, "m")
+      .add("compensator_stroke_used", &M::compensator_stroke_used, "m")
+      .add("compensator_end_stop_hits", &M::compensator_end_stop_hits, "");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {

@@ -57,6 +57,7 @@ class Checker {
     current();
     simulation();
     sea_and_vessel();
+    compensator();
     return std::move(findings_);
   }
 
@@ -220,6 +221,21 @@ class Checker {
     for (const auto& b : model_.buoys)
       if (b.line == l.name)
         add(key("winch"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
+  }
+
+  void compensator() {
+    if (!model_.compensator) return;
+    const Compensator& c = *model_.compensator;
+    reference("compensator.line", c.line, model_.lines, "lines");
+    const Line* l = model_.find_line(c.line);
+    if (l == nullptr) return;
+    if (l->payout || l->winch)
+      add("compensator.line", quoted(c.line), "a line without a winch (a compensator with a winch: not yet)");
+    if (const Point* b = model_.find_point(l->end_b); b != nullptr && b->kind == PointKind::free)
+      add("compensator.line", quoted(c.line), "a line whose end B is a fixed or prescribed point");
+    for (const auto& b : model_.buoys)
+      if (b.line == l->name)
+        add("compensator.line", quoted(c.line), "a line without buoys (" + quoted(b.name) + " is on it)");
   }
 
   void buoys() {

@@ -28,6 +28,8 @@ struct RunMetrics {
   double winch_max_motor_torque = 0;  ///< N m: largest motor torque, either way
   double winch_max_power = 0;         ///< W: largest motor shaft power, driving or braking
   double winch_payout = 0;  ///< m: change of the winch line's unstretched length (< 0 hauled in); also payout
+  double compensator_stroke_used = 0;         ///< m: range of the compensator's stroke after the ramp
+  std::int64_t compensator_end_stop_hits = 0;  ///< contacts with either end stop after the ramp
 };
 
 /// Accumulates RunMetrics step by step, without allocating.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "seacable/model/compensator.hpp"
 #include "seacable/model/environment.hpp"
 #include "seacable/model/line.hpp"
 #include "seacable/model/line_type.hpp"
@@ -26,6 +27,7 @@ struct Model {
   SimulationSettings simulation{};
   std::optional<Sea> sea{};        ///< [sea]: waves; none = still water (the current still applies)
   std::optional<Vessel> vessel{};  ///< [vessel]: what moves a prescribed point
+  std::optional<Compensator> compensator{};  ///< [compensator]: passive heave compensator at a line's end B
 
   [[nodiscard]] const LineType* find_line_type(const std::string& name) const;
   [[nodiscard]] const Point* find_point(const std::string& name) const;
