@@ -7,17 +7,39 @@
 #include "commands.hpp"
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/io/load_model.hpp"
+#include "seacable/io/load_study.hpp"
+#include "seacable/study/plan.hpp"
 
 namespace seacable::cli {
+namespace {
+
+bool is_study(const std::string& text) {
+  try {
+    return io::has_study_table(text);
+  } catch (const std::exception&) {
+    return false;  // not TOML: load_model says where
+  }
+}
+
+}  // namespace
 
 Action add_validate(CLI::App& app) {
-  auto* command = app.add_subcommand("validate", "Check model files: exit 0 when all are valid, 2 otherwise");
+  auto* command =
+      app.add_subcommand("validate", "Check model and study files: exit 0 when all are valid, 2 otherwise");
   auto files = std::make_shared<std::vector<std::string>>();
   command->add_option("files", *files, "Model files (TOML)")->required();
   return [files] {
     int status = exit_ok;
     for (const auto& file : *files) {
       try {
+        if (const auto text = io::read_input_file(file); is_study(text)) {
+          const auto input = io::load_study(file);
+          const study::Plan plan(input.study);
+          std::cout << file << ": valid study (" << plan.designs() << " design variants x "
+                    << plan.sea_states() << " sea states x " << plan.realisations()
+                    << " realisations = " << plan.runs() << " runs)\n";
+          continue;
+        }
         const auto input = io::load_model(file);
         std::cout << file << ": valid (" << input.model.lines.size() << " line"
                   << (input.model.lines.size() == 1 ? "" : "s") << ", " << input.model.points.size()

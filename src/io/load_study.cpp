@@ -173,7 +173,8 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
                      "[study] (docs/input-format.md, Studies)"});
     throw InputError(std::move(diagnostics));
   }
-  const toml::table study_table = *study_node->as_table();
+  // Moved, not copied: a toml++ copy keeps no source lines, and messages need them.
+  const toml::table study_table = std::move(*root.get("study")->as_table());
   root.erase("study");
 
   // The base model first: its faults are reported with the study's, in one pass.
@@ -211,6 +212,9 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
   for (std::size_t i = 0; i < in.factors.size(); ++i) {
     const std::string key = detail::index_key("study.factors", i);
     s.factors.push_back(make_factor(in.factors[i], in.design, key, reader));
+    // The line of the factor's path key: the element table of an array of tables has no line of its own.
+    if (const auto* path = study_table.at_path("factors[" + std::to_string(i) + "].path").node())
+      s.factors.back().line = detail::line_of(*path);
     if (const auto error = detail::check_key_path(root, in.factors[i].path))
       reader.error(key + ".path", "\"" + in.factors[i].path + "\"", *error);
   }
@@ -262,10 +266,14 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
         for (std::size_t k = 0; k < point.size(); ++k)
           values += (k ? ", " : "") + s.factors[k].path + " = " + value_text(point[k]);
         for (const auto& d2 : e.diagnostics().sorted()) {
-          auto it = std::find_if(s.factors.begin(), s.factors.end(), [&](const study::Factor& f) {
-            return d2.key.starts_with(f.path.substr(0, f.path.find('.')));
-          });
-          const std::size_t line = it != s.factors.end() ? it->line : d2.line;
+          // The message goes to the line of the factor that most likely caused it: the first whose path
+          // starts in the same table as the faulty key, else the first factor.
+          const auto top = [](const std::string& path) { return path.substr(0, path.find_first_of(".[")); };
+          auto it = std::find_if(s.factors.begin(), s.factors.end(),
+                                 [&](const study::Factor& f) { return top(f.path) == top(d2.key); });
+          const std::size_t line = it != s.factors.end() ? it->line
+                                   : s.factors.empty()   ? d2.line
+                                                         : s.factors.front().line;
           diagnostics.add({file_name, line, d2.key, d2.value,
                            "in design variant " + std::to_string(d) + " (" + values + "): " + d2.message});
         }
@@ -275,6 +283,11 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
   return {std::move(s), std::move(base), std::move(models), file_name, text};
+}
+
+bool has_study_table(const std::string& text) {
+  const auto result = toml::parse(text);  // TOML_EXCEPTIONS: throws on a syntax error
+  return result.contains("study");
 }
 
 StudyInput load_study(const std::filesystem::path& file) {

@@ -7,12 +7,10 @@
 #include <string_view>
 
 #include "schema_field.hpp"
+#include "seacable/io/load_model.hpp"
 #include "seacable/model/model.hpp"
 
 namespace seacable::io {
-
-/// The whole text of an input file; InputError if it cannot be read.
-[[nodiscard]] std::string read_input_file(const std::filesystem::path& file);
 
 namespace detail {
 /// TOML syntax only; InputError with the line of a syntax error.

@@ -22,6 +22,9 @@ struct ModelInput {
 /// each naming file, line, key, value and what was expected.
 [[nodiscard]] ModelInput load_model(const std::filesystem::path& file);
 
+/// The whole text of an input file; InputError naming the file if it cannot be read.
+[[nodiscard]] std::string read_input_file(const std::filesystem::path& file);
+
 /// The same from text already in memory; `file_name` is used in messages.
 [[nodiscard]] model::Model parse_model(std::string_view text, const std::string& file_name);
 

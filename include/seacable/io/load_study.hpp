@@ -42,6 +42,9 @@ struct StudyInput {
 [[nodiscard]] StudyInput load_study(const std::filesystem::path& file);
 [[nodiscard]] StudyInput parse_study(const std::string& text, const std::string& file_name);
 
+/// Whether a file (already read) has a [study] table; false when it is not even valid TOML.
+[[nodiscard]] bool has_study_table(const std::string& text);
+
 /// The names of the run metrics a study can keep statistics of (the run table's metric columns).
 [[nodiscard]] std::vector<std::string> study_metric_names();
 
