@@ -45,6 +45,14 @@ foreach(study IN LISTS shipped_studies)
     add_test(NAME studies.simulate.${name}
              COMMAND seacable_cli simulate "${study}" -o "${CMAKE_CURRENT_BINARY_DIR}/study_${name}.h5")
     set_tests_properties(studies.simulate.${name} PROPERTIES LABELS studies)
+    # A study file is also run as a study, the way scripts/quickstart runs the default one.
+    file(READ "${study}" study_text)
+    string(FIND "${study_text}" "\n[study]" study_table)
+    if(study_table GREATER -1)
+      add_test(NAME studies.run.${name}
+               COMMAND seacable_cli run "${study}" -q --threads 2 -o "${CMAKE_CURRENT_BINARY_DIR}/run_${name}.h5")
+      set_tests_properties(studies.run.${name} PROPERTIES LABELS studies)
+    endif()
   endif()
 endforeach()
 
