@@ -1,12 +1,21 @@
 // SPDX-License-Identifier: MIT
 // Cost of the sea and the ship per run: one 3-hour realisation of crane-tip motion at 0.1 s, and wave
 // kinematics per node and time step. Issue 4's target: together under 10 % of a 50-segment cable run.
-// Run from the source root (reads studies/data/generic_ocv_rao.csv) or pass that file. Prints a table.
+// Run from the source root (reads studies/data/generic_ocv_rao.csv) or pass that file. Prints tables; the
+// last is the share of the sea and the ship in issue 3's 50-segment cable run, with the waves on and off.
+// Usage: bench_sea [rao_file] [cable_duration_s]   (600 s by default, as bench_cable)
+// Times are the thread's CPU time, less disturbed than wall time on a shared machine.
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "seacable/cable/simulation.hpp"
 #include "seacable/vessel/crane_tip_series.hpp"
 #include "seacable/vessel/rao_response.hpp"
 #include "seacable/waves/airy_waves.hpp"
@@ -15,11 +24,129 @@
 #include "seacable/waves/sea_kinematics.hpp"
 
 using namespace seacable;
-using Clock = std::chrono::steady_clock;
 
 namespace {
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
+/// CPU time of this thread [s].
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
+double since(double start) {
+  return Clock::now() - start;
+}
+
+/// Issue 3's benchmark case (bench/bench_cable.cpp): a 110 m steel wire from an anchor at (-50, 0, -100) to
+/// a fairlead at (0, 0, -5) in 100 m of water, 50 segments; here the fairlead follows the ship.
+model::Model cable_case(model::Integrator integrator, double duration) {
+  model::Model m;
+  m.environment.water_depth = 100.0;
+  m.line_types.push_back({.name = "wire",
+                          .diameter = 0.047,
+                          .mass_per_length = 7.2,
+                          .ea = 1.5701e7,
+                          .mbl = 2.0e6,
+                          .cd_normal = 1.2,
+                          .cd_tangential = 0.008,
+                          .ca_normal = 1.0});
+  m.points.push_back({.name = "anchor", .kind = model::PointKind::fixed, .position = {-50, 0, -100}});
+  m.points.push_back({.name = "fairlead",
+                      .kind = model::PointKind::prescribed,
+                      .position = {0, 0, -5},
+                      .motion = model::RegularMotion{.amplitude = {0, 0, 1.0}, .period = 8.0}});
+  m.lines.push_back({.name = "line",
+                     .line_type = "wire",
+                     .end_a = "anchor",
+                     .end_b = "fairlead",
+                     .length = 110.0,
+                     .segments = 50});
+  m.simulation = {.duration = duration,
+                  .time_step = std::nullopt,
+                  .integrator = integrator,
+                  .ramp = 16.0,
+                  .output_interval = 0.1};
+  return m;
+}
+
+/// Passes calls on to the water it wraps and records every stride-th (position, time), so that the
+/// kinematics part of a run can be replayed and timed alone. For one thread: the bench only.
+class RecordingWater final : public waves::WaterKinematics {
+ public:
+  RecordingWater(const waves::WaterKinematics& water, std::uint64_t stride)
+      : water_(water), stride_(stride) {}
+  waves::WaterMotion at(const Eigen::Vector3d& p, double t) const override {
+    if (calls_++ % stride_ == 0) calls_recorded_.push_back({p, t});
+    return water_.at(p, t);
+  }
+  double elevation(double x, double y, double t) const override { return water_.elevation(x, y, t); }
+  /// CPU time per call of `water` over the recorded calls [s].
+  [[nodiscard]] double replay(const waves::WaterKinematics& water, double& sink) const {
+    const double start = Clock::now();
+    for (const auto& [p, t] : calls_recorded_)
+      sink += water.at(p, t).velocity.x();
+    return since(start) / static_cast<double>(calls_recorded_.size());
+  }
+  [[nodiscard]] double calls() const { return static_cast<double>(calls_); }
+
+ private:
+  const waves::WaterKinematics& water_;
+  std::uint64_t stride_;
+  mutable std::uint64_t calls_ = 0;
+  mutable std::vector<std::pair<Eigen::Vector3d, double>> calls_recorded_;
+};
+
+/// The sea and the ship in the cable run: JONSWAP Hs 3 m, Tp 9 s, 100 m of water; the fairlead 5 m below
+/// the RAO reference point of the generic vessel. "still" is the same run in still water (the fairlead
+/// still on the ship); "ship" is the realisation and the crane-tip series; "kinematics" is the run's calls
+/// of the water replayed alone (a lower bound: in the run the wave arrays also compete with the solver for
+/// the cache), and "waves - still" an upper bound (it includes the solver's extra work in waves).
+/// share = (ship + kinematics) / the run in waves.
+void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
+  std::printf(
+      "\nShare of the sea and the ship in issue 3's 50-segment cable run, %g s, fairlead on the ship\n",
+      duration);
+  std::printf("%-9s %10s %9s %9s %9s %12s %10s %12s %7s %13s\n", "scheme", "components", "still s", "waves s",
+              "ship s", "kinematics s", "calls", "ns per call", "share", "upper bound");
+  const double depth = 100.0, g = 9.80665;
+  const waves::StillWater still;
+  for (const auto scheme : {model::Integrator::implicit, model::Integrator::explicit_}) {
+    for (const std::size_t n : {50u, 100u, 200u}) {
+      if (scheme == model::Integrator::explicit_ && n != 200) continue;  // 30 s a run: the 200 case only
+      waves::Discretisation d;
+      d.duration = duration;
+      d.components = n;
+      auto start = Clock::now();
+      const waves::RandomSea sea(std::make_shared<waves::Jonswap>(3.0, 9.0), waves::Spreading(), 0.0, d,
+                                 depth, g);
+      const auto components = sea.realise({1, 0, 0, 0});
+      const auto tip = std::make_shared<const vessel::SampledPointMotion>(
+          vessel::crane_tip_series(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5}, 0.1, duration));
+      const double ship_time = since(start);
+      const waves::AiryWaves waves_field(components);
+      const RecordingWater recording(waves_field, scheme == model::Integrator::explicit_ ? 16 : 1);
+      const auto model = cable_case(scheme, duration);
+      cable::SimulateOptions options{
+          .record_series = false, .steady_water = &still, .point_motions = {{1, tip}}};
+      start = Clock::now();
+      const auto calm = cable::simulate(model, still, options);
+      const double still_time = since(start);
+      start = Clock::now();
+      const auto rough = cable::simulate(model, recording, options);
+      const double waves_time = since(start);
+      const double per_call = recording.replay(waves_field, sink), kinematics = per_call * recording.calls();
+      const double share = (ship_time + kinematics) / waves_time;
+      const double upper = (ship_time + waves_time - still_time) / waves_time;
+      std::printf(
+          "%-9s %10zu %9.3f %9.3f %9.3f %12.3f %10.3g %12.0f %6.0f%% %12.0f%%%s\n", rough.integrator.c_str(),
+          n, still_time, waves_time, ship_time, kinematics, recording.calls(), 1e9 * per_call, 100.0 * share,
+          100.0 * upper,
+          rough.status == cable::RunStatus::ok && calm.status == cable::RunStatus::ok ? "" : " (diverged)");
+      sink += rough.metrics.top_tension_max + calm.metrics.top_tension_max;
+    }
+  }
 }
 }  // namespace
 
@@ -36,6 +163,7 @@ int main(int argc, char** argv) {
   }
   const vessel::ShipPlacement ship{{0, 0, 0}, 0.0};
   const Eigen::Vector3d tip(-35.0, 8.0, 25.0);
+  const double cable_duration = argc > 2 ? std::atof(argv[2]) : 600.0;
   double sink = 0.0;  // keeps the work observable
 
   std::printf("3-hour crane-tip realisation, JONSWAP Hs 3 m Tp 9 s, dt %.1f s (%zu samples x 18 series)\n",
@@ -116,6 +244,7 @@ int main(int argc, char** argv) {
     std::printf("%-12zu %18.0f %18.0f %22.0f\n", n, 1e9 * all / (51.0 * steps),
                 1e9 * shallow / (n_shallow * steps), 1e9 * deep / (n_deep * steps));
   }
+  cable_share(rao, cable_duration, sink);
   std::printf("\n(checksum %g)\n", sink);
   return 0;
 }
