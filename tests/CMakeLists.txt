@@ -65,3 +65,17 @@ add_test(NAME analysis.read_results
          COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/read_results.py" "${analysis_file}")
 set_tests_properties(analysis.read_results PROPERTIES FIXTURES_REQUIRED quickstart_h5 LABELS analysis
                      PASS_REGULAR_EXPRESSION "/model/lines: shape \\(1,\\)")
+
+# The study analysis script reads a study's results file and cross-checks its case table with its runs.
+set(analysis_study "${CMAKE_CURRENT_BINARY_DIR}/analysis_study.h5")
+add_test(NAME analysis.write_study
+         COMMAND seacable_cli run "${SEACABLE_TEST_DATA}/good/study_small.toml" -q --threads 2 -o "${analysis_study}")
+set_tests_properties(analysis.write_study PROPERTIES FIXTURES_SETUP study_h5 LABELS analysis)
+add_test(NAME analysis.study_cases
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/study_cases.py" "${analysis_study}")
+set_tests_properties(analysis.study_cases PROPERTIES FIXTURES_REQUIRED study_h5 LABELS analysis
+                     PASS_REGULAR_EXPRESSION "small: 4 cases x 6 realisations")
+
+# The Slurm template is at least valid bash (a cluster is not at hand to run it).
+add_test(NAME slurm.run_study_syntax COMMAND bash -n "${PROJECT_SOURCE_DIR}/slurm/run_study.sbatch")
+set_tests_properties(slurm.run_study_syntax PROPERTIES LABELS "studies;sanitize")

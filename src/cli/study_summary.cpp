@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -120,7 +121,7 @@ void print_study_summary(const std::filesystem::path& results, std::ostream& out
     std::snprintf(line, sizeof line,
                   "  %4lld  %-12s %5s  %5s  %7s   %3lld/%-4lld  %12s  %11s [%s, %s]  %13s   %8s  %7s\n",
                   static_cast<long long>(c.case_id), design.c_str(), number(c.hs, "%.3g").c_str(),
-                  number(c.tp, "%.3g").c_str(), number(c.heading_deg, "%.0f").c_str(),
+                  number(c.tp, "%.3g").c_str(), number(c.heading * 180.0 / std::numbers::pi, "%.0f").c_str(),
                   static_cast<long long>(c.runs_ok), static_cast<long long>(c.runs),
                   number(t.mean / 1e3).c_str(), number(t.mpm / 1e3).c_str(), number(t.mpm_low / 1e3).c_str(),
                   number(t.mpm_high / 1e3).c_str(), number(p.mean, "%.3g").c_str(),
@@ -165,9 +166,9 @@ void write_case_csv(const std::filesystem::path& results, std::ostream& out) {
     const auto values = design_values.read(static_cast<std::uint64_t>(c.design), 1);
     for (double x : values)
       out << "," << csv(x);
-    out << "," << csv(c.hs) << "," << csv(c.tp) << "," << csv(c.heading_deg) << "," << csv(c.probability)
-        << "," << c.runs << "," << c.runs_ok << "," << c.runs_failed << "," << csv(c.slack_probability) << ","
-        << csv(c.snap_probability);
+    out << "," << csv(c.hs) << "," << csv(c.tp) << "," << csv(c.heading * 180.0 / std::numbers::pi) << ","
+        << csv(c.probability) << "," << c.runs << "," << c.runs_ok << "," << c.runs_failed << ","
+        << csv(c.slack_probability) << "," << csv(c.snap_probability);
     for (std::size_t k = 0; k < v.metrics.size(); ++k) {
       const auto& st = summaries[k][i];
       for (double x : {static_cast<double>(st.count), st.mean, st.std, st.min, st.max, st.gumbel_location,

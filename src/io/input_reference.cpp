@@ -4,6 +4,7 @@
 
 #include "model_schema.hpp"
 #include "seacable/io/load_model.hpp"
+#include "study_schema.hpp"
 
 namespace seacable::io {
 namespace {
@@ -25,6 +26,7 @@ std::string code(const std::string& text) {
 std::string input_reference_markdown() {
   std::vector<detail::SectionDoc> sections;
   detail::model_schema().document("", "file", sections);
+  detail::study_schema().document("study", "optional table, study files only", sections);
   std::ostringstream md;
   for (const auto& s : sections) {
     if (s.keys.empty()) continue;

@@ -90,7 +90,7 @@ hdf5::CompoundType<CaseRow> case_row_type() {
       .add("sea_state", &CaseRow::sea_state)
       .add("hs", &CaseRow::hs, "m")
       .add("tp", &CaseRow::tp, "s")
-      .add("heading_deg", &CaseRow::heading_deg, "deg")
+      .add("heading", &CaseRow::heading, "rad")
       .add("probability", &CaseRow::probability, "1")
       .add("runs", &CaseRow::runs)
       .add("runs_ok", &CaseRow::runs_ok)
@@ -177,7 +177,7 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
   group.write_strings("design_values_text", words);
 
   struct SeaRow {
-    double hs, tp, heading_deg, probability;
+    double hs, tp, heading, probability;
   };
   std::vector<SeaRow> seas;
   if (s.sea_states.empty()) {
@@ -185,14 +185,14 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
     const bool spectrum = sea && sea->spectrum;
     seas.push_back({spectrum ? sea->spectrum->hs : NAN,
                     spectrum && sea->spectrum->tp ? *sea->spectrum->tp : NAN,
-                    spectrum ? sea->spectrum->heading * 180.0 / M_PI : NAN, 1.0});
+                    spectrum ? sea->spectrum->heading : NAN, 1.0});
   }
   for (const auto& st : s.sea_states)
-    seas.push_back({st.hs, st.tp, st.heading * 180.0 / M_PI, st.probability});
+    seas.push_back({st.hs, st.tp, st.heading, st.probability});
   const auto sea_type = hdf5::CompoundType<SeaRow>{}
                             .add("hs", &SeaRow::hs, "m")
                             .add("tp", &SeaRow::tp, "s")
-                            .add("heading_deg", &SeaRow::heading_deg, "deg")
+                            .add("heading", &SeaRow::heading, "rad")
                             .add("probability", &SeaRow::probability, "1");
   group.write_table("sea_states", sea_type, std::span<const SeaRow>(seas));
 
@@ -308,14 +308,13 @@ void StudyResults::finish(const StudyInput& input, const study::Plan& plan,
     row.sea_state = c % plan.sea_states();
     if (!s.sea_states.empty()) {
       const auto& st = s.sea_states[static_cast<std::size_t>(row.sea_state)];
-      row.hs = st.hs, row.tp = st.tp, row.heading_deg = st.heading * 180.0 / M_PI,
-      row.probability = st.probability;
+      row.hs = st.hs, row.tp = st.tp, row.heading = st.heading, row.probability = st.probability;
     } else {
       const auto& sea = input.base.sea;
       const bool spectrum = sea && sea->spectrum;
       row.hs = spectrum ? sea->spectrum->hs : NAN;
       row.tp = spectrum && sea->spectrum->tp ? *sea->spectrum->tp : NAN;
-      row.heading_deg = spectrum ? sea->spectrum->heading * 180.0 / M_PI : NAN;
+      row.heading = spectrum ? sea->spectrum->heading : NAN;
       row.probability = 1.0;
     }
     row.runs = static_cast<std::int64_t>(r);

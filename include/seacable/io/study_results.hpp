@@ -27,7 +27,7 @@ namespace seacable::io {
 /// One row per case (design variant x sea state) of /study/cases.
 struct CaseRow {
   std::int64_t case_id = 0, design = 0, sea_state = 0;
-  double hs = 0, tp = 0, heading_deg = 0, probability = 0;
+  double hs = 0, tp = 0, heading = 0, probability = 0;  ///< m, s, rad (towards), -
   std::int64_t runs = 0, runs_ok = 0, runs_failed = 0;
   double slack_probability = 0;  ///< -: share of the case's ok runs in which some segment went slack
   double snap_probability = 0;   ///< -: share of the case's ok runs with at least one snap
