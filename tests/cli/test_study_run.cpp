@@ -222,7 +222,7 @@ TEST_CASE("a study whose factor breaks a design variant exits 2 and writes nothi
 
 TEST_CASE("info summarises a study's results file and exports its case table as CSV", "[cli][study]") {
   ScratchDirectory scratch;
-  const auto study = study_copy(scratch.path, "60.0");
+  const auto study = study_copy(scratch.path, "30.0");
   const auto out = scratch.path / "r.h5";
   REQUIRE(run("run '" + study.string() + "' -q --threads 2 -o '" + out.string() + "'", scratch).status == 0);
   const auto info = run("info '" + out.string() + "'", scratch);
