@@ -25,7 +25,8 @@ constexpr double image_decay_exponent = 20.0;
 
 // The kernels below are compiled for AVX-512, AVX2 + FMA and baseline x86-64, chosen once at load time
 // for the machine (as glibc chooses its own sin and cos): 2 to 4 times faster than baseline SSE2. On one
-// machine the same variant always runs, so results do not depend on threads or ranks there.
+// machine the same variant always runs, so results do not depend on threads or ranks there. The sanitizer
+// build, which checks correctness rather than speed, keeps the baseline only (no ifunc resolvers).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define SEACABLE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
