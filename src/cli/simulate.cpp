@@ -12,8 +12,7 @@
 #include "seacable/io/load_model.hpp"
 #include "seacable/io/results_file.hpp"
 #include "seacable/io/run_output.hpp"
-#include "seacable/vessel/vessel_from_model.hpp"
-#include "seacable/waves/current.hpp"
+#include "seacable/study/run_case.hpp"
 #include "seacable/waves/sea_from_model.hpp"
 
 namespace seacable::cli {
@@ -65,31 +64,14 @@ Action add_simulate(CLI::App& app, const Invocation& invocation) {
     }
     // The sea of a single run is realisation `sea.realisation.realisation` of sea state 0, design 0.
     const model::Model& m = input.model;
-    const waves::CurrentField current(m.environment.current, m.environment.water_depth);
-    std::shared_ptr<const waves::WaterKinematics> water =
-        std::make_shared<waves::CurrentField>(m.environment.current, m.environment.water_depth);
-    waves::WaveComponents sea;
-    if (m.sea) {
-      sea = waves::realise_sea(
-          *m.sea, m.environment, m.simulation.duration,
-          waves::realisation_key(m.sea->realisation, 0,
-                                 static_cast<std::uint64_t>(m.sea->realisation.realisation), 0));
-      water = waves::make_water(*m.sea, m.environment, sea);
-    }
-    cable::SimulateOptions run_options;
-    run_options.steady_water = &current;
-    if (m.vessel) {
-      const auto* point = m.find_point(m.vessel->point);
-      const auto base = std::filesystem::path(input.path).parent_path();
-      run_options.point_motions.emplace_back(
-          static_cast<int>(point - m.points.data()),
-          vessel::make_vessel_motion(*m.vessel, base, sea, point->position, m.simulation.duration));
-    }
+    const auto settings = m.sea ? m.sea->realisation : model::WaveRealisation{};
+    const auto key = waves::realisation_key(settings, 0, static_cast<std::uint64_t>(settings.realisation), 0);
     io::ResultsFile results(
         options->output, {input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "",
                           start, 1, omp_get_max_threads()});
     std::cout << options->file << ": " << input.model.title << "\n";
-    const cable::RunResult run = cable::simulate(input.model, *water, run_options);
+    const cable::RunResult run =
+        study::run_model(m, std::filesystem::path(input.path).parent_path(), key, true);
     print_summary(run);
     auto group = results.root().create_group("run");
     io::write_run(group, input.model, run);
