@@ -3,6 +3,9 @@
 function(seacable_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                            $<$<BOOL:${SEACABLE_WERROR}>:-Werror>)
+  # No a * b + c fused into one FMA behind our backs: GCC contracts by default in C++, and only the
+  # AVX2/AVX-512 builds of the wave kernels could, so results would differ from machine to machine.
+  target_compile_options(${target} PRIVATE -ffp-contract=off)
   # GCC 12 reports false -Wrestrict overlaps inside std::string concatenation at -O2/-O3
   # (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105651); the warning stays on for other compilers.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

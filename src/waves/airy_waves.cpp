@@ -25,7 +25,8 @@ constexpr double image_decay_exponent = 20.0;
 
 // The kernels below are compiled for AVX-512, AVX2 + FMA and baseline x86-64, chosen once at load time
 // for the machine (as glibc chooses its own sin and cos): 2 to 4 times faster than baseline SSE2. On one
-// machine the same variant always runs, so results do not depend on threads or ranks there. The sanitizer
+// machine the same variant always runs, and the sums are written so that every variant gives the same bits
+// (see `lanes` below): results depend neither on threads and ranks nor on the machine. The sanitizer
 // build, which checks correctness rather than speed, keeps the baseline only (no ifunc resolvers).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 #define SEACABLE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
@@ -42,12 +43,30 @@ SEACABLE_VECTOR_CLONES void phase_kernel(std::size_t n, const double* omega, con
     detail::sin_cos(omega[j] * t - kx[j] * x - ky[j] * y + phase[j], sin_psi[j], cos_psi[j]);
 }
 
+// Sums over components keep `lanes` partial sums, component j always in partial sum j % lanes, added in
+// a fixed order at the end. Every operation is then an IEEE operation on one lane (ISO C++ mode contracts
+// no a * b + c into an FMA), so the AVX-512, AVX2 and baseline builds give the same bits: a sea is
+// identical on every machine of a cluster, not only on every thread. (`omp simd reduction` would let each
+// build reassociate the sum by its own vector width.)
+constexpr std::size_t lanes = 8;
+
+/// The fixed-order total of `lanes` partial sums.
+inline double total(const double (&partial)[lanes]) {
+  return ((partial[0] + partial[1]) + (partial[2] + partial[3])) +
+         ((partial[4] + partial[5]) + (partial[6] + partial[7]));
+}
+
 SEACABLE_VECTOR_CLONES double dot_kernel(std::size_t n, const double* a, const double* b) {
-  double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-  for (std::size_t j = 0; j < n; ++j)
-    sum += a[j] * b[j];
-  return sum;
+  double partial[lanes] = {};
+  std::size_t j = 0;
+  for (; j + lanes <= n; j += lanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < lanes; ++l)
+      partial[l] += a[j + l] * b[j + l];
+  }
+  for (std::size_t l = 0; j + l < n; ++l)
+    partial[l] += a[j + l] * b[j + l];
+  return total(partial);
 }
 
 /// Per-component arrays of the kinematics sum, from the first component summed.
@@ -60,9 +79,9 @@ struct SumTerms {
 template <bool image>
 [[gnu::always_inline]] inline void sum_kernel_body(std::size_t n, const SumTerms& in, double zs,
                                                    double* out) {
-  double uh_x = 0.0, uh_y = 0.0, w = 0.0, ah_x = 0.0, ah_y = 0.0, aw = 0.0;
-#pragma omp simd reduction(+ : uh_x, uh_y, w, ah_x, ah_y, aw)
-  for (std::size_t j = 0; j < n; ++j) {
+  double uh_x[lanes] = {}, uh_y[lanes] = {}, w[lanes] = {}, ah_x[lanes] = {}, ah_y[lanes] = {},
+         aw[lanes] = {};
+  const auto add = [&](std::size_t j, std::size_t l) {
     const double e = detail::exp_nonpositive(in.k[j] * zs);
     double fc = e, fs = e;
     if constexpr (image) {
@@ -71,14 +90,22 @@ template <bool image>
     }
     const double horizontal_u = in.a_omega[j] * fc * in.cos_psi[j];
     const double horizontal_a = -in.a_omega2[j] * fc * in.sin_psi[j];
-    uh_x += horizontal_u * in.cos_heading[j];
-    uh_y += horizontal_u * in.sin_heading[j];
-    ah_x += horizontal_a * in.cos_heading[j];
-    ah_y += horizontal_a * in.sin_heading[j];
-    w -= in.a_omega[j] * fs * in.sin_psi[j];
-    aw -= in.a_omega2[j] * fs * in.cos_psi[j];
+    uh_x[l] += horizontal_u * in.cos_heading[j];
+    uh_y[l] += horizontal_u * in.sin_heading[j];
+    ah_x[l] += horizontal_a * in.cos_heading[j];
+    ah_y[l] += horizontal_a * in.sin_heading[j];
+    w[l] -= in.a_omega[j] * fs * in.sin_psi[j];
+    aw[l] -= in.a_omega2[j] * fs * in.cos_psi[j];
+  };
+  std::size_t j = 0;
+  for (; j + lanes <= n; j += lanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < lanes; ++l)
+      add(j + l, l);
   }
-  const double sums[6] = {uh_x, uh_y, w, ah_x, ah_y, aw};
+  for (std::size_t l = 0; j + l < n; ++l)
+    add(j + l, l);
+  const double sums[6] = {total(uh_x), total(uh_y), total(w), total(ah_x), total(ah_y), total(aw)};
   for (int i = 0; i < 6; ++i)
     out[i] += sums[i];
 }
