@@ -12,6 +12,7 @@
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/cable/payout.hpp"
 #include "seacable/winch/drum.hpp"
+#include "seacable/winch/heave_controller.hpp"
 #include "seacable/winch/passive_compensator.hpp"
 
 namespace seacable::cable {
@@ -56,7 +57,32 @@ struct DrumWinch {
   int line;
   winch::Drum drum;
   std::shared_ptr<SteppedLength> length;
+  int tip_point = -1;                                ///< the point at the line's end B
+  std::optional<winch::HeaveController> controller{};  ///< active heave compensation
 };
+
+/// The node of a model point (node indices change when a winch end is regridded).
+int node_of_point(const Discretisation& d, int point) {
+  for (std::size_t i = 0; i < d.nodes.size(); ++i)
+    if (d.nodes[i].point == point) return static_cast<int>(i);
+  return -1;
+}
+
+int point_index(const model::Model& m, const std::string& name) {
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    if (m.points[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+/// The model with its heave compensation (active winch control, passive compensator) taken out: the
+/// reference of the heave reduction factor.
+model::Model without_compensation(model::Model m) {
+  for (auto& l : m.lines)
+    if (l.winch && l.winch->control == model::WinchControl::active) l.winch.reset();
+  m.compensator.reset();
+  m.simulation.heave_reference = false;
+  return m;
+}
 
 /// An upper bound of the length a drum can pay out to over the run [m], for sizing the recorded series.
 double longest_drum_length(const model::Winch& w, const winch::Drum& drum, double duration) {
@@ -69,6 +95,7 @@ double longest_drum_length(const model::Winch& w, const winch::Drum& drum, doubl
       if (w.final_length) return std::max(initial, *w.final_length);
       return initial + w.speed * duration;
     case model::WinchControl::tension:
+    case model::WinchControl::active:
       break;
   }
   double paid = drum.radius() * w.max_speed / w.gear_ratio * duration;
@@ -110,12 +137,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       system.add_winch(static_cast<int>(li), length);
       drums.push_back({static_cast<int>(li),
                        winch::Drum(*line.winch, model.find_line_type(line.line_type)->diameter, line.length),
-                       length});
+                       length, point_index(model, line.end_b)});
       length_line = static_cast<int>(li);
     }
   }
   // A passive compensator at a line's end B: its stroke lengthens the line (set after statics).
-  int compensator_line = -1, compensator_tip = -1;
+  int compensator_line = -1;
   std::shared_ptr<SteppedLength> compensator_length;
   if (model.compensator) {
     for (std::size_t li = 0; li < model.lines.size(); ++li)
@@ -123,10 +150,6 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     const model::Line& line = model.lines[static_cast<std::size_t>(compensator_line)];
     compensator_length = std::make_shared<SteppedLength>(line.length);
     system.add_winch(compensator_line, compensator_length);
-    const model::Point* tip = model.find_point(line.end_b);
-    for (std::size_t i = 0; i < d.nodes.size(); ++i)
-      if (d.nodes[i].point >= 0 && &model.points[static_cast<std::size_t>(d.nodes[i].point)] == tip)
-        compensator_tip = static_cast<int>(i);
   }
 
   result.explicit_step_limit = explicit_step_limit(model);
@@ -156,6 +179,10 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       }
   if (!settings.time_step) dt = fit_step(dt, settings.output_interval);
   result.time_step = dt;
+  for (auto& dw : drums)
+    if (const auto& c = model.lines[static_cast<std::size_t>(dw.line)].winch->controller;
+        c && model.lines[static_cast<std::size_t>(dw.line)].winch->control == model::WinchControl::active)
+      dw.controller.emplace(*c, dt);
 
   const auto make_integrator = [&]() -> std::unique_ptr<Integrator> {
     if (explicit_scheme) return std::make_unique<SymplecticEuler>();
@@ -184,6 +211,11 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   }
   result.static_top_tension = system.end_tension(0, true, result.statics.tension);
   std::optional<winch::PassiveCompensator> compensator;
+  const int compensator_point =
+      model.compensator
+          ? point_index(model, model.lines[static_cast<std::size_t>(compensator_line)].end_b)
+          : -1;
+  double heave_sum = 0.0, heave_squares = 0.0, heave_time = 0.0, speed_squares = 0.0, heave_max = 0.0;
   double stroke_min = std::numeric_limits<double>::infinity(), stroke_max = -stroke_min;
   if (model.compensator)
     compensator.emplace(*model.compensator,
@@ -268,14 +300,37 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       advance(*integrator, system, state, dt, loads, 0, result.substeps);
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);
+      const bool counted = state.t >= settings.metrics_start();
+      if (payload >= 0 && counted) {
+        const int f = d.nodes[static_cast<std::size_t>(payload)].free_index;
+        const double heave = state.x(2, f) - payload_static.z();
+        heave_sum += heave * dt, heave_squares += heave * heave * dt, heave_time += dt;
+        heave_max = std::max(heave_max, std::abs(heave));
+      }
       for (auto& dw : drums) {
+        if (dw.controller) {
+          winch::HeaveMeasurement m;
+          if (payload >= 0) {
+            const int f = d.nodes[static_cast<std::size_t>(payload)].free_index;
+            m.payload_heave = state.x(2, f) - payload_static.z();
+            m.payload_velocity = state.v(2, f);
+          }
+          const int tip = node_of_point(d, dw.tip_point);
+          m.tip_heave = system.node_positions()(2, tip) -
+                        d.nodes[static_cast<std::size_t>(tip)].initial_position.z();
+          m.tip_velocity = system.node_velocities()(2, tip);
+          const double initial = model.lines[static_cast<std::size_t>(dw.line)].length;
+          dw.drum.set_reference(
+              dw.controller->speed_reference(m, dw.drum.length() + dw.drum.line_speed() * dt - initial));
+        }
+        if (counted) speed_squares += dw.drum.line_speed() * dw.drum.line_speed() * dt;
         dw.drum.step(state.t, dt, system.end_tension(dw.line, true, loads.tension));
         dw.length->set(state.t, dw.drum.length(), dw.drum.line_speed());
         recorder.record_winch(dw.drum.drum_speed(), dw.drum.motor_torque(), dw.drum.motor_power());
       }
       if (compensator) {
         const bool hit = compensator->step(dt, system.end_tension(compensator_line, true, loads.tension),
-                                           system.node_velocities()(2, compensator_tip));
+                                           system.node_velocities()(2, node_of_point(d, compensator_point)));
         const double offset = compensator->stroke() - compensator->static_stroke();
         const double initial = model.lines[static_cast<std::size_t>(compensator_line)].length;
         compensator_length->set(state.t, initial + offset, compensator->stroke_rate());
@@ -314,6 +369,25 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   result.metrics = recorder.finish();
   result.metrics.compensator_end_stop_hits = end_stop_hits;
   if (stroke_max >= stroke_min) result.metrics.compensator_stroke_used = stroke_max - stroke_min;
+  result.metrics.payload_heave_max = heave_max;
+  if (heave_time > 0.0) {
+    const double mean = heave_sum / heave_time;
+    result.metrics.payload_heave_std = std::sqrt(std::max(0.0, heave_squares / heave_time - mean * mean));
+    if (!drums.empty()) result.metrics.winch_speed_rms = std::sqrt(speed_squares / heave_time);
+  }
+  const auto active = [](const model::Line& l) {
+    return l.winch && l.winch->control == model::WinchControl::active;
+  };
+  const bool compensated =
+      model.compensator || std::any_of(model.lines.begin(), model.lines.end(), active);
+  if (settings.heave_reference && compensated && result.status == RunStatus::ok) {
+    SimulateOptions reference_options = options;
+    reference_options.record_series = false;
+    const RunResult reference = simulate(without_compensation(model), water, reference_options);
+    if (reference.status == RunStatus::ok && result.metrics.payload_heave_std > 0.0)
+      result.metrics.heave_reduction_factor =
+          reference.metrics.payload_heave_std / result.metrics.payload_heave_std;
+  }
   const auto has_winch = [](const model::Line& l) { return l.payout || l.winch; };
   if (std::any_of(model.lines.begin(), model.lines.end(), has_winch)) {
     double length = 0.0;

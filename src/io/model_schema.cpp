@@ -267,7 +267,76 @@ TableSchema<Payout> payout_schema() {
   return s;
 }
 
-TableSchema<Winch> winch_schema() {
+TableSchema<HeaveController> controller_schema() {
+  TableSchema<HeaveController> s(
+      "Active heave compensation through the winch (control = \"active\"): the law's commanded payout from "
+      "the payload's heave (and the crane tip's, fed forward), followed by the winch as a first-order lag "
+      "after a delay (docs/winch-and-compensation.md).");
+  s.choice("law", &HeaveController::law, {{"pid", ControlLaw::pid}, {"lqr", ControlLaw::lqr}})
+      .doc("PID on the payload heave, or LQR on the fitted model a z'' + b z' + z = z_tip - payout")
+      .example("\"lqr\"");
+  s.key("kp", &HeaveController::kp).unit("m/m").doc("PID: payout per metre of payload heave").example("2.0");
+  s.key("ki", &HeaveController::ki).unit("1/s").doc("PID: payout per metre second of heave").example("0.1");
+  s.key("kd", &HeaveController::kd).unit("s").doc("PID: payout per m/s of heave velocity").example("1.0");
+  s.key("feed_forward", &HeaveController::feed_forward)
+      .unit("-")
+      .at_least(0)
+      .at_most(1)
+      .doc("Share of the crane tip's measured heave (and its rate) fed forward to the payout")
+      .example("1.0");
+  s.key("bandwidth", &HeaveController::bandwidth)
+      .unit("rad/s")
+      .greater_than(0)
+      .doc("K of the winch lag u' = K (u0 - u): how fast the payout follows the command")
+      .example("5");
+  s.key("delay", &HeaveController::delay)
+      .unit("s")
+      .at_least(0)
+      .at_most(10)
+      .doc("Sensor and actuator delay of the command (rounded up to whole steps)")
+      .example("0.2");
+  s.key("max_acceleration", &HeaveController::max_acceleration)
+      .unit("m/s^2")
+      .greater_than(0)
+      .default_text("none")
+      .doc("Limit of the commanded line acceleration")
+      .example("2.0");
+  s.key("model_a", &HeaveController::model_a)
+      .unit("s^2")
+      .greater_than(0)
+      .default_text("required for lqr")
+      .doc("LQR model's a: about (M + Ma + mL/3) / (EA/L), the squared reciprocal of the natural frequency")
+      .example("7.34");
+  s.key("model_b", &HeaveController::model_b)
+      .unit("s")
+      .at_least(0)
+      .default_text("required for lqr")
+      .doc("LQR model's b: 2 zeta sqrt(a)")
+      .example("0.19");
+  s.key("q_heave", &HeaveController::q_heave)
+      .unit("1/(m^2 s)")
+      .at_least(0)
+      .doc("LQR weight of the payload heave")
+      .example("1.0");
+  s.key("q_velocity", &HeaveController::q_velocity)
+      .unit("s/m^2")
+      .at_least(0)
+      .doc("LQR weight of the heave velocity")
+      .example("0.0");
+  s.key("q_payout", &HeaveController::q_payout)
+      .unit("1/(m^2 s)")
+      .at_least(0)
+      .doc("LQR weight of the payout")
+      .example("0.0");
+  s.key("r", &HeaveController::r)
+      .unit("1/(m^2 s)")
+      .greater_than(0)
+      .doc("LQR weight of the commanded payout (control effort)")
+      .example("1.0e-3");
+  return s;
+}
+
+TableSchema<Winch> winch_schema(const TableSchema<HeaveController>& controller) {
   TableSchema<Winch> s(
       "A drum winch at end B, instead of a prescribed payout: the line tension loads the drum, the drum's "
       "rotation pays out (or hauls in) the line; drum, gearbox, motor, brake and the drive's control "
@@ -341,8 +410,10 @@ TableSchema<Winch> winch_schema() {
   s.choice("control", &Winch::control,
            {{"speed", WinchControl::speed},
             {"length", WinchControl::length},
-            {"tension", WinchControl::tension}})
-      .doc("What the drive follows: a payout speed profile, a target length, or a constant tension")
+            {"tension", WinchControl::tension},
+            {"active", WinchControl::active}})
+      .doc("What the drive follows: a payout speed profile, a target length, a constant tension, or the "
+           "active heave compensation of [lines.winch.controller]")
       .example("\"tension\"");
   s.key("speed", &Winch::speed)
       .unit("m/s")
@@ -383,6 +454,7 @@ TableSchema<Winch> winch_schema() {
       .at_least(0)
       .doc("Tension control: the drum is held while the tension is within this of the set tension")
       .example("5000");
+  s.optional_table("controller", &Winch::controller, controller);
   return s;
 }
 
@@ -561,6 +633,10 @@ TableSchema<SimulationSettings> simulation_schema() {
           "step "
           "cannot resolve, 1 is free of numerical damping")
       .example("0.5");
+  s.key("heave_reference", &SimulationSettings::heave_reference)
+      .doc("Also run the model without heave compensation in the same water, for heave_reduction_factor "
+           "(twice the cost)")
+      .example("true");
   s.key("statistics_start", &SimulationSettings::statistics_start)
       .unit("s")
       .at_least(0)
@@ -579,7 +655,8 @@ struct ModelSchemas {
   TableSchema<RegularMotion> motion = motion_schema();
   TableSchema<Point> point = point_schema(motion);
   TableSchema<Payout> payout = payout_schema();
-  TableSchema<Winch> winch = winch_schema();
+  TableSchema<HeaveController> controller = controller_schema();
+  TableSchema<Winch> winch = winch_schema(controller);
   TableSchema<Compensator> compensator = compensator_schema();
   TableSchema<Line> line = line_schema(payout, winch);
   TableSchema<Buoy> buoy = buoy_schema();

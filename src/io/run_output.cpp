@@ -44,7 +44,11 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("winch_max_power", &M::winch_max_power, "W")
       .add("winch_payout", &M::winch_payout, "m")
       .add("compensator_stroke_used", &M::compensator_stroke_used, "m")
-      .add("compensator_end_stop_hits", &M::compensator_end_stop_hits, "");
+      .add("compensator_end_stop_hits", &M::compensator_end_stop_hits, "")
+      .add("payload_heave_std", &M::payload_heave_std, "m")
+      .add("payload_heave_max", &M::payload_heave_max, "m")
+      .add("winch_speed_rms", &M::winch_speed_rms, "m/s")
+      .add("heave_reduction_factor", &M::heave_reduction_factor, "1");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {

@@ -216,6 +216,11 @@ class Checker {
       add(key("winch.target_length"), "", "a target length for control = \"length\"");
     if (w.control == WinchControl::tension && !w.tension)
       add(key("winch.tension"), "", "a set tension for control = \"tension\"");
+    if (w.control == WinchControl::active && !w.controller)
+      add(key("winch.control"), "\"active\"", "a [lines.winch.controller] for control = \"active\"");
+    if (w.controller && w.controller->law == ControlLaw::lqr &&
+        !(w.controller->model_a > 0.0 && w.controller->model_b >= 0.0))
+      add(key("winch.controller.law"), "\"lqr\"", "model_a and model_b for law = \"lqr\"");
     if (w.control == WinchControl::length && !(std::abs(w.speed) > 0.0))
       add(key("winch.speed"), number(w.speed), "a non-zero approach speed for control = \"length\"");
     for (const auto& b : model_.buoys)

@@ -46,6 +46,7 @@ double Drum::stable_step(double segment_stiffness) const noexcept {
 }
 
 double Drum::reference_speed(double t) const {
+  if (w_.control == model::WinchControl::active) return external_reference_;
   if (t < w_.start_time) return 0.0;
   const double ramp = w_.acceleration * (t - w_.start_time);
   if (w_.control == model::WinchControl::length) {
@@ -120,7 +121,7 @@ void Drum::step(double t, double dt, double tension) {
     if (w_.control == model::WinchControl::speed && w_.final_length && t >= w_.start_time &&
         (*w_.final_length - length_) * sign(w_.speed) <= 0.0)
       stopped_ = true;
-    if (reference != 0.0)
+    if (reference != 0.0 || w_.control == model::WinchControl::active)
       braked_ = false;
     else if (std::abs(line_speed()) < stop_speed)
       braked_ = true;

@@ -30,6 +30,12 @@ struct RunMetrics {
   double winch_payout = 0;  ///< m: change of the winch line's unstretched length (< 0 hauled in); also payout
   double compensator_stroke_used = 0;         ///< m: range of the compensator's stroke after the ramp
   std::int64_t compensator_end_stop_hits = 0;  ///< contacts with either end stop after the ramp
+  double payload_heave_std = 0;  ///< m: standard deviation of the payload's heave after the ramp
+  double payload_heave_max = 0;  ///< m: largest heave of the payload from its static position after the ramp
+  double winch_speed_rms = 0;    ///< m/s: root mean square of drum winch line speed after the ramp (effort)
+  /// -: payload heave std without compensation over that with it, in the same water (with
+  /// simulation.heave_reference; 0 otherwise)
+  double heave_reduction_factor = 0;
 };
 
 /// Accumulates RunMetrics step by step, without allocating.

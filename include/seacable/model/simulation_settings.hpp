@@ -21,6 +21,9 @@ struct SimulationSettings {
   /// ramp and the start-up transient; none = the end of the ramp.
   std::optional<double> statistics_start{};
   [[nodiscard]] double metrics_start() const { return statistics_start.value_or(ramp); }
+  /// Also run the model without heave compensation (active control and passive compensator) in the same
+  /// water, for the heave_reduction_factor metric: twice the cost.
+  bool heave_reference = false;
 };
 
 }  // namespace seacable::model

@@ -30,6 +30,8 @@ class Drum {
   /// Motor shaft power [W]: > 0 when the motor drives, < 0 when the load drives it (lowering).
   [[nodiscard]] double motor_power() const noexcept;
   [[nodiscard]] bool braked() const noexcept { return braked_; }
+  /// Active control: the line speed the drive follows from the next step [m/s] (the heave controller's).
+  void set_reference(double line_speed) noexcept { external_reference_ = line_speed; }
 
   /// Advances the drum by dt to time t: the line length by line_speed() dt (as the cable step did), then
   /// the drum speed under `tension`, the line tension at end B at time t [N].
@@ -60,6 +62,7 @@ class Drum {
       0.0;                ///< m/s: the profile's speed at the last step (acceleration feed-forward)
   bool braked_ = true;    ///< held by the brake (or, without one, by the speed loop at zero)
   bool stopped_ = false;  ///< speed control: the final length has been reached
+  double external_reference_ = 0.0;  ///< m/s: active control's line speed
 };
 
 }  // namespace seacable::winch
