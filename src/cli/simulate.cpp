@@ -36,6 +36,9 @@ void print_summary(const cable::RunResult& r) {
   if (m.winch_max_drum_speed > 0.0 || m.winch_payout != 0.0)
     std::printf("  winch: payout %.4g m, max drum speed %.3g rad/s, motor torque %.4g N m, power %.4g kW\n",
                 m.winch_payout, m.winch_max_drum_speed, m.winch_max_motor_torque, m.winch_max_power / 1e3);
+  if (m.heave_reduction_factor > 0.0 || m.winch_speed_rms > 0.0 || m.compensator_stroke_used > 0.0)
+    std::printf("  payload heave: std %.3g m, max %.3g m; reduction factor %.3g; winch speed rms %.3g m/s\n",
+                m.payload_heave_std, m.payload_heave_max, m.heave_reduction_factor, m.winch_speed_rms);
   if (m.compensator_stroke_used > 0.0)
     std::printf("  compensator: stroke used %.3g m, %lld end-stop hits\n", m.compensator_stroke_used,
                 static_cast<long long>(m.compensator_end_stop_hits));
