@@ -90,7 +90,7 @@ std::complex<double> harmonic(const std::vector<double>& t, const Eigen::VectorX
 }  // namespace
 
 TEST_CASE("passive compensator: payload over crane-tip heave matches the two-degree-of-freedom model",
-          "[winch][compensator]") {
+          "[winch][compensator][slow]") {
   // Analytic reference: piston m_p between the gas spring k = n p A^2 / V (and the damper c) to the tip and
   // the cable spring EA/L to the payload M + Ma (+ a third of the line's mass, Rayleigh):
   //   [k + k_c + i w c - m_p w^2, -k_c; -k_c, k_c - M w^2] [X_p; X] = [(k + i w c) X_0; 0].
@@ -148,7 +148,7 @@ TEST_CASE("passive compensator: gas law and static stroke", "[winch][compensator
 }
 
 TEST_CASE("passive compensator: exceeding the stroke hits the end stops with a tension spike",
-          "[winch][compensator]") {
+          "[winch][compensator][slow]") {
   // 0.2 m of heave at 6 s (near the compensated natural period, 5.6 s) against 3 m of stroke, then 1.6 m.
   model::Model m = compensated_lift(2.0 * std::numbers::pi / 6.0, 0.2);
   m.simulation.duration = 60.0;
