@@ -268,15 +268,18 @@ class Checker {
 
   void sea_and_vessel() {
     if (model_.sea)
-      for (auto& f : check(*model_.sea, "sea")) findings_.push_back(std::move(f));
+      for (auto& f : check(*model_.sea, "sea"))
+        findings_.push_back(std::move(f));
     if (!model_.vessel) return;
     const Vessel& v = *model_.vessel;
-    for (auto& f : check(v, "vessel")) findings_.push_back(std::move(f));
+    for (auto& f : check(v, "vessel"))
+      findings_.push_back(std::move(f));
     reference("vessel.point", v.point, model_.points, "points");
     if (const Point* p = model_.find_point(v.point)) {
       if (p->kind != PointKind::prescribed)
         add("vessel.point", quoted(v.point), "a prescribed point (the vessel moves it)");
-      if (p->motion) add("vessel.point", quoted(v.point), "a point without its own [points.motion]: the vessel moves it");
+      if (p->motion)
+        add("vessel.point", quoted(v.point), "a point without its own [points.motion]: the vessel moves it");
     }
     if (!v.rao_file.empty() && !model_.sea)
       add("vessel.rao_file", quoted(v.rao_file), "a [sea] for the RAOs to respond to");
