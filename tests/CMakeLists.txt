@@ -79,3 +79,16 @@ set_tests_properties(analysis.study_cases PROPERTIES FIXTURES_REQUIRED study_h5 
 # The Slurm template is at least valid bash (a cluster is not at hand to run it).
 add_test(NAME slurm.run_study_syntax COMMAND bash -n "${PROJECT_SOURCE_DIR}/slurm/run_study.sbatch")
 set_tests_properties(slurm.run_study_syntax PROPERTIES LABELS "studies;sanitize")
+
+# The batch API on several ranks: rows in order and identical on every rank (a program, not Catch2,
+# because it must run under mpirun; Open MPI needs the two variables to run as root, as CI does).
+if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
+  add_executable(mpi_submit_check study/mpi_submit_check.cpp)
+  target_link_libraries(mpi_submit_check PRIVATE seacable MPI::MPI_CXX)
+  seacable_target_options(mpi_submit_check)
+  add_test(NAME study.mpi_submit_on_3_ranks
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 --oversubscribe $<TARGET_FILE:mpi_submit_check>)
+  set_tests_properties(study.mpi_submit_on_3_ranks PROPERTIES LABELS study
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                       PASS_REGULAR_EXPRESSION "2 batches of 97 runs: ok")
+endif()
