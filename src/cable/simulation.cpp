@@ -57,7 +57,7 @@ struct DrumWinch {
   int line;
   winch::Drum drum;
   std::shared_ptr<SteppedLength> length;
-  int tip_point = -1;                                ///< the point at the line's end B
+  int tip_point = -1;                                  ///< the point at the line's end B
   std::optional<winch::HeaveController> controller{};  ///< active heave compensation
 };
 
@@ -141,15 +141,21 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       length_line = static_cast<int>(li);
     }
   }
-  // A passive compensator at a line's end B: its stroke lengthens the line (set after statics).
+  // A passive compensator at a line's end B: its stroke lengthens the line (set after statics). On a line
+  // with a drum winch (passive plus active) the two length changes add in the drum's variable length.
   int compensator_line = -1;
   std::shared_ptr<SteppedLength> compensator_length;
+  bool compensator_on_drum = false;
   if (model.compensator) {
     for (std::size_t li = 0; li < model.lines.size(); ++li)
       if (model.lines[li].name == model.compensator->line) compensator_line = static_cast<int>(li);
-    const model::Line& line = model.lines[static_cast<std::size_t>(compensator_line)];
-    compensator_length = std::make_shared<SteppedLength>(line.length);
-    system.add_winch(compensator_line, compensator_length);
+    compensator_on_drum = std::any_of(drums.begin(), drums.end(),
+                                      [&](const DrumWinch& dw) { return dw.line == compensator_line; });
+    if (!compensator_on_drum) {
+      const model::Line& line = model.lines[static_cast<std::size_t>(compensator_line)];
+      compensator_length = std::make_shared<SteppedLength>(line.length);
+      system.add_winch(compensator_line, compensator_length);
+    }
   }
 
   result.explicit_step_limit = explicit_step_limit(model);
@@ -198,8 +204,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       lines.push_back(s.line);
     return lines;
   };
-  MetricsRecorder recorder(segment_lines(), static_cast<int>(model.lines.size()),
-                           settings.metrics_start());
+  MetricsRecorder recorder(segment_lines(), static_cast<int>(model.lines.size()), settings.metrics_start());
   Loads loads = system.make_loads();
 
   try {
@@ -212,9 +217,8 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   result.static_top_tension = system.end_tension(0, true, result.statics.tension);
   std::optional<winch::PassiveCompensator> compensator;
   const int compensator_point =
-      model.compensator
-          ? point_index(model, model.lines[static_cast<std::size_t>(compensator_line)].end_b)
-          : -1;
+      model.compensator ? point_index(model, model.lines[static_cast<std::size_t>(compensator_line)].end_b)
+                        : -1;
   double heave_sum = 0.0, heave_squares = 0.0, heave_time = 0.0, speed_squares = 0.0, heave_max = 0.0;
   double stroke_min = std::numeric_limits<double>::infinity(), stroke_max = -stroke_min;
   if (model.compensator)
@@ -244,6 +248,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       for (int k = 0; k <= 1000; ++k)
         longest = std::max(longest, w.schedule->length(settings.duration * k / 1000.0));
     const double initial = w.schedule->length(0.0);
+    if (w.line == compensator_line) longest = std::max(longest, initial) + model.compensator->stroke;
     if (longest > initial)
       max_segments += static_cast<Eigen::Index>(std::ceil((longest - initial) / w.nominal_length)) + 2;
   }
@@ -307,6 +312,23 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
         heave_sum += heave * dt, heave_squares += heave * heave * dt, heave_time += dt;
         heave_max = std::max(heave_max, std::abs(heave));
       }
+      // The compensator's stroke beyond its static stroke, and its rate: the line length it adds.
+      double stroke_offset = 0.0, stroke_rate = 0.0;
+      if (compensator) {
+        const bool hit = compensator->step(dt, system.end_tension(compensator_line, true, loads.tension),
+                                           system.node_velocities()(2, node_of_point(d, compensator_point)));
+        stroke_offset = compensator->stroke() - compensator->static_stroke();
+        stroke_rate = compensator->stroke_rate();
+        if (compensator_length) {
+          const double initial = model.lines[static_cast<std::size_t>(compensator_line)].length;
+          compensator_length->set(state.t, initial + stroke_offset, stroke_rate);
+        }
+        if (state.t >= settings.metrics_start()) {
+          stroke_min = std::min(stroke_min, compensator->stroke());
+          stroke_max = std::max(stroke_max, compensator->stroke());
+          if (hit) ++result.metrics.compensator_end_stop_hits;
+        }
+      }
       for (auto& dw : drums) {
         if (dw.controller) {
           winch::HeaveMeasurement m;
@@ -316,8 +338,8 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
             m.payload_velocity = state.v(2, f);
           }
           const int tip = node_of_point(d, dw.tip_point);
-          m.tip_heave = system.node_positions()(2, tip) -
-                        d.nodes[static_cast<std::size_t>(tip)].initial_position.z();
+          m.tip_heave =
+              system.node_positions()(2, tip) - d.nodes[static_cast<std::size_t>(tip)].initial_position.z();
           m.tip_velocity = system.node_velocities()(2, tip);
           const double initial = model.lines[static_cast<std::size_t>(dw.line)].length;
           dw.drum.set_reference(
@@ -325,20 +347,11 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
         }
         if (counted) speed_squares += dw.drum.line_speed() * dw.drum.line_speed() * dt;
         dw.drum.step(state.t, dt, system.end_tension(dw.line, true, loads.tension));
-        dw.length->set(state.t, dw.drum.length(), dw.drum.line_speed());
+        if (compensator_on_drum && dw.line == compensator_line)
+          dw.length->set(state.t, dw.drum.length() + stroke_offset, dw.drum.line_speed() + stroke_rate);
+        else
+          dw.length->set(state.t, dw.drum.length(), dw.drum.line_speed());
         recorder.record_winch(dw.drum.drum_speed(), dw.drum.motor_torque(), dw.drum.motor_power());
-      }
-      if (compensator) {
-        const bool hit = compensator->step(dt, system.end_tension(compensator_line, true, loads.tension),
-                                           system.node_velocities()(2, node_of_point(d, compensator_point)));
-        const double offset = compensator->stroke() - compensator->static_stroke();
-        const double initial = model.lines[static_cast<std::size_t>(compensator_line)].length;
-        compensator_length->set(state.t, initial + offset, compensator->stroke_rate());
-        if (state.t >= settings.metrics_start()) {
-          stroke_min = std::min(stroke_min, compensator->stroke());
-          stroke_max = std::max(stroke_max, compensator->stroke());
-          if (hit) ++result.metrics.compensator_end_stop_hits;
-        }
       }
       bool regridded = false;
       for (const auto& w : system.winches())
@@ -378,8 +391,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   const auto active = [](const model::Line& l) {
     return l.winch && l.winch->control == model::WinchControl::active;
   };
-  const bool compensated =
-      model.compensator || std::any_of(model.lines.begin(), model.lines.end(), active);
+  const bool compensated = model.compensator || std::any_of(model.lines.begin(), model.lines.end(), active);
   if (settings.heave_reference && compensated && result.status == RunStatus::ok) {
     SimulateOptions reference_options = options;
     reference_options.record_series = false;

@@ -234,8 +234,11 @@ class Checker {
     reference("compensator.line", c.line, model_.lines, "lines");
     const Line* l = model_.find_line(c.line);
     if (l == nullptr) return;
-    if (l->payout || l->winch)
-      add("compensator.line", quoted(c.line), "a line without a winch (a compensator with a winch: not yet)");
+    // With a [lines.winch] (passive plus active) the stroke and the drum's payout add; a prescribed payout
+    // would need the same sum of lengths and is not combined.
+    if (l->payout)
+      add("compensator.line", quoted(c.line),
+          "a line without [lines.payout] (a compensator combines with a [lines.winch] only)");
     if (const Point* b = model_.find_point(l->end_b); b != nullptr && b->kind == PointKind::free)
       add("compensator.line", quoted(c.line), "a line whose end B is a fixed or prescribed point");
     for (const auto& b : model_.buoys)
