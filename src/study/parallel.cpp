@@ -8,6 +8,25 @@
 #ifdef SEACABLE_WITH_MPI
 #include <mpi.h>
 #endif
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
+namespace {
+/// Open MPI keeps what MPI_Init allocates until exit, in plug-ins it unloads at MPI_Finalize (so a
+/// suppression by library name cannot match them): the sanitizer build leaves those allocations out of
+/// its leak check, and only those.
+struct MpiAllocationsAreNotOurs {
+#if defined(__SANITIZE_ADDRESS__)
+  MpiAllocationsAreNotOurs() {
+    __lsan_disable();
+  }
+  ~MpiAllocationsAreNotOurs() {
+    __lsan_enable();
+  }
+#endif
+};
+}  // namespace
 
 namespace seacable::study {
 
@@ -24,6 +43,7 @@ MpiSession::MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (initialised == 0) {
+    [[maybe_unused]] const MpiAllocationsAreNotOurs scope;
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
     if (provided < MPI_THREAD_FUNNELED) throw std::runtime_error("MPI does not provide MPI_THREAD_FUNNELED");
@@ -36,7 +56,10 @@ MpiSession::MpiSession([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv
 
 MpiSession::~MpiSession() {
 #ifdef SEACABLE_WITH_MPI
-  if (initialised_here_) MPI_Finalize();
+  if (initialised_here_) {
+    [[maybe_unused]] const MpiAllocationsAreNotOurs scope;
+    MPI_Finalize();
+  }
 #endif
 }
 
