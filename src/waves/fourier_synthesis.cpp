@@ -8,6 +8,7 @@
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace seacable::waves {
 namespace {
@@ -15,6 +16,19 @@ namespace {
 std::mutex& planner_mutex() {
   static std::mutex m;
   return m;
+}
+
+/// One plan per transform size for the whole process, made once under the planner's mutex and then run
+/// by any thread on its own arrays (fftw_execute_dft_c2r is thread-safe, and arrays from fftw_malloc have
+/// the alignment the plan was made for). Planning again for every run serialised a study's threads on the
+/// mutex. Plans live until exit: a study has a handful of sizes.
+fftw_plan shared_plan(std::size_t n, fftw_complex* spectrum, double* samples) {
+  const std::lock_guard lock(planner_mutex());
+  static std::unordered_map<std::size_t, fftw_plan> plans;
+  auto it = plans.find(n);
+  if (it == plans.end())
+    it = plans.emplace(n, fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum, samples, FFTW_ESTIMATE)).first;
+  return it->second;
 }
 }  // namespace
 
@@ -33,16 +47,13 @@ FourierSynthesiser::FourierSynthesiser(double repeat_period, double dt)
   if (n_ < 2 || std::abs(ratio - static_cast<double>(n_)) > 1e-9 * ratio)
     throw std::invalid_argument("Fourier synthesis: the repeat period (" + std::to_string(repeat_period) +
                                 " s) must be a whole number of time steps (" + std::to_string(dt) + " s)");
-  const std::lock_guard lock(planner_mutex());
   plan_->spectrum = fftw_alloc_complex(n_ / 2 + 1);
   plan_->samples = fftw_alloc_real(n_);
   if (!plan_->spectrum || !plan_->samples) throw std::bad_alloc();
-  plan_->plan = fftw_plan_dft_c2r_1d(static_cast<int>(n_), plan_->spectrum, plan_->samples, FFTW_ESTIMATE);
+  plan_->plan = shared_plan(n_, plan_->spectrum, plan_->samples);
 }
 
 FourierSynthesiser::~FourierSynthesiser() {
-  const std::lock_guard lock(planner_mutex());
-  if (plan_->plan) fftw_destroy_plan(plan_->plan);
   fftw_free(plan_->spectrum);
   fftw_free(plan_->samples);
 }
@@ -67,7 +78,7 @@ void FourierSynthesiser::synthesise(std::span<const double> omega, std::span<con
     plan_->spectrum[m][0] += 0.5 * c[j].real();
     plan_->spectrum[m][1] += 0.5 * c[j].imag();
   }
-  fftw_execute(plan_->plan);
+  fftw_execute_dft_c2r(plan_->plan, plan_->spectrum, plan_->samples);
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i] = plan_->samples[i % n_];
 }
