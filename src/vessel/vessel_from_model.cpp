@@ -2,12 +2,39 @@
 // Choosing and building the point motion a vessel input describes.
 #include "seacable/vessel/vessel_from_model.hpp"
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "seacable/vessel/crane_tip_series.hpp"
 #include "seacable/vessel/rao_response.hpp"
 
 namespace seacable::vessel {
+namespace {
+
+/// The RAO table of a file, read once per process and shared: every run of a study uses the same vessel,
+/// and parsing the CSV again for each was a few per cent of a short run. Keyed by the file and the
+/// conventions it is read with, and by its modification time, so that an edited file is read anew.
+std::shared_ptr<const RaoTable> cached_rao(const std::filesystem::path& file, const model::Vessel& v) {
+  static std::mutex mutex;
+  static std::map<std::string, std::pair<std::filesystem::file_time_type, std::shared_ptr<const RaoTable>>>
+      tables;
+  std::error_code ignored;
+  const auto stamp = std::filesystem::last_write_time(file, ignored);
+  const std::string key =
+      std::filesystem::absolute(file).string() + "|" + std::to_string(static_cast<int>(v.rao_phase)) +
+      std::to_string(static_cast<int>(v.rao_heading)) + std::to_string(static_cast<int>(v.rao_rotation_unit));
+  const std::lock_guard lock(mutex);
+  if (const auto it = tables.find(key); it != tables.end() && it->second.first == stamp)
+    return it->second.second;
+  auto table =
+      std::make_shared<const RaoTable>(read_rao_csv(file, v.rao_phase, v.rao_heading, v.rao_rotation_unit));
+  tables[key] = {stamp, table};
+  return table;
+}
+
+}  // namespace
 
 std::shared_ptr<const PointMotion> make_vessel_motion(const model::Vessel& vessel,
                                                       const std::filesystem::path& base_directory,
@@ -21,8 +48,8 @@ std::shared_ptr<const PointMotion> make_vessel_motion(const model::Vessel& vesse
   if (!vessel.motion_file.empty())
     return std::make_shared<SampledPointMotion>(read_motion_csv(resolve(vessel.motion_file), point_position));
   if (vessel.rao_file.empty()) throw std::invalid_argument("vessel: a rao_file or a motion_file is needed");
-  const RaoTable rao =
-      read_rao_csv(resolve(vessel.rao_file), vessel.rao_phase, vessel.rao_heading, vessel.rao_rotation_unit);
+  const auto table = cached_rao(resolve(vessel.rao_file), vessel);
+  const RaoTable& rao = *table;
   const ShipPlacement placement{vessel.position, vessel.heading};
   if (sea.components.size() <= 1)  // still water or a regular wave: exact and cheap at any time
     return std::make_shared<RaoPointMotion>(sea, rao, placement, vessel.point_offset);
