@@ -463,8 +463,13 @@ TableSchema<Compensator> compensator_schema() {
       "A passive heave compensator at end B of a line: a cylinder on a gas accumulator carrying the line "
       "below the crane tip; the stroke (compressing the gas) lengthens the line between tip and load "
       "(docs/winch-and-compensation.md).");
-  s.key("line", &Compensator::line).required().nonempty().doc("Name of the line it carries at end B").example(
-      "\"lift_wire\"");
+  s.key("line", &Compensator::line)
+      .required()
+      .nonempty()
+      .doc(
+          "Name of the line it carries at end B; the line may also have a [lines.winch] (passive plus "
+          "active: the stroke and the winch's payout add), not a [lines.payout]")
+      .example("\"lift_wire\"");
   s.key("piston_area", &Compensator::piston_area)
       .unit("m^2")
       .required()
