@@ -108,7 +108,7 @@ double estimated_run_seconds(const model::Model& m) {
   const double steps = m.simulation.duration / std::max(dt, 1e-6);
   const double components =
       m.sea && m.sea->spectrum ? static_cast<double>(m.sea->realisation.components) : (m.sea ? 1.0 : 0.0);
-  return steps * nodes * ((implicit ? 1.3e-6 : 1.8e-7) + 2e-8 * components);
+  return steps * nodes * ((implicit ? 0.9e-6 : 0.12e-6) + 4e-9 * components);
 }
 
 }  // namespace seacable::study

@@ -34,9 +34,9 @@ namespace seacable::study {
 [[nodiscard]] RunRow failed_run_row(const RunSpec& run, const waves::RealisationKey& key,
                                     const std::string& message);
 
-/// A rough wall time of one run on one core [s], from its node-steps (implicit ~1.3 us, explicit ~0.18 us
-/// per node and step, plus ~20 ns per wave component and node-step; bench/bench_cable's figures), for
-/// the plan's cost estimate.
+/// A rough wall time of one run on one core [s], from its node-steps (implicit ~0.9 us, explicit ~0.12 us
+/// per node and step, plus ~4 ns per wave component and node-step: bench/bench_cable's and bench_sea's
+/// figures on the development machine), for the plan's cost estimate.
 [[nodiscard]] double estimated_run_seconds(const model::Model& model);
 
 }  // namespace seacable::study
