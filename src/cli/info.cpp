@@ -127,10 +127,16 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
       return int{exit_ok};
     }
     if (!options->file.empty() && is_study_results(options->file)) {
-      if (options->csv)
-        write_case_csv(options->file, std::cout);
-      else
-        print_study_summary(options->file, std::cout);
+      try {
+        if (options->csv)
+          write_case_csv(options->file, std::cout);
+        else
+          print_study_summary(options->file, std::cout);
+      } catch (const std::exception& e) {
+        std::cerr << "seacable info: " << options->file << ": " << e.what()
+                  << " (not a study's results file, or a study still writing it)\n";
+        return int{exit_failure};
+      }
       return int{exit_ok};
     }
     if (options->csv) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -46,15 +48,27 @@ StudyView open_view(const std::filesystem::path& path) {
 }  // namespace
 
 bool is_study_results(const std::filesystem::path& results) {
-  try {
-    const auto file = io::hdf5::File::open(results, io::hdf5::File::Access::read_only);
-    return file.contains("study");
-  } catch (const std::exception&) {
-    return false;
-  }
+  // By the HDF5 signature, not by opening: a file a running study holds open (and locked) is still one.
+  std::ifstream in(results, std::ios::binary);
+  char signature[8] = {};
+  in.read(signature, sizeof signature);
+  return in.gcount() == 8 && std::memcmp(signature, "\x89HDF\r\n\x1a\n", 8) == 0;
 }
 
 void print_study_summary(const std::filesystem::path& results, std::ostream& out) {
+  {
+    const auto file = io::hdf5::File::open(results, io::hdf5::File::Access::read_only);
+    if (!file.contains("study")) {  // a single run (simulate) or a model description (info -o)
+      out << results.string() << ": seacable results (" << file.string_attribute("command_line") << ")\n";
+      if (file.contains("run")) {
+        const auto run = file.open_group("run");
+        out << "  one run: " << run.string_attribute("status") << "; " << run.int_attribute("steps")
+            << " steps of " << run.double_attribute("time_step") << " s\n";
+      }
+      if (file.contains("model")) out << "  a model description (/model/lines)\n";
+      return;
+    }
+  }
   auto v = open_view(results);
   const auto& s = v.study;
   const std::int64_t runs = s.int_attribute("runs");
