@@ -7,10 +7,29 @@
 #include <cmath>
 #include <numeric>
 
+#include "lane_sums.hpp"
+#include "seacable/waves/airy_tracker.hpp"
 #include "vector_math.hpp"
 
 namespace seacable::waves {
+
+SEACABLE_VECTOR_CLONES double detail::dot_kernel(std::size_t n, const double* a, const double* b) {
+  double partial[detail::lanes] = {};
+  std::size_t j = 0;
+  for (; j + detail::lanes <= n; j += detail::lanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < detail::lanes; ++l)
+      partial[l] += a[j + l] * b[j + l];
+  }
+  for (std::size_t l = 0; j + l < n; ++l)
+    partial[l] += a[j + l] * b[j + l];
+  return detail::total(partial);
+}
+
 namespace {
+using detail::dot_kernel;
+using detail::lanes;
+using detail::total;
 /// Depth factors below e^-30 = 9e-14 are dropped.
 constexpr double max_decay_exponent = 30.0;
 /// Phases evaluated per pass, kept on the stack: 2 x 2 KiB.
@@ -23,17 +42,6 @@ constexpr double negligible_e2kh = 1e-200;
 /// Past k (h + z') = 20 the image term e^{-k(z'+2h)} is below 4e-18 of e^{kz'}: under half an ulp.
 constexpr double image_decay_exponent = 20.0;
 
-// The kernels below are compiled for AVX-512, AVX2 + FMA and baseline x86-64, chosen once at load time
-// for the machine (as glibc chooses its own sin and cos): 2 to 4 times faster than baseline SSE2. On one
-// machine the same variant always runs, and the sums are written so that every variant gives the same bits
-// (see `lanes` below): results depend neither on threads and ranks nor on the machine. The sanitizer
-// build, which checks correctness rather than speed, keeps the baseline only (no ifunc resolvers).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define SEACABLE_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define SEACABLE_VECTOR_CLONES
-#endif
-
 /// cos and sin of psi_j = w_j t - kx_j x - ky_j y + phase_j, j < n (|psi| within the reduction's range).
 SEACABLE_VECTOR_CLONES void phase_kernel(std::size_t n, const double* omega, const double* kx,
                                          const double* ky, const double* phase, double x, double y, double t,
@@ -41,32 +49,6 @@ SEACABLE_VECTOR_CLONES void phase_kernel(std::size_t n, const double* omega, con
 #pragma omp simd
   for (std::size_t j = 0; j < n; ++j)
     detail::sin_cos(omega[j] * t - kx[j] * x - ky[j] * y + phase[j], sin_psi[j], cos_psi[j]);
-}
-
-// Sums over components keep `lanes` partial sums, component j always in partial sum j % lanes, added in
-// a fixed order at the end. Every operation is then an IEEE operation on one lane (ISO C++ mode contracts
-// no a * b + c into an FMA), so the AVX-512, AVX2 and baseline builds give the same bits: a sea is
-// identical on every machine of a cluster, not only on every thread. (`omp simd reduction` would let each
-// build reassociate the sum by its own vector width.)
-constexpr std::size_t lanes = 8;
-
-/// The fixed-order total of `lanes` partial sums.
-inline double total(const double (&partial)[lanes]) {
-  return ((partial[0] + partial[1]) + (partial[2] + partial[3])) +
-         ((partial[4] + partial[5]) + (partial[6] + partial[7]));
-}
-
-SEACABLE_VECTOR_CLONES double dot_kernel(std::size_t n, const double* a, const double* b) {
-  double partial[lanes] = {};
-  std::size_t j = 0;
-  for (; j + lanes <= n; j += lanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < lanes; ++l)
-      partial[l] += a[j + l] * b[j + l];
-  }
-  for (std::size_t l = 0; j + l < n; ++l)
-    partial[l] += a[j + l] * b[j + l];
-  return total(partial);
 }
 
 /// Per-component arrays of the kinematics sum, from the first component summed.
@@ -167,6 +149,10 @@ void AiryWaves::phases(const Eigen::Vector3d& p, double t, std::size_t begin, st
   phase_kernel(n, omega, kx, ky, phase, x, y, t, cos_psi, sin_psi);
 }
 
+std::unique_ptr<MovingPointKinematics> AiryWaves::track(std::size_t points) const {
+  return std::make_unique<AiryPointTracker>(*this, points);
+}
+
 double AiryWaves::elevation(double x, double y, double t) const {
   std::array<double, chunk> c, s;
   double eta = 0.0;
@@ -214,14 +200,17 @@ WaterMotion AiryWaves::at_elevation(const Eigen::Vector3d& p, double t, double e
   return sum(p, t, zs, reaching(zs), nullptr, nullptr);
 }
 
+std::size_t AiryWaves::with_image(double zs, std::size_t n) const {
+  if (deep_) return 0;
+  return std::min(
+      n, static_cast<std::size_t>(
+             std::upper_bound(k_.begin(), k_.end(), image_decay_exponent / (depth_ + zs)) - k_.begin()));
+}
+
 WaterMotion AiryWaves::sum(const Eigen::Vector3d& p, double t, double zs, std::size_t n,
                            const double* cos_psi, const double* sin_psi) const {
   // Components [0, n_image) need the seabed's image term at this depth; the shorter ones do not.
-  const std::size_t n_image =
-      deep_ ? 0
-            : std::min(n, static_cast<std::size_t>(
-                              std::upper_bound(k_.begin(), k_.end(), image_decay_exponent / (depth_ + zs)) -
-                              k_.begin()));
+  const std::size_t n_image = with_image(zs, n);
   double out[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   std::array<double, chunk> c_buffer, s_buffer;
   for (std::size_t begin = 0; begin < n; begin += chunk) {

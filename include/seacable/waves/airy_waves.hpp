@@ -2,6 +2,7 @@
 // Linear (Airy) wave kinematics of a sum of components, finite or infinite depth, stretched to the surface.
 #pragma once
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,9 @@ class AiryWaves final : public WaterKinematics {
 
   [[nodiscard]] WaterMotion at(const Eigen::Vector3d& position, double t) const override;
   [[nodiscard]] double elevation(double x, double y, double t) const override;
+  /// An AiryPointTracker: each point's next evaluation is updated from its last (a few multiply-adds per
+  /// component instead of a sine, a cosine and an exponential).
+  [[nodiscard]] std::unique_ptr<MovingPointKinematics> track(std::size_t points) const override;
   /// The kinematics at a point under a surface of known elevation `eta` there (computed once by the
   /// caller when it needs it too, e.g. to stretch a current profile).
   [[nodiscard]] WaterMotion at_elevation(const Eigen::Vector3d& position, double t, double eta) const;
@@ -44,11 +48,14 @@ class AiryWaves final : public WaterKinematics {
   [[nodiscard]] std::size_t size() const { return omega_.size(); }
 
  private:
+  friend class AiryPointTracker;
   /// Sums the kinematics of the first n components (sorted by k) at stretched depth zs, given cos psi and
   /// sin psi of each (or null: computed here).
   [[nodiscard]] WaterMotion sum(const Eigen::Vector3d& p, double t, double zs, std::size_t n,
                                 const double* cos_psi, const double* sin_psi) const;
   [[nodiscard]] std::size_t reaching(double zs) const;
+  /// Of the first n components, how many need the seabed's image term at stretched depth zs.
+  [[nodiscard]] std::size_t with_image(double zs, std::size_t n) const;
   /// cos psi and sin psi of components [begin, begin + n) at (p.x, p.y) and t.
   void phases(const Eigen::Vector3d& p, double t, std::size_t begin, std::size_t n, double* cos_psi,
               double* sin_psi) const;

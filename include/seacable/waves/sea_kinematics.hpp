@@ -17,6 +17,8 @@ class WavesAndCurrent final : public WaterKinematics {
   WavesAndCurrent(std::shared_ptr<const AiryWaves> waves, CurrentField current);
   [[nodiscard]] WaterMotion at(const Eigen::Vector3d& position, double t) const override;
   [[nodiscard]] double elevation(double x, double y, double t) const override;
+  /// The waves by an AiryPointTracker, the current added at each point's stretched depth.
+  [[nodiscard]] std::unique_ptr<MovingPointKinematics> track(std::size_t points) const override;
 
  private:
   std::shared_ptr<const AiryWaves> waves_;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <memory>
 
 namespace seacable::waves {
 
@@ -11,6 +13,19 @@ namespace seacable::waves {
 struct WaterMotion {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+};
+
+/// The water motion at a fixed number of moving points (the nodes of one run), each identified by its slot,
+/// where an implementation may keep state per point between calls to evaluate the next position from the
+/// last one (wave kinematics do: see AiryPointTracker). One object serves one run on one thread; the
+/// results are a deterministic function of the sequence of calls.
+class MovingPointKinematics {
+ public:
+  virtual ~MovingPointKinematics() = default;
+  /// Velocity and acceleration of the water at point `slot` (< points), now at `position`, at time `t`.
+  [[nodiscard]] virtual WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) = 0;
+  /// Forgets every point's state and serves `points` points from now on (after a regridding).
+  virtual void reset(std::size_t points) = 0;
 };
 
 /// Implementations must be safe to call concurrently from several threads (const, no hidden state), since
@@ -22,6 +37,9 @@ class WaterKinematics {
   [[nodiscard]] virtual WaterMotion at(const Eigen::Vector3d& position, double t) const = 0;
   /// Free-surface elevation above the mean level at horizontal position (x, y) and time `t` [m].
   [[nodiscard]] virtual double elevation(double x, double y, double t) const = 0;
+  /// An evaluator for `points` moving points, valid while this object lives. The default has no state and
+  /// calls at(); implementations that can reuse a point's previous evaluation override it.
+  [[nodiscard]] virtual std::unique_ptr<MovingPointKinematics> track(std::size_t points) const;
 };
 
 /// Still water: no current, no waves.

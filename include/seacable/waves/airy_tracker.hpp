@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// Airy kinematics at moving points: each point's evaluation is updated from its previous one.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "seacable/waves/airy_waves.hpp"
+
+namespace seacable::waves {
+
+/// The kinematics of an AiryWaves sea at the moving nodes of one run, "precomputing what is reused".
+/// Per component j and point i the phase is psi = (w_j t + phase_j) - k_j . x_i: the temporal phasor
+/// e^{i(w t + phase)} is computed once per time for all points; the spatial phasor e^{-i k . x_i} and the
+/// depth factors e^{k z'_i}, e^{-k z'_i} (z' stretched) are kept per point and multiplied by the
+/// increment since the point's last evaluation, e^{-i k . dx} and e^{+-k dz'}, given by Taylor polynomials
+/// of 2 to 5 terms in (k dx)^2, (k dz')^2, chosen from the largest |k dx|, |k dz'| (<= 0.25) so that the
+/// truncation is below `truncation_bound`. A point's first evaluation, every `resync_interval`-th one and
+/// any with a larger increment (a regridded or jumping node) are exact, as in AiryWaves; components that
+/// come within reach of a point as it rises get their depth factors exactly.
+///
+/// Accuracy: an update multiplies a kept factor by one within truncation_bound + 4 eps of the exact
+/// increment (the polynomial's and the complex product's rounding), so between exact evaluations each
+/// kept factor stays within resync_interval (truncation_bound + 4 eps) = 7e-14 of its exact value, and a
+/// term (a product of two kept factors and the exact temporal phasor) within `drift_bound`. The sums are
+/// then AiryWaves's within drift_bound times the sum of the terms' magnitudes, plus the phase's rounding
+/// (a few ulp of |psi| in both) and, with Wheeler stretching, the shift of z' by the elevation's error.
+/// The sums run in the same fixed lanes as AiryWaves's, so every instruction-set variant gives the same
+/// bits; the results are a deterministic function of the sequence of calls. One object per run: not
+/// thread-safe. Allocates only in the constructor and reset().
+class AiryPointTracker final : public MovingPointKinematics {
+ public:
+  /// Updates between exact evaluations of a point.
+  static constexpr int resync_interval = 64;
+  /// Largest Taylor remainder of an increment factor (relative).
+  static constexpr double truncation_bound = 2e-16;
+  /// Bound of a term's relative error from the kept factors.
+  static constexpr double drift_bound =
+      2.0 * resync_interval * (truncation_bound + 4.0 * std::numeric_limits<double>::epsilon()) +
+      4.0 * std::numeric_limits<double>::epsilon();
+
+  /// `waves` must outlive the tracker.
+  AiryPointTracker(const AiryWaves& waves, std::size_t points);
+
+  [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override {
+    return with_elevation(slot, position, t).first;
+  }
+  /// The kinematics and the elevation above the point.
+  [[nodiscard]] std::pair<WaterMotion, double> with_elevation(std::size_t slot,
+                                                              const Eigen::Vector3d& position, double t);
+  void reset(std::size_t points) override;
+  [[nodiscard]] std::size_t points() const noexcept { return points_.size(); }
+  [[nodiscard]] const AiryWaves& waves() const noexcept { return waves_; }
+  /// Evaluations of the spatial phasors made exactly and by update since construction (diagnostics).
+  [[nodiscard]] std::uint64_t exact_count() const noexcept { return exact_count_; }
+  [[nodiscard]] std::uint64_t update_count() const noexcept { return update_count_; }
+
+ private:
+  struct Point {
+    double x = 0.0, y = 0.0;      ///< m: where the kept spatial phasors are for
+    double zs = 0.0;              ///< m: the stretched depth the kept depth factors are for
+    std::size_t depth_valid = 0;  ///< the first depth_valid components' depth factors are kept
+    int updates = -1;             ///< updates since the last exact evaluation; -1: none yet
+  };
+  void exact_phasors(const Eigen::Vector3d& p, double* re, double* im) const;
+  void add_sum(std::size_t begin, std::size_t end, int terms, std::size_t n_image, double dz, double* e,
+               double* em, double* out) const;
+
+  const AiryWaves& waves_;
+  std::size_t n_;  ///< components
+  std::vector<Point> points_;
+  std::vector<double> x_re_, x_im_, e_, em_;  ///< per point, n_ each: spatial phasors and depth factors
+  std::vector<double> t_re_, t_im_;           ///< temporal phasors at time_
+  std::vector<double> cos_psi_, sin_psi_;     ///< workspace
+  double time_ = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t exact_count_ = 0, update_count_ = 0;
+};
+
+}  // namespace seacable::waves

@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: MIT
+// Kept phasors and depth factors of moving points, multiplied by their increments.
+#include "seacable/waves/airy_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "lane_sums.hpp"
+#include "vector_math.hpp"
+
+namespace seacable::waves {
+namespace {
+using detail::lanes;
+using detail::total;
+
+// Taylor coefficients of cos and sin(x)/x in x^2 (alternating) and of cosh and sinh(x)/x (their moduli).
+constexpr double cos_coefficient[6] = {1.0, -1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800};
+constexpr double sin_coefficient[6] = {1.0, -1.0 / 6, 1.0 / 120, -1.0 / 5040, 1.0 / 362880, -1.0 / 39916800};
+constexpr double cosh_coefficient[6] = {1.0, 1.0 / 2, 1.0 / 24, 1.0 / 720, 1.0 / 40320, 1.0 / 3628800};
+constexpr double sinh_coefficient[6] = {1.0, 1.0 / 6, 1.0 / 120, 1.0 / 5040, 1.0 / 362880, 1.0 / 39916800};
+
+/// The largest |increment| served by polynomials of 2, 3, 4 and 5 terms in x^2: the first omitted terms,
+/// x^(2m+2) / (2m+2)! (cos, cosh) and x^(2m+3) / (2m+3)! (sin, sinh), are then at most 1.0e-18, 1.6e-17,
+/// 2.8e-17 and 1.2e-16 (1.6e-16 of e^-0.25 for the depth factor): within truncation_bound.
+constexpr double tier_limit[4] = {3e-3, 3e-2, 0.1, 0.25};
+
+/// Polynomial terms for an increment of at most `bound` in magnitude; 0 for none, -1 for an exact evaluation.
+int terms_for(double bound) {
+  if (bound == 0.0) return 0;
+  for (int i = 0; i < 4; ++i)
+    if (bound <= tier_limit[i]) return i + 2;
+  return -1;
+}
+
+template <int terms>
+[[gnu::always_inline]] inline double polynomial(const double (&c)[6], double z) {
+  double p = c[terms];
+  for (int m = terms - 1; m >= 0; --m)
+    p = p * z + c[m];
+  return p;
+}
+
+/// Multiplies the kept spatial phasors X_j by e^{-i (kx_j dx + ky_j dy)} (terms > 0) and writes
+/// e^{i psi_j} = T_j X_j as (cos psi, sin psi).
+template <int terms>
+[[gnu::always_inline]] inline void rotate_body(std::size_t n, const double* kx, const double* ky, double dx,
+                                               double dy, const double* t_re, const double* t_im,
+                                               double* x_re, double* x_im, double* cos_psi, double* sin_psi) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    double xr = x_re[j], xi = x_im[j];
+    if constexpr (terms > 0) {
+      const double theta = kx[j] * dx + ky[j] * dy;
+      const double z = theta * theta;
+      const double c = polynomial<terms>(cos_coefficient, z);
+      const double s = theta * polynomial<terms>(sin_coefficient, z);
+      const double r = xr * c + xi * s;
+      xi = xi * c - xr * s;
+      xr = r;
+      x_re[j] = xr;
+      x_im[j] = xi;
+    }
+    cos_psi[j] = t_re[j] * xr - t_im[j] * xi;
+    sin_psi[j] = t_re[j] * xi + t_im[j] * xr;
+  }
+}
+
+#define SEACABLE_ROTATE(terms)                                                                               \
+  SEACABLE_VECTOR_CLONES void rotate_##terms(std::size_t n, const double* kx, const double* ky, double dx,   \
+                                             double dy, const double* t_re, const double* t_im,              \
+                                             double* x_re, double* x_im, double* cos_psi, double* sin_psi) { \
+    rotate_body<terms>(n, kx, ky, dx, dy, t_re, t_im, x_re, x_im, cos_psi, sin_psi);                         \
+  }
+SEACABLE_ROTATE(0)
+SEACABLE_ROTATE(2)
+SEACABLE_ROTATE(3)
+SEACABLE_ROTATE(4)
+SEACABLE_ROTATE(5)
+#undef SEACABLE_ROTATE
+
+void rotate_kernel(int terms, std::size_t n, const double* kx, const double* ky, double dx, double dy,
+                   const double* t_re, const double* t_im, double* x_re, double* x_im, double* cos_psi,
+                   double* sin_psi) {
+  switch (terms) {
+    case 2:
+      return rotate_2(n, kx, ky, dx, dy, t_re, t_im, x_re, x_im, cos_psi, sin_psi);
+    case 3:
+      return rotate_3(n, kx, ky, dx, dy, t_re, t_im, x_re, x_im, cos_psi, sin_psi);
+    case 4:
+      return rotate_4(n, kx, ky, dx, dy, t_re, t_im, x_re, x_im, cos_psi, sin_psi);
+    case 5:
+      return rotate_5(n, kx, ky, dx, dy, t_re, t_im, x_re, x_im, cos_psi, sin_psi);
+    default:
+      return rotate_0(n, kx, ky, dx, dy, t_re, t_im, x_re, x_im, cos_psi, sin_psi);
+  }
+}
+
+/// e^{-i (kx_j x + ky_j y)} (|argument| within the vectorised reduction's range).
+SEACABLE_VECTOR_CLONES void spatial_kernel(std::size_t n, const double* kx, const double* ky, double x,
+                                           double y, double* re, double* im) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j)
+    detail::sin_cos(-(kx[j] * x + ky[j] * y), im[j], re[j]);
+}
+
+/// e^{k_j zs} and e^{-k_j zs} (zs <= 0, k_j |zs| <= 30).
+SEACABLE_VECTOR_CLONES void depth_kernel(std::size_t n, const double* k, double zs, double* e, double* em) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    e[j] = detail::exp_nonpositive(k[j] * zs);
+    em[j] = 1.0 / e[j];
+  }
+}
+
+/// Per-component arrays of the kinematics sum, from the first component summed.
+struct TrackedTerms {
+  const double *k, *e2kh, *inv_den, *a_omega, *a_omega2, *cos_heading, *sin_heading, *cos_psi, *sin_psi;
+  double *e, *em;
+};
+
+/// As AiryWaves's sum, with the depth factors e^{kz'}, e^{-kz'} kept: first multiplied by e^{+-k dz}
+/// (terms > 0), then used; with `image` they include the seabed's image term e^{-k(z'+2h)}.
+template <int terms, bool image>
+[[gnu::always_inline]] inline void tracked_sum_body(std::size_t n, const TrackedTerms& in, double dz,
+                                                    double* out) {
+  double uh_x[lanes] = {}, uh_y[lanes] = {}, w[lanes] = {}, ah_x[lanes] = {}, ah_y[lanes] = {},
+         aw[lanes] = {};
+  const auto add = [&](std::size_t j, std::size_t l) {
+    double e = in.e[j], em = in.em[j];
+    if constexpr (terms > 0) {
+      const double zeta = in.k[j] * dz;
+      const double z = zeta * zeta;
+      const double even = polynomial<terms>(cosh_coefficient, z);
+      const double odd = zeta * polynomial<terms>(sinh_coefficient, z);
+      e = e * (even + odd);
+      em = em * (even - odd);
+      in.e[j] = e;
+      in.em[j] = em;
+    }
+    double fc = e, fs = e;
+    if constexpr (image) {
+      const double back = in.e2kh[j] * em;  // e^{-k z'} e^{-2kh} <= e^{-kh}
+      fc = (e + back) * in.inv_den[j], fs = (e - back) * in.inv_den[j];
+    }
+    const double horizontal_u = in.a_omega[j] * fc * in.cos_psi[j];
+    const double horizontal_a = -in.a_omega2[j] * fc * in.sin_psi[j];
+    uh_x[l] += horizontal_u * in.cos_heading[j];
+    uh_y[l] += horizontal_u * in.sin_heading[j];
+    ah_x[l] += horizontal_a * in.cos_heading[j];
+    ah_y[l] += horizontal_a * in.sin_heading[j];
+    w[l] -= in.a_omega[j] * fs * in.sin_psi[j];
+    aw[l] -= in.a_omega2[j] * fs * in.cos_psi[j];
+  };
+  std::size_t j = 0;
+  for (; j + lanes <= n; j += lanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < lanes; ++l)
+      add(j + l, l);
+  }
+  for (std::size_t l = 0; j + l < n; ++l)
+    add(j + l, l);
+  const double sums[6] = {total(uh_x), total(uh_y), total(w), total(ah_x), total(ah_y), total(aw)};
+  for (int i = 0; i < 6; ++i)
+    out[i] += sums[i];
+}
+
+// One function per variant, as AiryWaves's kernels: with all of them inlined into one function, GCC 12
+// left the loops scalar.
+#define SEACABLE_TRACKED_SUM(terms, image)                                                         \
+  SEACABLE_VECTOR_CLONES void tracked_sum_##terms##_##image(std::size_t n, const TrackedTerms& in, \
+                                                            double dz, double* out) {              \
+    tracked_sum_body<terms, image>(n, in, dz, out);                                                \
+  }
+SEACABLE_TRACKED_SUM(0, true)
+SEACABLE_TRACKED_SUM(2, true)
+SEACABLE_TRACKED_SUM(3, true)
+SEACABLE_TRACKED_SUM(4, true)
+SEACABLE_TRACKED_SUM(5, true)
+SEACABLE_TRACKED_SUM(0, false)
+SEACABLE_TRACKED_SUM(2, false)
+SEACABLE_TRACKED_SUM(3, false)
+SEACABLE_TRACKED_SUM(4, false)
+SEACABLE_TRACKED_SUM(5, false)
+#undef SEACABLE_TRACKED_SUM
+
+void tracked_sum_kernel(int terms, bool image, std::size_t n, const TrackedTerms& in, double dz,
+                        double* out) {
+  switch (terms) {
+    case 2:
+      return image ? tracked_sum_2_true(n, in, dz, out) : tracked_sum_2_false(n, in, dz, out);
+    case 3:
+      return image ? tracked_sum_3_true(n, in, dz, out) : tracked_sum_3_false(n, in, dz, out);
+    case 4:
+      return image ? tracked_sum_4_true(n, in, dz, out) : tracked_sum_4_false(n, in, dz, out);
+    case 5:
+      return image ? tracked_sum_5_true(n, in, dz, out) : tracked_sum_5_false(n, in, dz, out);
+    default:
+      return image ? tracked_sum_0_true(n, in, dz, out) : tracked_sum_0_false(n, in, dz, out);
+  }
+}
+}  // namespace
+
+AiryPointTracker::AiryPointTracker(const AiryWaves& waves, std::size_t points)
+    : waves_(waves), n_(waves.size()), t_re_(n_), t_im_(n_), cos_psi_(n_), sin_psi_(n_) {
+  reset(points);
+}
+
+void AiryPointTracker::reset(std::size_t points) {
+  points_.assign(points, Point{});
+  for (auto* v : {&x_re_, &x_im_, &e_, &em_})
+    v->assign(points * n_, 0.0);
+}
+
+void AiryPointTracker::exact_phasors(const Eigen::Vector3d& p, double* re, double* im) const {
+  const double x = p.x(), y = p.y();
+  const double *kx = waves_.kx_.data(), *ky = waves_.ky_.data();
+  if (waves_.max_k_ * (std::abs(x) + std::abs(y)) > detail::sin_cos_max_argument) {
+    for (std::size_t j = 0; j < n_; ++j) {  // beyond the vectorised reduction's range: the C library
+      const double a = -(kx[j] * x + ky[j] * y);
+      re[j] = std::cos(a);
+      im[j] = std::sin(a);
+    }
+    return;
+  }
+  spatial_kernel(n_, kx, ky, x, y, re, im);
+}
+
+std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot, const Eigen::Vector3d& p,
+                                                                double t) {
+  if (!(t == time_)) {  // once per time for all points: e^{i (w t + phase)}
+    waves_.phases(Eigen::Vector3d::Zero(), t, 0, n_, t_re_.data(), t_im_.data());
+    time_ = t;
+  }
+  Point& point = points_[slot];
+  double *x_re = x_re_.data() + slot * n_, *x_im = x_im_.data() + slot * n_;
+  double dx = 0.0, dy = 0.0;
+  int terms = -1;
+  if (point.updates >= 0 && point.updates < resync_interval) {
+    // The increment is that of the stored position, itself exact: the kept phasors follow the sum of the
+    // rounded increments, within a few ulp of each increment (not of the position) of the point's track.
+    dx = p.x() - point.x, dy = p.y() - point.y;
+    terms = terms_for(waves_.max_k_ * std::sqrt(dx * dx + dy * dy));
+  }
+  if (terms < 0) {
+    exact_phasors(p, x_re, x_im);
+    point.updates = 0;
+    point.depth_valid = 0;
+    terms = 0;
+    ++exact_count_;
+  } else {
+    ++point.updates;
+    ++update_count_;
+  }
+  rotate_kernel(terms, n_, waves_.kx_.data(), waves_.ky_.data(), dx, dy, t_re_.data(), t_im_.data(), x_re,
+                x_im, cos_psi_.data(), sin_psi_.data());
+  point.x = p.x(), point.y = p.y();
+  const double eta = detail::dot_kernel(n_, waves_.amplitude_.data(), cos_psi_.data());
+  if (p.z() > eta) return {WaterMotion{}, eta};
+
+  const double zs = std::min(waves_.stretched_z(p.z(), eta), 0.0);
+  const std::size_t reach = waves_.reaching(zs);
+  std::size_t kept = std::min(point.depth_valid, reach);
+  const double dz = zs - point.zs;
+  int depth_terms = 0;
+  if (kept > 0) {
+    depth_terms = terms_for(waves_.k_[kept - 1] * std::abs(dz));
+    if (depth_terms < 0) kept = 0, depth_terms = 0;
+  }
+  double *e = e_.data() + slot * n_, *em = em_.data() + slot * n_;
+  depth_kernel(reach - kept, waves_.k_.data() + kept, zs, e + kept, em + kept);
+  point.zs = zs;
+  point.depth_valid = reach;
+
+  const std::size_t n_image = waves_.with_image(zs, reach);
+  double out[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  add_sum(0, kept, depth_terms, n_image, dz, e, em, out);
+  add_sum(kept, reach, 0, n_image, dz, e, em, out);
+  WaterMotion motion;
+  motion.velocity = {out[0], out[1], out[2]};
+  motion.acceleration = {out[3], out[4], out[5]};
+  return {motion, eta};
+}
+
+void AiryPointTracker::add_sum(std::size_t begin, std::size_t end, int terms, std::size_t n_image, double dz,
+                               double* e, double* em, double* out) const {
+  const AiryWaves& w = waves_;
+  // Components below n_image take the seabed's image term, as in AiryWaves::sum.
+  for (const auto& [from, to, image] : {std::tuple{begin, std::clamp(n_image, begin, end), true},
+                                        std::tuple{std::clamp(n_image, begin, end), end, false}}) {
+    if (to <= from) continue;
+    const TrackedTerms in{w.k_.data() + from,
+                          w.e2kh_.data() + from,
+                          w.inv_den_.data() + from,
+                          w.a_omega_.data() + from,
+                          w.a_omega2_.data() + from,
+                          w.cos_heading_.data() + from,
+                          w.sin_heading_.data() + from,
+                          cos_psi_.data() + from,
+                          sin_psi_.data() + from,
+                          e + from,
+                          em + from};
+    tracked_sum_kernel(terms, image, to - from, in, dz, out);
+  }
+}
+
+}  // namespace seacable::waves
