@@ -65,6 +65,10 @@ void CableSystem::rebuild() {
   velocity_.setZero();
   water_cache_.assign(d.nodes.size(), waves::WaterMotion{});
   water_cache_time_.assign(d.nodes.size(), std::numeric_limits<double>::quiet_NaN());
+  if (water_points_ == nullptr)
+    water_points_ = water_.track(d.nodes.size());
+  else
+    water_points_->reset(d.nodes.size());
   for (auto& w : winches_) {
     const auto& list = d.line_segments[static_cast<std::size_t>(w.line)];
     w.other_segments_length = 0.0;
@@ -251,7 +255,7 @@ waves::WaterMotion CableSystem::water_at(int node, const Eigen::Vector3d& r) {
   double& cached_time = water_cache_time_[static_cast<std::size_t>(node)];
   if (time_ == cached_time) return cached;
   cached_time = time_;
-  waves::WaterMotion w = water_.at(r, time_);
+  waves::WaterMotion w = water_points_->at(static_cast<std::size_t>(node), r, time_);
   const double e = excitation(time_);
   if (steady_ != nullptr && e < 1.0) {  // ramp the waves in on top of the steady current
     const waves::WaterMotion c = steady_->at(r, time_);

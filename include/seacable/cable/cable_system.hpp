@@ -111,6 +111,9 @@ class CableSystem {
   /// wave kinematics, the costliest part of a run in waves, need not follow them.
   std::vector<waves::WaterMotion> water_cache_;
   std::vector<double> water_cache_time_;  ///< per node: the time its cached water motion is for
+  /// The wave kinematics per node, updated from the node's previous evaluation (one slot per node, reset
+  /// when rebuild() regrids).
+  std::unique_ptr<waves::MovingPointKinematics> water_points_;
   std::vector<std::pair<int, int>> edges_;
   std::vector<int> segment_edge_;      ///< edge index per segment, -1 when an end is constrained
   std::vector<int> adjacent_segment_;  ///< per node, the first segment that touches it
