@@ -71,45 +71,93 @@ model::Model cable_case(model::Integrator integrator, double duration) {
   return m;
 }
 
-/// Passes calls on to the water it wraps and records every stride-th (position, time), so that the
-/// kinematics part of a run can be replayed and timed alone. For one thread: the bench only.
+/// Passes calls on to the water it wraps and records the first `limit` calls of its moving-point evaluator
+/// (point, position, time; and the resets), so that the kinematics part of a run can be replayed and timed
+/// alone, by that evaluator and by the stateless at(). Consecutive calls, because the evaluator's cost
+/// depends on how far each point moved since its last call. For one thread: the bench only.
 class RecordingWater final : public waves::WaterKinematics {
  public:
-  RecordingWater(const waves::WaterKinematics& water, std::uint64_t stride)
-      : water_(water), stride_(stride) {}
-  waves::WaterMotion at(const Eigen::Vector3d& p, double t) const override {
-    if (calls_++ % stride_ == 0) calls_recorded_.push_back({p, t});
-    return water_.at(p, t);
-  }
+  RecordingWater(const waves::WaterKinematics& water, std::uint64_t limit) : water_(water), limit_(limit) {}
+  waves::WaterMotion at(const Eigen::Vector3d& p, double t) const override { return water_.at(p, t); }
   double elevation(double x, double y, double t) const override { return water_.elevation(x, y, t); }
-  /// CPU time per call of `water` over the recorded calls [s].
-  [[nodiscard]] double replay(const waves::WaterKinematics& water, double& sink) const {
+  std::unique_ptr<waves::MovingPointKinematics> track(std::size_t points) const override {
+    calls_recorded_.push_back({resize, Eigen::Vector3d::Zero(), static_cast<double>(points)});
+    return std::make_unique<Points>(*this, water_.track(points));
+  }
+  /// CPU time per call of `water`'s stateless at() over the recorded calls [s].
+  [[nodiscard]] double replay_stateless(const waves::WaterKinematics& water, double& sink) const {
     const double start = Clock::now();
-    for (const auto& [p, t] : calls_recorded_)
-      sink += water.at(p, t).velocity.x();
-    return since(start) / static_cast<double>(calls_recorded_.size());
+    for (const auto& [slot, p, t] : calls_recorded_)
+      if (slot != resize) sink += water.at(p, t).velocity.x();
+    return since(start) / recorded();
+  }
+  /// CPU time per call of `water`'s moving-point evaluator over the recorded calls [s].
+  [[nodiscard]] double replay_tracked(const waves::WaterKinematics& water, double& sink) const {
+    const double start = Clock::now();
+    std::unique_ptr<waves::MovingPointKinematics> points;
+    for (const auto& [slot, p, t] : calls_recorded_) {
+      if (slot == resize) {
+        if (points == nullptr)
+          points = water.track(static_cast<std::size_t>(t));
+        else
+          points->reset(static_cast<std::size_t>(t));
+      } else {
+        sink += points->at(slot, p, t).velocity.x();
+      }
+    }
+    return since(start) / recorded();
   }
   [[nodiscard]] double calls() const { return static_cast<double>(calls_); }
 
  private:
+  static constexpr std::size_t resize = static_cast<std::size_t>(-1);
+  struct Call {
+    std::size_t slot;  ///< or `resize` (then t is the number of points)
+    Eigen::Vector3d position;
+    double t;
+  };
+  class Points final : public waves::MovingPointKinematics {
+   public:
+    Points(const RecordingWater& owner, std::unique_ptr<waves::MovingPointKinematics> inner)
+        : owner_(owner), inner_(std::move(inner)) {}
+    waves::WaterMotion at(std::size_t slot, const Eigen::Vector3d& p, double t) override {
+      if (owner_.calls_++ < owner_.limit_) owner_.calls_recorded_.push_back({slot, p, t});
+      return inner_->at(slot, p, t);
+    }
+    void reset(std::size_t points) override {
+      owner_.calls_recorded_.push_back({resize, Eigen::Vector3d::Zero(), static_cast<double>(points)});
+      inner_->reset(points);
+    }
+
+   private:
+    const RecordingWater& owner_;
+    std::unique_ptr<waves::MovingPointKinematics> inner_;
+  };
+  [[nodiscard]] double recorded() const {
+    double n = 0.0;
+    for (const auto& c : calls_recorded_)
+      n += c.slot != resize ? 1.0 : 0.0;
+    return n;
+  }
   const waves::WaterKinematics& water_;
-  std::uint64_t stride_;
+  std::uint64_t limit_;
   mutable std::uint64_t calls_ = 0;
-  mutable std::vector<std::pair<Eigen::Vector3d, double>> calls_recorded_;
+  mutable std::vector<Call> calls_recorded_;
 };
 
 /// The sea and the ship in the cable run: JONSWAP Hs 3 m, Tp 9 s, 100 m of water; the fairlead 5 m below
 /// the RAO reference point of the generic vessel. "still" is the same run in still water (the fairlead
 /// still on the ship); "ship" is the realisation and the crane-tip series; "kinematics" is the run's calls
-/// of the water replayed alone (a lower bound: in the run the wave arrays also compete with the solver for
-/// the cache), and "waves - still" an upper bound (it includes the solver's extra work in waves).
-/// share = (ship + kinematics) / the run in waves.
+/// of the water replayed alone through the moving-point evaluator the run uses (a lower bound: in the run the
+/// wave arrays also compete with the solver for the cache), and "waves - still" an upper bound (it includes
+/// the solver's extra work in waves). share = (ship + kinematics) / the run in waves.
 void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
   std::printf(
       "\nShare of the sea and the ship in issue 3's 50-segment cable run, %g s, fairlead on the ship\n",
       duration);
-  std::printf("%-9s %10s %9s %9s %9s %12s %10s %12s %7s %13s\n", "scheme", "components", "still s", "waves s",
-              "ship s", "kinematics s", "calls", "ns per call", "share", "upper bound");
+  std::printf("%-9s %10s %9s %9s %9s %12s %10s %12s %12s %7s %13s\n", "scheme", "components", "still s",
+              "waves s", "ship s", "kinematics s", "calls", "tracked ns", "stateless ns", "share",
+              "upper bound");
   const double depth = 100.0, g = 9.80665;
   const waves::StillWater still;
   for (const auto scheme : {model::Integrator::implicit, model::Integrator::explicit_}) {
@@ -126,7 +174,9 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
           vessel::crane_tip_series(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5}, 0.1, duration));
       const double ship_time = since(start);
       const waves::AiryWaves waves_field(components);
-      const RecordingWater recording(waves_field, scheme == model::Integrator::explicit_ ? 16 : 1);
+      // Explicit: the first 2e6 of 2.5e7 calls (the first 48 s), to keep the record under 100 MB.
+      const RecordingWater recording(waves_field,
+                                     scheme == model::Integrator::explicit_ ? 2000000 : 100000000);
       const auto model = cable_case(scheme, duration);
       cable::SimulateOptions options{
           .record_series = false, .steady_water = &still, .point_motions = {{1, tip}}};
@@ -136,13 +186,15 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
       start = Clock::now();
       const auto rough = cable::simulate(model, recording, options);
       const double waves_time = since(start);
-      const double per_call = recording.replay(waves_field, sink), kinematics = per_call * recording.calls();
+      const double per_call = recording.replay_tracked(waves_field, sink),
+                   kinematics = per_call * recording.calls();
+      const double stateless = recording.replay_stateless(waves_field, sink);
       const double share = (ship_time + kinematics) / waves_time;
       const double upper = (ship_time + waves_time - still_time) / waves_time;
       std::printf(
-          "%-9s %10zu %9.3f %9.3f %9.3f %12.3f %10.3g %12.0f %6.0f%% %12.0f%%%s\n", rough.integrator.c_str(),
-          n, still_time, waves_time, ship_time, kinematics, recording.calls(), 1e9 * per_call, 100.0 * share,
-          100.0 * upper,
+          "%-9s %10zu %9.3f %9.3f %9.3f %12.3f %10.3g %12.0f %12.0f %6.0f%% %12.0f%%%s\n",
+          rough.integrator.c_str(), n, still_time, waves_time, ship_time, kinematics, recording.calls(),
+          1e9 * per_call, 1e9 * stateless, 100.0 * share, 100.0 * upper,
           rough.status == cable::RunStatus::ok && calm.status == cable::RunStatus::ok ? "" : " (diverged)");
       sink += rough.metrics.top_tension_max + calm.metrics.top_tension_max;
     }
