@@ -23,11 +23,19 @@ std::mutex& planner_mutex() {
 /// the alignment the plan was made for). Planning again for every run serialised a study's threads on the
 /// mutex. Plans live until exit: a study has a handful of sizes.
 fftw_plan shared_plan(std::size_t n, fftw_complex* spectrum, double* samples) {
+  struct Plans {
+    std::unordered_map<std::size_t, fftw_plan> by_size;
+    ~Plans() {
+      for (auto& [size, plan] : by_size)
+        fftw_destroy_plan(plan);
+    }
+  };
+  static Plans plans;
   const std::lock_guard lock(planner_mutex());
-  static std::unordered_map<std::size_t, fftw_plan> plans;
-  auto it = plans.find(n);
-  if (it == plans.end())
-    it = plans.emplace(n, fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum, samples, FFTW_ESTIMATE)).first;
+  auto it = plans.by_size.find(n);
+  if (it == plans.by_size.end())
+    it = plans.by_size.emplace(n, fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum, samples, FFTW_ESTIMATE))
+             .first;
   return it->second;
 }
 }  // namespace
