@@ -191,9 +191,18 @@ class Driver {
             MPI_Send(nullptr, 0, MPI_BYTE, r, tag_stop, MPI_COMM_WORLD);
 #endif
       }
-      // Rank 0's own workers take single runs: no message to save, and the best balance at the end.
-      while (next < total && local_.queued() < static_cast<std::size_t>(std::max(1, workers_)))
-        local_.push(next++, 1);
+      // Rank 0's own queue is topped up like any rank's: a run per worker plus a guided chunk, so that
+      // short runs do not wait for the driver to wake between them, and single runs at the end.
+      if (next < total) {
+        const std::size_t target =
+            static_cast<std::size_t>(std::max(1, workers_)) + chunk_size(total - next, total_workers);
+        const std::size_t queued = local_.queued();
+        if (queued < target) {
+          const std::uint64_t count = std::min<std::uint64_t>(target - queued, total - next);
+          local_.push(next, count);
+          next += count;
+        }
+      }
       if (next >= total && !stopping) local_.close(false);
 #ifdef SEACABLE_WITH_MPI
       if (ranks > 1) serve(next, total, total_workers, followers_done);
