@@ -116,6 +116,10 @@ std::uint64_t chunk_size(std::uint64_t remaining, int total_workers) {
   return std::clamp<std::uint64_t>(share, 1, 256);
 }
 
+/// How long a driver thread sleeps between polls for messages from other ranks: from min_wait, doubling
+/// while nothing comes, up to max_wait; with one rank it only wakes for local completions and stops.
+constexpr std::chrono::microseconds min_wait{100}, max_wait{2000}, single_rank_wait{20000};
+
 #ifdef SEACABLE_WITH_MPI
 enum Tag : int { tag_request = 101, tag_chunk, tag_results, tag_done, tag_stop, tag_finish };
 #endif
@@ -177,6 +181,7 @@ class Driver {
     std::vector<Completed> batch;
     follower_done_.assign(static_cast<std::size_t>(ranks), 0);
     last_progress_ = Clock::now();
+    auto wait = min_wait;
     while (true) {
       const auto busy_start = Clock::now();
       if (!stopping && stop_now()) {
@@ -204,15 +209,20 @@ class Driver {
         }
       }
       if (next >= total && !stopping) local_.close(false);
+      bool active = false;
 #ifdef SEACABLE_WITH_MPI
-      if (ranks > 1) serve(next, total, total_workers, followers_done);
+      if (ranks > 1) active = serve(next, total, total_workers, followers_done);
 #else
       (void)total_workers;
 #endif
       work_inline(run_function);
       batch.clear();
       summary_.driver_seconds += std::chrono::duration<double>(Clock::now() - busy_start).count();
-      local_.drain(batch, std::chrono::microseconds(200));
+      // Local completions wake the driver at once; only messages from other ranks need polling, and
+      // less often while none come (every wake-up takes a little of a core from the workers).
+      local_.drain(batch, ranks > 1 ? wait : single_rank_wait);
+      active = active || !batch.empty();
+      wait = active ? min_wait : std::min(2 * wait, max_wait);
       const auto deliver_start = Clock::now();
       for (const auto& c : batch)
         deliver(c);
@@ -223,13 +233,16 @@ class Driver {
   }
 
 #ifdef SEACABLE_WITH_MPI
-  /// Answers every message waiting on rank 0: chunk requests, results, and ranks that are done.
-  void serve(std::uint64_t& next, std::uint64_t total, int total_workers, int& followers_done) {
+  /// Answers every message waiting on rank 0: chunk requests, results, and ranks that are done. Returns
+  /// whether there was any.
+  bool serve(std::uint64_t& next, std::uint64_t total, int total_workers, int& followers_done) {
+    bool any = false;
     while (true) {
       int flag = 0;
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-      if (flag == 0) return;
+      if (flag == 0) return any;
+      any = true;
       const int source = status.MPI_SOURCE;
       if (status.MPI_TAG == tag_request) {
         MPI_Recv(nullptr, 0, MPI_BYTE, source, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -297,7 +310,8 @@ class Driver {
       }
       work_inline(run_function);
       batch.clear();
-      local_.drain(batch, std::chrono::microseconds(200));
+      // Awaiting a chunk, poll often; otherwise only a stop can come, and local completions wake us.
+      local_.drain(batch, requested ? min_wait : max_wait);
       if (!batch.empty())
         MPI_Send(batch.data(), static_cast<int>(batch.size() * sizeof(Completed)), MPI_BYTE, 0, tag_results,
                  MPI_COMM_WORLD);
