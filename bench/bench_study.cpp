@@ -13,9 +13,9 @@
 
 #include "seacable/io/load_study.hpp"
 #include "seacable/io/study_results.hpp"
+#include "seacable/io/study_runs.hpp"
 #include "seacable/study/executor.hpp"
 #include "seacable/study/parallel.hpp"
-#include "seacable/study/run_case.hpp"
 
 using namespace seacable;
 
@@ -77,15 +77,7 @@ int main(int argc, char** argv) {
   auto input = io::load_study(file);
   if (realisations > 0) input.study.realisations = realisations;
   const study::Plan plan(input.study);
-  const auto base = std::filesystem::path(input.path).parent_path();
-  const double record = input.base.simulation.duration - input.base.simulation.metrics_start();
-  const study::RunFunction run = [&](const study::RunSpec& spec, const std::atomic<bool>& cancel) {
-    model::Model m = input.models.model_for(plan.design_point(spec.design));
-    if (!input.study.sea_states.empty())
-      io::apply_sea_state(m, input.study.sea_states[static_cast<std::size_t>(spec.sea_state)]);
-    const auto key = study::run_key(m, input.study.seed, spec);
-    return study::make_run_row(spec, key, study::run_model(m, base, key, false, &cancel), record);
-  };
+  const auto run = io::study_run_function(input, plan);
   const auto out =
       std::filesystem::temp_directory_path() / ("seacable-bench-study-" + std::to_string(getpid()) + ".h5");
   std::optional<io::StudyResults> results;

@@ -15,6 +15,7 @@
 #include "seacable/io/load_study.hpp"
 #include "seacable/io/results_error.hpp"
 #include "seacable/io/study_results.hpp"
+#include "seacable/io/study_runs.hpp"
 #include "seacable/study/executor.hpp"
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
@@ -131,8 +132,7 @@ int run_study(const Options& o, const Invocation& invocation) {
             input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "", start_time,
             mpi.size(), threads};
         results.emplace(io::StudyResults::create(final_path, provenance, input, plan));
-        for (std::int64_t r = 0; r < plan.runs(); ++r)
-          pending.push_back(r);
+        pending = results->pending_runs();
       }
     } catch (const io::ResultsError& e) {
       std::cerr << "seacable: error: " << e.what() << "\n";
@@ -149,25 +149,7 @@ int run_study(const Options& o, const Invocation& invocation) {
 
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGINT, on_stop_signal);
-  const auto base_directory = std::filesystem::path(input.path).parent_path();
-  const double record = input.base.simulation.duration - input.base.simulation.metrics_start();
-  const auto model_of = [&](const study::RunSpec& spec) {
-    model::Model m = input.models.model_for(plan.design_point(spec.design));
-    if (!input.study.sea_states.empty())
-      io::apply_sea_state(m, input.study.sea_states[static_cast<std::size_t>(spec.sea_state)]);
-    return m;
-  };
-  const study::RunFunction run = [&](const study::RunSpec& spec, const std::atomic<bool>& cancel) {
-    const model::Model m = model_of(spec);
-    const auto key = study::run_key(m, input.study.seed, spec);
-    try {
-      const auto result = study::run_model(m, base_directory, key, false, &cancel);
-      if (result.status == cable::RunStatus::cancelled) return study::RunRow{};  // pending: not done
-      return study::make_run_row(spec, key, result, record);
-    } catch (const std::exception& e) {
-      return study::failed_run_row(spec, key, e.what());
-    }
-  };
+  const auto run = io::study_run_function(input, plan);
   std::vector<study::RunSpec> runs;
   runs.reserve(pending.size());
   for (const auto id : pending)
@@ -193,11 +175,8 @@ int run_study(const Options& o, const Invocation& invocation) {
                 io::ResultsFile::partial_path_for(o.output).c_str());
     return exit_failure;
   }
-  const auto rerun = [&](const study::RunSpec& spec) {
-    const model::Model m = model_of(spec);
-    return study::run_model(m, base_directory, study::run_key(m, input.study.seed, spec), true);
-  };
-  results->finish(input, plan, rerun);
+  results->finish(input, plan,
+                  [&](const study::RunSpec& spec) { return io::rerun_with_series(input, plan, spec); });
   print_study_summary(o.output, std::cout);
   std::cout << "results: " << std::filesystem::absolute(o.output).string() << "\n";
   const auto& p = results->progress();

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <numeric>
 
 #include "seacable/io/hdf5/file.hpp"
 #include "seacable/io/hdf5/group.hpp"
 #include "seacable/io/run_output.hpp"
+#include "seacable/io/study_runs.hpp"
 #include "seacable/study/statistics.hpp"
 
 namespace seacable::io {
@@ -180,14 +182,7 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
     double hs, tp, heading, probability;
   };
   std::vector<SeaRow> seas;
-  if (s.sea_states.empty()) {
-    const auto& sea = input.base.sea;
-    const bool spectrum = sea && sea->spectrum;
-    seas.push_back({spectrum ? sea->spectrum->hs : NAN,
-                    spectrum && sea->spectrum->tp ? *sea->spectrum->tp : NAN,
-                    spectrum ? sea->spectrum->heading : NAN, 1.0});
-  }
-  for (const auto& st : s.sea_states)
+  for (const auto& st : study_sea_states(input))
     seas.push_back({st.hs, st.tp, st.heading, st.probability});
   const auto sea_type = hdf5::CompoundType<SeaRow>{}
                             .add("hs", &SeaRow::hs, "m")
@@ -210,6 +205,8 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
   file.flush();
   StudyResults results(std::move(file));
   results.progress_.runs = plan.runs();
+  results.pending_.resize(static_cast<std::size_t>(plan.runs()));
+  std::iota(results.pending_.begin(), results.pending_.end(), std::int64_t{0});
   return results;
 }
 
@@ -228,27 +225,19 @@ StudyResults StudyResults::resume(const std::filesystem::path& output, const Stu
                        "); the input changed since. Run without --resume to start afresh");
   StudyResults results(std::move(file));
   results.progress_.runs = plan.runs();
+  // One pass over the run table, in blocks: what is done, and what is left.
   const auto table = group.open_row_table("runs", run_row_type());
-  const std::uint64_t block = 4096;
-  for (std::uint64_t first = 0; first < table.rows(); first += block)
-    for (const auto& row : table.read(first, std::min(block, table.rows() - first))) {
-      if (row.status == static_cast<std::int32_t>(study::RunState::ok)) ++results.progress_.ok;
-      if (row.status == static_cast<std::int32_t>(study::RunState::failed)) ++results.progress_.failed;
-    }
-  return results;
-}
-
-std::vector<std::int64_t> StudyResults::pending_runs() {
-  const auto table = file_->root().open_group("study").open_row_table("runs", run_row_type());
-  std::vector<std::int64_t> pending;
   const std::uint64_t block = 4096;
   for (std::uint64_t first = 0; first < table.rows(); first += block) {
     const auto rows = table.read(first, std::min(block, table.rows() - first));
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      if (rows[i].status == static_cast<std::int32_t>(study::RunState::pending))
-        pending.push_back(static_cast<std::int64_t>(first + i));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto state = static_cast<study::RunState>(rows[i].status);
+      if (state == study::RunState::ok) ++results.progress_.ok;
+      if (state == study::RunState::failed) ++results.progress_.failed;
+      if (state == study::RunState::pending) results.pending_.push_back(static_cast<std::int64_t>(first + i));
+    }
   }
-  return pending;
+  return results;
 }
 
 void StudyResults::write(const RunRow& row) {
@@ -299,6 +288,7 @@ void StudyResults::finish(const StudyInput& input, const study::Plan& plan,
     percentiles.push_back(metric.open_row_matrix("percentiles"));
   }
   const auto r = static_cast<std::uint64_t>(plan.realisations());
+  const auto seas = study_sea_states(input);
   std::vector<double> values;
   for (std::int64_t c = 0; c < plan.cases(); ++c) {
     const auto rows = runs.read(static_cast<std::uint64_t>(c) * r, r);
@@ -306,17 +296,8 @@ void StudyResults::finish(const StudyInput& input, const study::Plan& plan,
     row.case_id = c;
     row.design = c / plan.sea_states();
     row.sea_state = c % plan.sea_states();
-    if (!s.sea_states.empty()) {
-      const auto& st = s.sea_states[static_cast<std::size_t>(row.sea_state)];
-      row.hs = st.hs, row.tp = st.tp, row.heading = st.heading, row.probability = st.probability;
-    } else {
-      const auto& sea = input.base.sea;
-      const bool spectrum = sea && sea->spectrum;
-      row.hs = spectrum ? sea->spectrum->hs : NAN;
-      row.tp = spectrum && sea->spectrum->tp ? *sea->spectrum->tp : NAN;
-      row.heading = spectrum ? sea->spectrum->heading : NAN;
-      row.probability = 1.0;
-    }
+    const auto& sea = seas[static_cast<std::size_t>(row.sea_state)];
+    row.hs = sea.hs, row.tp = sea.tp, row.heading = sea.heading, row.probability = sea.probability;
     row.runs = static_cast<std::int64_t>(r);
     std::vector<const RunRow*> ok;
     for (const auto& run : rows) {
@@ -362,7 +343,7 @@ void StudyResults::finish(const StudyInput& input, const study::Plan& plan,
       const auto result = rerun(spec);
       auto run_group = series.create_group("run_" + std::to_string(id));
       run_group.set_attribute("run_id", id);
-      write_run(run_group, input.models.model_for(plan.design_point(spec.design)), result);
+      write_run(run_group, case_model(input, plan, spec), result);
     }
   }
   group.set_attribute("complete", std::int64_t{1});

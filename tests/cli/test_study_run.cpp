@@ -170,24 +170,25 @@ TEST_CASE("a study killed at any moment resumes to the tables of an uninterrupte
 TEST_CASE("SIGTERM stops a study cleanly: what finished is on disk, and resume completes it",
           "[cli][study][slow]") {
   ScratchDirectory scratch;
-  const auto study = study_copy(scratch.path, "600.0");
+  // 1200 s runs on one thread: about 0.2 s each here, some 5 s for the 24, so the signal at 0.9 s comes
+  // with runs done and runs left on any machine up to several times faster than this one.
+  const auto study = study_copy(scratch.path, "1200.0");
   const auto out = scratch.path / "stopped.h5";
   const pid_t pid =
-      spawn({"run", study.string(), "--threads", "2", "-o", out.string()}, scratch.path / "log.txt");
-  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+      spawn({"run", study.string(), "--threads", "1", "-o", out.string()}, scratch.path / "log.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(900));
   ::kill(pid, SIGTERM);
   const int status = wait_status(pid);
   const auto partial = io::ResultsFile::partial_path_for(out);
-  if (!fs::exists(out)) {
-    CHECK(status == 1);  // stopped, not failed: the log says how to continue
-    CHECK_THAT(slurp(scratch.path / "log.txt"), Catch::Contains("--resume"));
-    REQUIRE(fs::exists(partial));
-    const auto rows = run_table(partial);  // readable, with the runs that finished
-    const auto done =
-        std::count_if(rows.begin(), rows.end(), [](const study::RunRow& r) { return r.status != 0; });
-    CHECK(done > 0);
-    CHECK(done < 24);
-  }
+  REQUIRE(!fs::exists(out));  // it was stopped, not finished
+  CHECK(status == 1);         // stopped, not failed: the log says how to continue
+  CHECK_THAT(slurp(scratch.path / "log.txt"), Catch::Contains("--resume"));
+  REQUIRE(fs::exists(partial));
+  const auto rows = run_table(partial);  // readable, with the runs that finished
+  const auto done =
+      std::count_if(rows.begin(), rows.end(), [](const study::RunRow& r) { return r.status != 0; });
+  CHECK(done > 0);
+  CHECK(done < 24);
   const auto o = run("run '" + study.string() + "' -q --resume -o '" + out.string() + "'", scratch);
   REQUIRE(o.status == 0);
   for (const auto& r : run_table(out))

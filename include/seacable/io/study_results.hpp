@@ -67,8 +67,8 @@ class StudyResults {
   [[nodiscard]] static StudyResults resume(const std::filesystem::path& output, const StudyInput& input,
                                            const study::Plan& plan);
 
-  /// Run ids with no row on disk yet, in order.
-  [[nodiscard]] std::vector<std::int64_t> pending_runs();
+  /// Run ids with no row on disk yet, in order (all of them for a new file).
+  [[nodiscard]] const std::vector<std::int64_t>& pending_runs() const noexcept { return pending_; }
   /// Writes a run's row (buffered: to disk at the latest after `flush_interval` s or on flush()).
   void write(const study::RunRow& row);
   void flush();
@@ -88,6 +88,7 @@ class StudyResults {
 
   std::optional<ResultsFile> file_;
   std::vector<study::RunRow> buffer_;
+  std::vector<std::int64_t> pending_;  ///< as found when created or resumed
   StudyProgress progress_;
   double last_flush_ = 0.0;
 };
