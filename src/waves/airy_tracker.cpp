@@ -11,8 +11,8 @@
 
 namespace seacable::waves {
 namespace {
-using detail::lanes;
-using detail::total;
+using detail::for_each_in_lanes;
+using detail::KinematicsLanes;
 
 // Taylor coefficients of cos and sin(x)/x in x^2 (alternating) and of cosh and sinh(x)/x (their moduli).
 constexpr double cos_coefficient[6] = {1.0, -1.0 / 2, 1.0 / 24, -1.0 / 720, 1.0 / 40320, -1.0 / 3628800};
@@ -124,9 +124,8 @@ struct TrackedTerms {
 template <int terms, bool image>
 [[gnu::always_inline]] inline void tracked_sum_body(std::size_t n, const TrackedTerms& in, double dz,
                                                     double* out) {
-  double uh_x[lanes] = {}, uh_y[lanes] = {}, w[lanes] = {}, ah_x[lanes] = {}, ah_y[lanes] = {},
-         aw[lanes] = {};
-  const auto add = [&](std::size_t j, std::size_t l) {
+  KinematicsLanes sums;
+  for_each_in_lanes(n, [&](std::size_t j, std::size_t l) {
     double e = in.e[j], em = in.em[j];
     if constexpr (terms > 0) {
       const double zeta = in.k[j] * dz;
@@ -143,26 +142,10 @@ template <int terms, bool image>
       const double back = in.e2kh[j] * em;  // e^{-k z'} e^{-2kh} <= e^{-kh}
       fc = (e + back) * in.inv_den[j], fs = (e - back) * in.inv_den[j];
     }
-    const double horizontal_u = in.a_omega[j] * fc * in.cos_psi[j];
-    const double horizontal_a = -in.a_omega2[j] * fc * in.sin_psi[j];
-    uh_x[l] += horizontal_u * in.cos_heading[j];
-    uh_y[l] += horizontal_u * in.sin_heading[j];
-    ah_x[l] += horizontal_a * in.cos_heading[j];
-    ah_y[l] += horizontal_a * in.sin_heading[j];
-    w[l] -= in.a_omega[j] * fs * in.sin_psi[j];
-    aw[l] -= in.a_omega2[j] * fs * in.cos_psi[j];
-  };
-  std::size_t j = 0;
-  for (; j + lanes <= n; j += lanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < lanes; ++l)
-      add(j + l, l);
-  }
-  for (std::size_t l = 0; j + l < n; ++l)
-    add(j + l, l);
-  const double sums[6] = {total(uh_x), total(uh_y), total(w), total(ah_x), total(ah_y), total(aw)};
-  for (int i = 0; i < 6; ++i)
-    out[i] += sums[i];
+    sums.add(l, in.a_omega[j], in.a_omega2[j], fc, fs, in.cos_psi[j], in.sin_psi[j], in.cos_heading[j],
+             in.sin_heading[j]);
+  });
+  sums.add_totals_to(out);
 }
 
 // One function per variant, as AiryWaves's kernels: with all of them inlined into one function, GCC 12

@@ -15,21 +15,14 @@ namespace seacable::waves {
 
 SEACABLE_VECTOR_CLONES double detail::dot_kernel(std::size_t n, const double* a, const double* b) {
   double partial[detail::lanes] = {};
-  std::size_t j = 0;
-  for (; j + detail::lanes <= n; j += detail::lanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < detail::lanes; ++l)
-      partial[l] += a[j + l] * b[j + l];
-  }
-  for (std::size_t l = 0; j + l < n; ++l)
-    partial[l] += a[j + l] * b[j + l];
+  detail::for_each_in_lanes(n, [&](std::size_t j, std::size_t l) { partial[l] += a[j] * b[j]; });
   return detail::total(partial);
 }
 
 namespace {
 using detail::dot_kernel;
-using detail::lanes;
-using detail::total;
+using detail::for_each_in_lanes;
+using detail::KinematicsLanes;
 /// Depth factors below e^-30 = 9e-14 are dropped.
 constexpr double max_decay_exponent = 30.0;
 /// Phases evaluated per pass, kept on the stack: 2 x 2 KiB.
@@ -61,35 +54,18 @@ struct SumTerms {
 template <bool image>
 [[gnu::always_inline]] inline void sum_kernel_body(std::size_t n, const SumTerms& in, double zs,
                                                    double* out) {
-  double uh_x[lanes] = {}, uh_y[lanes] = {}, w[lanes] = {}, ah_x[lanes] = {}, ah_y[lanes] = {},
-         aw[lanes] = {};
-  const auto add = [&](std::size_t j, std::size_t l) {
+  KinematicsLanes sums;
+  for_each_in_lanes(n, [&](std::size_t j, std::size_t l) {
     const double e = detail::exp_nonpositive(in.k[j] * zs);
     double fc = e, fs = e;
     if constexpr (image) {
       const double back = in.e2kh[j] / e;  // e^{-k z'} e^{-2kh} <= e^{-kh}
       fc = (e + back) * in.inv_den[j], fs = (e - back) * in.inv_den[j];
     }
-    const double horizontal_u = in.a_omega[j] * fc * in.cos_psi[j];
-    const double horizontal_a = -in.a_omega2[j] * fc * in.sin_psi[j];
-    uh_x[l] += horizontal_u * in.cos_heading[j];
-    uh_y[l] += horizontal_u * in.sin_heading[j];
-    ah_x[l] += horizontal_a * in.cos_heading[j];
-    ah_y[l] += horizontal_a * in.sin_heading[j];
-    w[l] -= in.a_omega[j] * fs * in.sin_psi[j];
-    aw[l] -= in.a_omega2[j] * fs * in.cos_psi[j];
-  };
-  std::size_t j = 0;
-  for (; j + lanes <= n; j += lanes) {
-#pragma omp simd
-    for (std::size_t l = 0; l < lanes; ++l)
-      add(j + l, l);
-  }
-  for (std::size_t l = 0; j + l < n; ++l)
-    add(j + l, l);
-  const double sums[6] = {total(uh_x), total(uh_y), total(w), total(ah_x), total(ah_y), total(aw)};
-  for (int i = 0; i < 6; ++i)
-    out[i] += sums[i];
+    sums.add(l, in.a_omega[j], in.a_omega2[j], fc, fs, in.cos_psi[j], in.sin_psi[j], in.cos_heading[j],
+             in.sin_heading[j]);
+  });
+  sums.add_totals_to(out);
 }
 
 SEACABLE_VECTOR_CLONES void sum_kernel_image(std::size_t n, const SumTerms& in, double zs, double* out) {

@@ -31,6 +31,49 @@ inline double total(const double (&partial)[lanes]) {
          ((partial[4] + partial[5]) + (partial[6] + partial[7]));
 }
 
+/// Calls add(j, l) for every component j < n with its lane l = j % lanes; the full blocks of `lanes`
+/// components form one vectorised loop.
+template <class Add>
+[[gnu::always_inline]] inline void for_each_in_lanes(std::size_t n, Add&& add) {
+  std::size_t j = 0;
+  for (; j + lanes <= n; j += lanes) {
+#pragma omp simd
+    for (std::size_t l = 0; l < lanes; ++l)
+      add(j + l, l);
+  }
+  for (std::size_t l = 0; j + l < n; ++l)
+    add(j + l, l);
+}
+
+/// The partial sums, in fixed lanes, of Airy water velocity (horizontal x, y and vertical) and
+/// acceleration over components: what both kernels (stateless and tracked at moving points) accumulate
+/// once each has a component's depth factors.
+struct KinematicsLanes {
+  double uh_x[lanes] = {}, uh_y[lanes] = {}, w[lanes] = {}, ah_x[lanes] = {}, ah_y[lanes] = {},
+         aw[lanes] = {};
+
+  /// A component of a omega `a_omega`, a omega^2 `a_omega2`, horizontal and vertical depth factors fc and
+  /// fs, phase psi and heading, into lane l.
+  [[gnu::always_inline]] void add(std::size_t l, double a_omega, double a_omega2, double fc, double fs,
+                                  double cos_psi, double sin_psi, double cos_heading, double sin_heading) {
+    const double horizontal_u = a_omega * fc * cos_psi;
+    const double horizontal_a = -a_omega2 * fc * sin_psi;
+    uh_x[l] += horizontal_u * cos_heading;
+    uh_y[l] += horizontal_u * sin_heading;
+    ah_x[l] += horizontal_a * cos_heading;
+    ah_y[l] += horizontal_a * sin_heading;
+    w[l] -= a_omega * fs * sin_psi;
+    aw[l] -= a_omega2 * fs * cos_psi;
+  }
+
+  /// Adds the totals to out = (u_x, u_y, w, a_x, a_y, a_z).
+  void add_totals_to(double* out) const {
+    const double sums[6] = {total(uh_x), total(uh_y), total(w), total(ah_x), total(ah_y), total(aw)};
+    for (int i = 0; i < 6; ++i)
+      out[i] += sums[i];
+  }
+};
+
 /// sum a_j b_j over j < n, in fixed lanes.
 double dot_kernel(std::size_t n, const double* a, const double* b);
 
