@@ -8,56 +8,24 @@
 #include <cstdlib>
 #include <string>
 
+#include "benchmark_case.hpp"
 #include "seacable/cable/simulation.hpp"
 
 using namespace seacable;
-
-namespace {
-
-model::Model bench_case(std::int64_t segments, model::Integrator integrator, std::optional<double> dt,
-                        double duration) {
-  model::Model m;
-  m.title = "bench: 110 m wire, heaved fairlead";
-  m.environment.water_depth = 100.0;
-  m.line_types.push_back({.name = "wire",
-                          .diameter = 0.047,
-                          .mass_per_length = 7.2,
-                          .ea = 1.5701e7,
-                          .mbl = 2.0e6,
-                          .cd_normal = 1.2,
-                          .cd_tangential = 0.008,
-                          .ca_normal = 1.0});
-  m.points.push_back({.name = "anchor", .kind = model::PointKind::fixed, .position = {-50, 0, -100}});
-  m.points.push_back({.name = "fairlead",
-                      .kind = model::PointKind::prescribed,
-                      .position = {0, 0, -5},
-                      .motion = model::RegularMotion{.amplitude = {0, 0, 1.0}, .period = 8.0}});
-  m.lines.push_back({.name = "line",
-                     .line_type = "wire",
-                     .end_a = "anchor",
-                     .end_b = "fairlead",
-                     .length = 110.0,
-                     .segments = segments});
-  m.simulation = {
-      .duration = duration, .time_step = dt, .integrator = integrator, .ramp = 16.0, .output_interval = 0.1};
-  return m;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const double duration = argc > 1 ? std::atof(argv[1]) : 600.0;
   const waves::StillWater water;
   std::printf("reference: implicit, 400 segments, dt 2.5 ms, %g s ...\n", duration);
-  const auto ref = cable::simulate(bench_case(400, model::Integrator::implicit, 0.0025, duration), water,
-                                   {.record_series = false});
+  const auto ref = cable::simulate(bench::benchmark_case(400, model::Integrator::implicit, 0.0025, duration),
+                                   water, {.record_series = false});
   std::printf("  max %.6g N, std %.6g N (%.1f s wall)\n\n", ref.metrics.top_tension_max,
               ref.metrics.top_tension_std, ref.wall_time);
   std::printf("%-9s %8s %10s %10s %14s %12s %12s %8s\n", "scheme", "segments", "dt [ms]", "wall [s]",
               "node-steps/s", "max err [%]", "std err [%]", "status");
   for (const std::int64_t segments : {50, 200}) {
     for (const auto scheme : {model::Integrator::explicit_, model::Integrator::implicit}) {
-      const auto r = cable::simulate(bench_case(segments, scheme, std::nullopt, duration), water,
+      const auto r = cable::simulate(bench::benchmark_case(segments, scheme, std::nullopt, duration), water,
                                      {.record_series = false});
       const double node_steps = static_cast<double>(r.steps) * static_cast<double>(segments + 1);
       std::printf("%-9s %8lld %10.3f %10.3f %14.3g %12.3f %12.3f %8s\n", r.integrator.c_str(),

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "benchmark_case.hpp"
 #include "seacable/cable/simulation.hpp"
 #include "seacable/vessel/crane_tip_series.hpp"
 #include "seacable/vessel/rao_response.hpp"
@@ -39,36 +40,9 @@ double since(double start) {
   return Clock::now() - start;
 }
 
-/// Issue 3's benchmark case (bench/bench_cable.cpp): a 110 m steel wire from an anchor at (-50, 0, -100) to
-/// a fairlead at (0, 0, -5) in 100 m of water, 50 segments; here the fairlead follows the ship.
+/// Issue 3's benchmark case, 50 segments; here the fairlead follows the ship.
 model::Model cable_case(model::Integrator integrator, double duration) {
-  model::Model m;
-  m.environment.water_depth = 100.0;
-  m.line_types.push_back({.name = "wire",
-                          .diameter = 0.047,
-                          .mass_per_length = 7.2,
-                          .ea = 1.5701e7,
-                          .mbl = 2.0e6,
-                          .cd_normal = 1.2,
-                          .cd_tangential = 0.008,
-                          .ca_normal = 1.0});
-  m.points.push_back({.name = "anchor", .kind = model::PointKind::fixed, .position = {-50, 0, -100}});
-  m.points.push_back({.name = "fairlead",
-                      .kind = model::PointKind::prescribed,
-                      .position = {0, 0, -5},
-                      .motion = model::RegularMotion{.amplitude = {0, 0, 1.0}, .period = 8.0}});
-  m.lines.push_back({.name = "line",
-                     .line_type = "wire",
-                     .end_a = "anchor",
-                     .end_b = "fairlead",
-                     .length = 110.0,
-                     .segments = 50});
-  m.simulation = {.duration = duration,
-                  .time_step = std::nullopt,
-                  .integrator = integrator,
-                  .ramp = 16.0,
-                  .output_interval = 0.1};
-  return m;
+  return bench::benchmark_case(50, integrator, std::nullopt, duration);
 }
 
 /// Passes calls on to the water it wraps and records the first `limit` calls of its moving-point evaluator
