@@ -185,8 +185,24 @@ void tracked_sum_kernel(int terms, bool image, std::size_t n, const TrackedTerms
 }  // namespace
 
 AiryPointTracker::AiryPointTracker(const AiryWaves& waves, std::size_t points)
-    : waves_(waves), n_(waves.size()), t_re_(n_), t_im_(n_), cos_psi_(n_), sin_psi_(n_) {
+    : waves_(waves),
+      n_(waves.size()),
+      t_re_(kept_times * n_),
+      t_im_(kept_times * n_),
+      cos_psi_(n_),
+      sin_psi_(n_) {
+  times_.fill(std::numeric_limits<double>::quiet_NaN());
   reset(points);
+}
+
+std::pair<const double*, const double*> AiryPointTracker::temporal(double t) {
+  for (std::size_t c = 0; c < kept_times; ++c)
+    if (times_[c] == t) return {t_re_.data() + c * n_, t_im_.data() + c * n_};
+  const std::size_t c = next_time_;
+  next_time_ = (next_time_ + 1) % kept_times;
+  times_[c] = t;
+  waves_.phases(Eigen::Vector3d::Zero(), t, 0, n_, t_re_.data() + c * n_, t_im_.data() + c * n_);
+  return {t_re_.data() + c * n_, t_im_.data() + c * n_};
 }
 
 void AiryPointTracker::reset(std::size_t points) {
@@ -211,10 +227,7 @@ void AiryPointTracker::exact_phasors(const Eigen::Vector3d& p, double* re, doubl
 
 std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot, const Eigen::Vector3d& p,
                                                                 double t) {
-  if (!(t == time_)) {  // once per time for all points: e^{i (w t + phase)}
-    waves_.phases(Eigen::Vector3d::Zero(), t, 0, n_, t_re_.data(), t_im_.data());
-    time_ = t;
-  }
+  const auto [t_re, t_im] = temporal(t);  // once per time for all points: e^{i (w t + phase)}
   Point& point = points_[slot];
   double *x_re = x_re_.data() + slot * n_, *x_im = x_im_.data() + slot * n_;
   double dx = 0.0, dy = 0.0;
@@ -235,8 +248,8 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
     ++point.updates;
     ++update_count_;
   }
-  rotate_kernel(terms, n_, waves_.kx_.data(), waves_.ky_.data(), dx, dy, t_re_.data(), t_im_.data(), x_re,
-                x_im, cos_psi_.data(), sin_psi_.data());
+  rotate_kernel(terms, n_, waves_.kx_.data(), waves_.ky_.data(), dx, dy, t_re, t_im, x_re, x_im,
+                cos_psi_.data(), sin_psi_.data());
   point.x = p.x(), point.y = p.y();
   const double eta = detail::dot_kernel(n_, waves_.amplitude_.data(), cos_psi_.data());
   if (p.z() > eta) return {WaterMotion{}, eta};

@@ -2,6 +2,7 @@
 // Airy kinematics at moving points: each point's evaluation is updated from its previous one.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -73,9 +74,15 @@ class AiryPointTracker final : public MovingPointKinematics {
   std::size_t n_;  ///< components
   std::vector<Point> points_;
   std::vector<double> x_re_, x_im_, e_, em_;  ///< per point, n_ each: spatial phasors and depth factors
-  std::vector<double> t_re_, t_im_;           ///< temporal phasors at time_
-  std::vector<double> cos_psi_, sin_psi_;     ///< workspace
-  double time_ = std::numeric_limits<double>::quiet_NaN();
+  /// Temporal phasors of the last `kept_times` distinct times (a sampler asks for several times per step,
+  /// interleaved between points: one per sampling level), each n_ long, replaced oldest first.
+  static constexpr std::size_t kept_times = 8;
+  std::vector<double> t_re_, t_im_;
+  std::array<double, kept_times> times_;
+  std::size_t next_time_ = 0;
+  std::vector<double> cos_psi_, sin_psi_;  ///< workspace
+  /// The temporal phasors at t, computed unless kept.
+  std::pair<const double*, const double*> temporal(double t);
   std::uint64_t exact_count_ = 0, update_count_ = 0;
 };
 
