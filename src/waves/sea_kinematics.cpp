@@ -5,20 +5,22 @@
 #include <algorithm>
 
 #include "seacable/waves/airy_tracker.hpp"
+#include "seacable/waves/sampled_kinematics.hpp"
 
 namespace seacable::waves {
 namespace {
 
-class TrackedWavesAndCurrent final : public MovingPointKinematics {
+class TrackedWavesAndCurrent final : public SurfacePointKinematics {
  public:
   TrackedWavesAndCurrent(const AiryWaves& waves, const CurrentField& current, std::size_t points)
       : waves_(waves, points), current_(current) {}
-  WaterMotion at(std::size_t slot, const Eigen::Vector3d& p, double t) override {
+  std::pair<WaterMotion, double> with_elevation(std::size_t slot, const Eigen::Vector3d& p,
+                                                double t) override {
     auto [m, eta] = waves_.with_elevation(slot, p, t);
-    if (p.z() > eta) return {};
+    if (p.z() > eta) return {WaterMotion{}, eta};
     const Eigen::Vector3d stretched(p.x(), p.y(), std::min(waves_.waves().stretched_z(p.z(), eta), 0.0));
     m.velocity += current_.at(stretched, t).velocity;
-    return m;
+    return {m, eta};
   }
   void reset(std::size_t points) override { waves_.reset(points); }
 
@@ -29,8 +31,9 @@ class TrackedWavesAndCurrent final : public MovingPointKinematics {
 
 }  // namespace
 
-WavesAndCurrent::WavesAndCurrent(std::shared_ptr<const AiryWaves> waves, CurrentField current)
-    : waves_(std::move(waves)), current_(std::move(current)) {}
+WavesAndCurrent::WavesAndCurrent(std::shared_ptr<const AiryWaves> waves, CurrentField current,
+                                 std::shared_ptr<const SamplingPlan> sampling)
+    : waves_(std::move(waves)), current_(std::move(current)), sampling_(std::move(sampling)) {}
 
 double WavesAndCurrent::elevation(double x, double y, double t) const {
   return waves_->elevation(x, y, t);
@@ -45,7 +48,9 @@ WaterMotion WavesAndCurrent::at(const Eigen::Vector3d& p, double t) const {
 }
 
 std::unique_ptr<MovingPointKinematics> WavesAndCurrent::track(std::size_t points) const {
-  return std::make_unique<TrackedWavesAndCurrent>(*waves_, current_, points);
+  auto exact = std::make_unique<TrackedWavesAndCurrent>(*waves_, current_, points);
+  if (sampling_ == nullptr) return exact;
+  return std::make_unique<SampledPointKinematics>(std::move(exact), sampling_, points);
 }
 
 }  // namespace seacable::waves

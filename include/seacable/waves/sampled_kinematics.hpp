@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+// Wave kinematics at moving points sampled in time and interpolated between the samples: the sum over the
+// components once per sampling interval instead of once per time step.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "seacable/waves/water_kinematics.hpp"
+#include "seacable/waves/wave_components.hpp"
+
+namespace seacable::waves {
+
+/// The exact kinematics at moving points and the elevation above each (what a sampler samples).
+class SurfacePointKinematics : public MovingPointKinematics {
+ public:
+  [[nodiscard]] virtual std::pair<WaterMotion, double> with_elevation(std::size_t slot,
+                                                                      const Eigen::Vector3d& position,
+                                                                      double t) = 0;
+  [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override {
+    return with_elevation(slot, position, t).first;
+  }
+};
+
+/// How often the kinematics of a sea must be sampled at each depth for a tolerance `tolerance`: the RMS
+/// error of cubic interpolation in time of the water acceleration, relative to its RMS at that depth.
+/// Cubic Lagrange interpolation through samples at m-2, m-1, m, m+1 (interval D) errs on a harmonic of
+/// frequency w and amplitude A at s = t / D - m in [0, 1) by l(s) / 4! (w D)^4 A to leading order, l(s) =
+/// (s+2)(s+1)s(s-1) (the Lagrange remainder): at most 0.039 (w D)^4 A (s = 1/2), and in the mean square over
+/// the interval and the phase c (w D)^4 A / sqrt(2), c = sqrt(int_0^1 l^2 ds) / 4! = 0.029369, the
+/// constant used here. Summed over the components, the relative RMS error is c D^4 sqrt(sum w^8 W / sum
+/// W), W the acceleration variance of each component at the depth. Level L samples every D_L = 2^L D_0;
+/// D_0 meets the tolerance at the surface and level L is allowed at stretched depths below z_L, where the
+/// short waves that would break it have died out. A point is placed by its depth raised by 3 standard
+/// deviations of the elevation (its Wheeler-stretched depth under a deep trough). The acceleration is the
+/// stricter measure (it weighs the short waves by w^4 against the velocity's w^2); both the horizontal
+/// (cosh) and the vertical (sinh) depth factors are checked.
+class SamplingPlan {
+ public:
+  static constexpr int max_level = 6;  ///< coarsest interval 64 D_0
+  static constexpr double interpolation_constant = 0.029369100968718;
+
+  /// `tolerance` > 0; the sea must have at least one component.
+  SamplingPlan(const WaveComponents& sea, double tolerance);
+
+  /// The coarsest level allowed for a point at z [m] (z up, 0 at the mean level).
+  [[nodiscard]] int level_at(double z) const;
+  /// The highest z at which a level is allowed [m] (+infinity for level 0, -infinity for a level the sea
+  /// allows nowhere); level_at(z) is the coarsest level whose limit is at or above z.
+  [[nodiscard]] double level_limit(int level) const { return limit_[static_cast<std::size_t>(level)]; }
+  /// Sampling interval of a level [s].
+  [[nodiscard]] double interval(int level) const { return base_interval_ * static_cast<double>(1 << level); }
+  /// How far a point may stray from the path through its samples' positions before the interpolated
+  /// kinematics would err by more than the tolerance (tolerance / the RMS wave number at the level's
+  /// shallowest depth) [m].
+  [[nodiscard]] double max_deviation(int level) const {
+    return max_deviation_[static_cast<std::size_t>(level)];
+  }
+  /// A point and its samples must be this far under the free surface to be interpolated; nearer, the
+  /// surface may cross it between samples [m].
+  [[nodiscard]] double surface_margin() const { return surface_margin_; }
+  [[nodiscard]] double tolerance() const { return tolerance_; }
+  /// z_L: level L meets the tolerance at stretched depths at or below this [m] (-infinity: nowhere).
+  [[nodiscard]] double shallowest(int level) const { return shallowest_[static_cast<std::size_t>(level)]; }
+  /// The relative RMS interpolation error of the acceleration at stretched depth zs with interval D.
+  [[nodiscard]] double relative_error(double interval, double zs) const;
+
+ private:
+  std::vector<WaveComponent> components_;
+  double depth_, tolerance_, sigma_eta_, base_interval_ = 0.0, surface_margin_ = 0.0;
+  std::array<double, max_level + 1> shallowest_{};  ///< z_L: level L holds at stretched depth <= z_L
+  std::array<double, max_level + 1> max_deviation_{};
+  std::array<double, max_level + 1> limit_{};  ///< level_limit
+};
+
+/// Samples the exact kinematics of each point on a global time grid of its level's interval and
+/// interpolates them (cubic Lagrange over the samples m-2 .. m+1) for the times in between. The future
+/// sample m+1 is taken where the point is predicted to be (quadratic extrapolation of its last three
+/// calls), so the samples follow the point's path; a call whose position strays from that path by more
+/// than max_deviation re-predicts the sample and, if still off, is evaluated exactly, as is every call
+/// within surface_margin of the free surface, every call whose time step reaches the interval (the steps
+/// are then too coarse to gain) and every call when time goes backwards (the samples are rebuilt). A
+/// point takes the level it would have 2 m higher up; it is re-sampled at once when it rises above its
+/// level's limit, and moves to a coarser level when it sinks 2 m below that one's. Deterministic in the
+/// sequence of calls; one object per run.
+class SampledPointKinematics final : public MovingPointKinematics {
+ public:
+  SampledPointKinematics(std::unique_ptr<SurfacePointKinematics> exact,
+                         std::shared_ptr<const SamplingPlan> plan, std::size_t points);
+  [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override;
+  void reset(std::size_t points) override;
+
+  /// Calls answered by interpolation, calls evaluated exactly, and samples taken (diagnostics).
+  [[nodiscard]] std::uint64_t interpolated_count() const noexcept { return interpolated_; }
+  [[nodiscard]] std::uint64_t exact_count() const noexcept { return exact_calls_; }
+  [[nodiscard]] std::uint64_t sample_count() const noexcept { return samples_; }
+  /// Of the samples: those taken to start or restart a point, and those re-predicted.
+  [[nodiscard]] std::uint64_t fill_count() const noexcept { return fills_; }
+  [[nodiscard]] std::uint64_t reprediction_count() const noexcept { return repredictions_; }
+
+ private:
+  /// A sample's column: velocity (rows 0-2), acceleration (3-5), elevation (6), position (7-9).
+  using Samples = Eigen::Matrix<double, 10, 4>;
+  struct Point {
+    int level = -1;      ///< -1: no samples
+    std::int64_t m = 0;  ///< samples at (m - 2 .. m + 1) D of the level
+    Samples samples = Samples::Zero();
+    bool submerged = false;                   ///< every sample's position is surface_margin under its surface
+    bool repredicted = false;                 ///< the future sample was re-predicted in this interval
+    double z_finer = 0.0, z_coarser = 0.0;    ///< m: the level holds for z_coarser < z <= z_finer
+    double interval = 0.0, rate = 0.0;        ///< s, 1/s: the level's sampling interval and its inverse
+    std::array<Eigen::Vector3d, 3> position;  ///< the last calls, newest last
+    std::array<double, 3> time{};
+    int calls = 0;  ///< of the last three that are kept (0 to 3)
+  };
+  /// Where the point is expected at time t, from its kept calls.
+  [[nodiscard]] static Eigen::Vector3d predicted(const Point& point, double t);
+  /// Takes sample `k` of the point at its predicted position at time t.
+  void sample(std::size_t slot, Point& point, int k, double t);
+  void fill(std::size_t slot, Point& point, int level, double t);
+  [[nodiscard]] bool submerged(const Samples& samples) const;
+  WaterMotion exact(std::size_t slot, const Eigen::Vector3d& position, double t);
+
+  std::unique_ptr<SurfacePointKinematics> exact_;
+  std::shared_ptr<const SamplingPlan> plan_;
+  std::vector<Point> points_;
+  std::uint64_t interpolated_ = 0, exact_calls_ = 0, samples_ = 0, fills_ = 0, repredictions_ = 0;
+};
+
+}  // namespace seacable::waves

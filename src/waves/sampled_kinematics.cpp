@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: MIT
+// Sampling levels by depth from the realised components, and the per-point samples and interpolation.
+#include "seacable/waves/sampled_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace seacable::waves {
+namespace {
+
+/// A point keeps its level while its depth stays within this of the depth it took the level at, so that a
+/// point heaving about a level's limit is not re-sampled at every crossing [m].
+constexpr double level_hysteresis = 2.0;
+/// The elevation's standard deviations by which a point's depth is raised before its level is chosen.
+constexpr double trough_deviations = 3.0;
+
+/// The horizontal (cosh) and vertical (sinh) depth factors of linear theory at z <= 0, normalised by
+/// sinh kh, written with decaying exponentials so that they neither overflow nor cancel.
+std::pair<double, double> depth_factors(double k, double z, double depth) {
+  const double e = std::exp(k * z);
+  if (!std::isfinite(depth)) return {e, e};
+  const double image = std::exp(-2.0 * k * (z + depth)), den = -std::expm1(-2.0 * k * depth);
+  return {e * (1.0 + image) / den, e * (1.0 - image) / den};
+}
+
+}  // namespace
+
+SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
+    : components_(sea.components),
+      depth_(sea.depth),
+      tolerance_(tolerance),
+      sigma_eta_(std::sqrt(sea.variance())) {
+  if (!(tolerance > 0.0)) throw std::invalid_argument("SamplingPlan: the tolerance must be > 0");
+  if (components_.empty()) throw std::invalid_argument("SamplingPlan: the sea has no components");
+  // The error is c4 D^4 times a frequency moment, so D_0 follows in closed form from the surface's.
+  base_interval_ = std::pow(tolerance / relative_error(1.0, 0.0), 0.25);
+  surface_margin_ = sigma_eta_;
+  double k_min = std::numeric_limits<double>::infinity();
+  for (const auto& c : components_)
+    k_min = std::min(k_min, c.k);
+  // The deepest depth worth searching: the seabed, or where the longest wave has decayed to e^-30.
+  const double z_bottom = std::isfinite(depth_) ? -depth_ : -30.0 / k_min;
+  for (int level = 0; level <= max_level; ++level) {
+    const double d = interval(level);
+    double& z = shallowest_[static_cast<std::size_t>(level)];
+    if (relative_error(d, 0.0) <= tolerance) {
+      z = 0.0;
+    } else if ((level > 0 && !std::isfinite(shallowest_[static_cast<std::size_t>(level - 1)])) ||
+               relative_error(d, z_bottom) > tolerance) {
+      z = -std::numeric_limits<double>::infinity();
+    } else {  // the error falls with depth as the short waves die out: bisect for where it meets the
+              // tolerance
+      double shallow = 0.0, deep = z_bottom;
+      for (int i = 0; i < 30; ++i) {  // to 1e-9 of the depth
+        const double mid = 0.5 * (shallow + deep);
+        (relative_error(d, mid) <= tolerance ? deep : shallow) = mid;
+      }
+      z = deep;
+    }
+    // The RMS wave number of the acceleration at the level's shallowest depth bounds its spatial gradient.
+    const double zl = std::isfinite(z) ? z : z_bottom;
+    double sum_w = 0.0, sum_wk2 = 0.0;
+    for (const auto& c : components_) {
+      const double f = depth_factors(c.k, zl, depth_).first * c.amplitude * c.omega * c.omega;
+      sum_w += f * f;
+      sum_wk2 += f * f * c.k * c.k;
+    }
+    const double k_rms = sum_w > 0.0 ? std::sqrt(sum_wk2 / sum_w) : 0.0;
+    max_deviation_[static_cast<std::size_t>(level)] =
+        k_rms > 0.0 ? tolerance / k_rms : std::numeric_limits<double>::infinity();
+    // The highest point whose stretched depth under a trough of trough_deviations sigma is still z_L:
+    // zs = h (z + a) / (h - a) (Wheeler) inverted, or z + a in deep water.
+    const double a = trough_deviations * sigma_eta_;
+    double& limit = limit_[static_cast<std::size_t>(level)];
+    if (z >= 0.0)
+      limit = std::numeric_limits<double>::infinity();
+    else if (!std::isfinite(z))
+      limit = -std::numeric_limits<double>::infinity();
+    else
+      limit = std::isfinite(depth_) && depth_ > a ? z * (depth_ - a) / depth_ - a : z - a;
+  }
+}
+
+double SamplingPlan::relative_error(double interval, double zs) const {
+  double w_h = 0.0, w_v = 0.0, err_h = 0.0, err_v = 0.0;
+  for (const auto& c : components_) {
+    const auto [ch, sh] = depth_factors(c.k, zs, depth_);
+    const double a = c.amplitude * c.omega * c.omega, fh = ch * a, fv = sh * a;
+    const double wd = c.omega * interval, e = interpolation_constant * wd * wd * wd * wd;
+    w_h += fh * fh, w_v += fv * fv;
+    err_h += fh * fh * e * e, err_v += fv * fv * e * e;
+  }
+  return std::max(w_h > 0.0 ? std::sqrt(err_h / w_h) : 0.0, w_v > 0.0 ? std::sqrt(err_v / w_v) : 0.0);
+}
+
+int SamplingPlan::level_at(double z) const {
+  int level = 0;
+  while (level < max_level && z <= limit_[static_cast<std::size_t>(level + 1)])
+    ++level;
+  return level;
+}
+
+SampledPointKinematics::SampledPointKinematics(std::unique_ptr<SurfacePointKinematics> exact,
+                                               std::shared_ptr<const SamplingPlan> plan, std::size_t points)
+    : exact_(std::move(exact)), plan_(std::move(plan)), points_(points) {}
+
+void SampledPointKinematics::reset(std::size_t points) {
+  points_.assign(points, Point{});
+  exact_->reset(points);
+}
+
+Eigen::Vector3d SampledPointKinematics::predicted(const Point& point, double t) {
+  const auto& x = point.position;
+  const auto& s = point.time;
+  switch (point.calls) {
+    case 3: {  // quadratic through the last three calls
+      const double l0 = (t - s[1]) * (t - s[2]) / ((s[0] - s[1]) * (s[0] - s[2]));
+      const double l1 = (t - s[0]) * (t - s[2]) / ((s[1] - s[0]) * (s[1] - s[2]));
+      const double l2 = (t - s[0]) * (t - s[1]) / ((s[2] - s[0]) * (s[2] - s[1]));
+      return l0 * x[0] + l1 * x[1] + l2 * x[2];
+    }
+    case 2:
+      return x[1] + (t - s[1]) / (s[1] - s[0]) * (x[1] - x[0]);
+    default:
+      return x[static_cast<std::size_t>(std::max(point.calls - 1, 0))];
+  }
+}
+
+void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, double t) {
+  ++samples_;
+  const Eigen::Vector3d x = predicted(point, t);
+  const auto [motion, eta] = exact_->with_elevation(slot, x, t);
+  auto column = point.samples.col(k);
+  column.segment<3>(0) = motion.velocity;
+  column.segment<3>(3) = motion.acceleration;
+  column(6) = eta;
+  column.segment<3>(7) = x;
+}
+
+WaterMotion SampledPointKinematics::exact(std::size_t slot, const Eigen::Vector3d& position, double t) {
+  ++exact_calls_;
+  return exact_->with_elevation(slot, position, t).first;
+}
+
+void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, double t) {
+  point.level = level;
+  point.interval = plan_->interval(level);
+  point.rate = 1.0 / point.interval;
+  point.z_finer = plan_->level_limit(level);
+  point.z_coarser = level < SamplingPlan::max_level ? plan_->level_limit(level + 1) - level_hysteresis
+                                                    : -std::numeric_limits<double>::infinity();
+  point.m = static_cast<std::int64_t>(std::floor(t * point.rate));
+  point.repredicted = false;
+  fills_ += 4;
+  for (int k = 0; k < 4; ++k)
+    sample(slot, point, k, static_cast<double>(point.m - 2 + k) * point.interval);
+}
+
+bool SampledPointKinematics::submerged(const Samples& samples) const {
+  return ((samples.row(9).array() - samples.row(6).array()) <= -plan_->surface_margin()).all();
+}
+
+WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& p, double t) {
+  Point& point = points_[slot];
+  // Keep the last three calls (one per time: a repeated time keeps the newest position).
+  double gap = 0.0;
+  if (point.calls > 0) {
+    const auto newest = static_cast<std::size_t>(point.calls - 1);
+    if (t < point.time[newest]) {  // time went back (a retried step): start this point afresh
+      point.calls = 0;
+      point.level = -1;
+    } else {
+      gap = t - point.time[newest];
+    }
+  }
+  if (point.calls > 0 && gap == 0.0) {
+    point.position[static_cast<std::size_t>(point.calls - 1)] = p;
+  } else {
+    if (point.calls == 3) {
+      point.position[0] = point.position[1], point.position[1] = point.position[2];
+      point.time[0] = point.time[1], point.time[1] = point.time[2];
+      point.calls = 2;
+    }
+    point.position[static_cast<std::size_t>(point.calls)] = p;
+    point.time[static_cast<std::size_t>(point.calls)] = t;
+    ++point.calls;
+  }
+
+  // A point keeps its level while it stays between the limit of that level (above it, a finer one is
+  // needed) and `level_hysteresis` below the next level's limit (there a coarser one will do).
+  if (point.level >= 0 && !(p.z() <= point.z_finer && p.z() > point.z_coarser)) point.level = -1;
+  if (point.level < 0) {
+    const int level = plan_->level_at(p.z() + level_hysteresis);
+    if (gap >= plan_->interval(level)) return exact(slot, p, t);  // steps too long to gain by sampling
+    fill(slot, point, level, t);
+    point.submerged = submerged(point.samples);
+  } else if (gap >= point.interval) {
+    point.level = -1;
+    return exact(slot, p, t);
+  }
+  const double d = point.interval;
+  const auto m = static_cast<std::int64_t>(std::floor(t * point.rate));
+  if (m > point.m + 2) {
+    fill(slot, point, point.level, t);
+    point.submerged = submerged(point.samples);
+  } else if (m > point.m) {
+    for (; point.m < m; ++point.m) {  // the samples move on by one interval; the new one is predicted
+      for (int k = 0; k < 3; ++k)
+        point.samples.col(k) = point.samples.col(k + 1);
+      sample(slot, point, 3, static_cast<double>(point.m + 2) * d);
+    }
+    point.repredicted = false;
+    point.submerged = submerged(point.samples);
+  }
+
+  // Cubic Lagrange weights of the samples at m - 2, m - 1, m, m + 1 for s = t / d - m in [0, 1).
+  const double s = t * point.rate - static_cast<double>(point.m);
+  const Eigen::Vector4d w(-(s + 1.0) * s * (s - 1.0) / 6.0, (s + 2.0) * s * (s - 1.0) / 2.0,
+                          -(s + 2.0) * (s + 1.0) * (s - 1.0) / 2.0, (s + 2.0) * (s + 1.0) * s / 6.0);
+  Eigen::Matrix<double, 10, 1> value = point.samples * w;
+  const double max_deviation = plan_->max_deviation(point.level);
+  if ((p - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation) {
+    if (point.repredicted) return exact(slot, p, t);
+    sample(slot, point, 3, static_cast<double>(point.m + 1) * d);
+    point.repredicted = true;
+    ++repredictions_;
+    point.submerged = submerged(point.samples);
+    value = point.samples * w;
+    if ((p - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation) return exact(slot, p, t);
+  }
+  // Interpolate only well under the surface: nearer, the surface may cross the point between samples.
+  if (!point.submerged || p.z() > value(6) - plan_->surface_margin()) return exact(slot, p, t);
+
+  ++interpolated_;
+  WaterMotion out;
+  out.velocity = value.segment<3>(0);
+  out.acceleration = value.segment<3>(3);
+  return out;
+}
+
+}  // namespace seacable::waves

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// A cable run in waves gives the same response with the wave kinematics sampled in time as with them
+// evaluated at every node and step.
+#include <catch2/catch.hpp>
+#include <memory>
+
+#include "../../bench/benchmark_case.hpp"
+#include "seacable/cable/simulation.hpp"
+#include "seacable/waves/jonswap.hpp"
+#include "seacable/waves/random_sea.hpp"
+#include "seacable/waves/sampled_kinematics.hpp"
+#include "seacable/waves/sea_kinematics.hpp"
+
+using Catch::Matchers::WithinRel;
+using namespace seacable;
+
+TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchanged", "[cable][waves]") {
+  // Issue 3's benchmark wire (110 m, 50 segments), its fairlead at -5 m held still, in a JONSWAP sea of
+  // Hs 3 m, Tp 9 s. The sampling tolerance, 1e-3 of the RMS water acceleration, enters the Morison
+  // loads linearly (inertia) or nearly so (drag about a larger relative velocity); the tension statistics
+  // are smoother still. The reference is the same run with every call evaluated (tolerance 0); the
+  // statistics must agree within the tolerance itself (bench_sea measures 1e-5 to 1e-6).
+  const double depth = 100.0, tolerance = 1e-3;
+  for (const auto& [integrator, duration] :
+       {std::pair{model::Integrator::implicit, 200.0}, std::pair{model::Integrator::explicit_, 30.0}}) {
+    waves::Discretisation d;
+    d.duration = duration;
+    const waves::RandomSea sea(std::make_shared<waves::Jonswap>(3.0, 9.0), waves::Spreading(), 0.0, d, depth,
+                               9.80665);
+    const auto components = sea.realise({1, 0, 0, 0});
+    const auto airy = std::make_shared<const waves::AiryWaves>(components);
+    const waves::WavesAndCurrent exact(airy, waves::CurrentField({}, depth));
+    const waves::WavesAndCurrent sampled(airy, waves::CurrentField({}, depth),
+                                         std::make_shared<const waves::SamplingPlan>(components, tolerance));
+    const waves::StillWater still;
+    const cable::SimulateOptions options{.record_series = false, .steady_water = &still};
+    auto model = bench::benchmark_case(50, integrator, std::nullopt, duration);
+    model.points[1].kind = model::PointKind::fixed;  // the tension varies by the waves alone
+    model.points[1].motion.reset();
+    const auto a = cable::simulate(model, exact, options);
+    const auto b = cable::simulate(model, sampled, options);
+    REQUIRE(a.status == cable::RunStatus::ok);
+    REQUIRE(b.status == cable::RunStatus::ok);
+    INFO(a.integrator << ": Tmax " << a.metrics.top_tension_max << " vs " << b.metrics.top_tension_max);
+    CHECK_THAT(b.metrics.top_tension_max, WithinRel(a.metrics.top_tension_max, tolerance));
+    CHECK_THAT(b.metrics.top_tension_min, WithinRel(a.metrics.top_tension_min, tolerance));
+    CHECK_THAT(b.metrics.top_tension_std, WithinRel(a.metrics.top_tension_std, tolerance));
+    CHECK_THAT(b.metrics.top_tension_mean, WithinRel(a.metrics.top_tension_mean, tolerance));
+    // The waves alone move this line: in still water it hangs still, so the comparison above can fail.
+    const auto c = cable::simulate(model, still, options);
+    CHECK(c.metrics.top_tension_std < 0.1 * a.metrics.top_tension_std);
+  }
+}

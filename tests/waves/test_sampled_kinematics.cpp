@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: MIT
+// Kinematics sampled in time and interpolated at moving points, against the stateless sums, and the
+// sampling plan's error model against the interpolation error it predicts.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include "seacable/waves/jonswap.hpp"
+#include "seacable/waves/random_sea.hpp"
+#include "seacable/waves/sampled_kinematics.hpp"
+#include "seacable/waves/sea_kinematics.hpp"
+
+using Catch::Matchers::WithinRel;
+using namespace seacable::waves;
+
+namespace {
+
+constexpr double g = 9.81;
+
+WaveComponents jonswap_sea(double depth, double duration) {
+  Discretisation d;
+  d.components = 200;
+  d.duration = duration;
+  const RandomSea sea(std::make_shared<Jonswap>(3.0, 9.0, 3.3), Spreading(SpreadingKind::cos_2s, 4.0), 0.4, d,
+                      depth, g);
+  return sea.realise({7, 0, 2, 0});
+}
+
+/// Water without current, exact and sampled at `tolerance`.
+struct Seas {
+  std::shared_ptr<const AiryWaves> waves;
+  std::shared_ptr<const SamplingPlan> plan;
+  WavesAndCurrent exact, sampled;
+  Seas(const WaveComponents& c, double tolerance)
+      : waves(std::make_shared<const AiryWaves>(c)),
+        plan(std::make_shared<const SamplingPlan>(c, tolerance)),
+        exact(waves, CurrentField({}, c.depth)),
+        sampled(waves, CurrentField({}, c.depth), plan) {}
+};
+
+/// RMS of the acceleration error and of the exact acceleration along a path, with the sampler's counts.
+struct PathError {
+  double error_rms = 0.0, rms = 0.0, interpolated = 0.0, samples_per_call = 0.0;
+};
+
+template <class Path>
+PathError along(const Seas& seas, Path path, double dt, double duration) {
+  auto points = seas.sampled.track(1);
+  double e2 = 0.0, a2 = 0.0;
+  const auto steps = static_cast<int>(duration / dt);
+  for (int i = 0; i <= steps; ++i) {
+    const double t = i * dt;
+    const Eigen::Vector3d p = path(t);
+    const Eigen::Vector3d a = seas.exact.at(p, t).acceleration;
+    e2 += (points->at(0, p, t).acceleration - a).squaredNorm();
+    a2 += a.squaredNorm();
+  }
+  const auto& s = dynamic_cast<const SampledPointKinematics&>(*points);
+  const auto calls = static_cast<double>(s.interpolated_count() + s.exact_count());
+  return {std::sqrt(e2 / (steps + 1)), std::sqrt(a2 / (steps + 1)),
+          static_cast<double>(s.interpolated_count()) / calls, static_cast<double>(s.sample_count()) / calls};
+}
+
+}  // namespace
+
+TEST_CASE("The sampling plan meets its tolerance at the surface and at every level's limit",
+          "[waves][sampling]") {
+  for (const double depth : {40.0, 100.0, std::numeric_limits<double>::infinity()}) {
+    const auto c = jonswap_sea(depth, 600.0);
+    for (const double tolerance : {1e-3, 1e-2}) {
+      const SamplingPlan plan(c, tolerance);
+      INFO("depth " << depth << " tolerance " << tolerance);
+      // D_0 is solved in closed form from the error model: it must reproduce the tolerance exactly.
+      CHECK_THAT(plan.relative_error(plan.interval(0), 0.0), WithinRel(tolerance, 1e-12));
+      int levels = 0;
+      for (int level = 1; level <= SamplingPlan::max_level; ++level) {
+        const double z = plan.shallowest(level);
+        if (!std::isfinite(z)) continue;
+        ++levels;
+        CHECK(z <= plan.shallowest(level - 1));
+        CHECK(plan.level_limit(level) <= plan.level_limit(level - 1));
+        CHECK(plan.relative_error(plan.interval(level), z) <= tolerance * (1.0 + 1e-6));
+        if (z < 0.0) {  // the limit is where the tolerance is met: a metre higher it is not
+          CHECK(plan.relative_error(plan.interval(level), std::min(z + 1.0, 0.0)) > tolerance);
+        }
+        CHECK(plan.level_at(plan.level_limit(level)) >= level);
+      }
+      CHECK(levels >= 1);  // deep nodes sample at least twice as seldom as the surface
+    }
+  }
+}
+
+TEST_CASE("A regular wave interpolated at a fixed point errs as the Lagrange remainder predicts",
+          "[waves][sampling]") {
+  // One harmonic: the plan's RMS error model c (w D)^4, c = sqrt(int_0^1 l(s)^2 ds) / 4! (the leading term
+  // of the Lagrange remainder), sets D_0 so that the relative RMS error of the acceleration is the
+  // tolerance. Measured over 500 s (62 periods) at steps incommensurate with D it must come out within
+  // 15 %: the terms the model leaves out are O(w D) relative to it (w D = 0.43 at 1e-3, 0.24 at 1e-4), and
+  // measured they add 7 % and 9 %.
+  const auto c = regular_wave(2.0, 8.0, 0.0, 0.3, 100.0, g);
+  for (const double tolerance : {1e-3, 1e-4}) {
+    const Seas seas(c, tolerance);
+    const double d = seas.plan->interval(0);
+    const auto r = along(
+        seas, [](double) { return Eigen::Vector3d(3.0, 0.0, -10.0); }, d / 37.3, 500.0);
+    INFO("tolerance " << tolerance << " interval " << d);
+    CHECK(r.interpolated > 0.99);
+    CHECK_THAT(r.error_rms / r.rms, WithinRel(tolerance, 0.15));
+  }
+}
+
+TEST_CASE("Sampled kinematics at moving nodes of a spread sea stay within the tolerance",
+          "[waves][sampling]") {
+  // Nodes of a line 100 m deep: one heaving 1.5 m at 9 s at -12 m (a node under a moving crane tip),
+  // one drifting 0.3 m/s at -60 m, one lowered from -90 m to -8 m over the record (through every level),
+  // each sampled at explicit (0.002 s) and implicit (0.1 s) steps. The measured RMS error of the
+  // acceleration, relative to its RMS, must be within the tolerance: the plan bounds the interpolation
+  // error by it at each depth, the deviation guard keeps the path error within it, and the depth used
+  // to pick a level is raised by 3 sigma of the elevation, so the bound is conservative. The sampler must
+  // interpolate nearly every call and sample at most every few steps (or it would save nothing).
+  const auto c = jonswap_sea(100.0, 600.0);
+  const double tolerance = 1e-3;
+  const Seas seas(c, tolerance);
+  const double w = 2.0 * std::numbers::pi / 9.0;
+  const auto heave = [w](double t) { return Eigen::Vector3d(0.0, 2.0, -12.0 + 1.5 * std::sin(w * t)); };
+  const auto drift = [](double t) { return Eigen::Vector3d(-40.0 + 0.3 * t, 5.0, -60.0); };
+  const auto lowered = [](double t) { return Eigen::Vector3d(10.0, 0.0, -90.0 + 82.0 * t / 300.0); };
+  for (const double dt : {0.002, 0.1}) {
+    const double duration = dt < 0.01 ? 60.0 : 300.0;
+    for (const auto& r : {along(seas, heave, dt, duration), along(seas, drift, dt, duration),
+                          along(
+                              seas, [&](double t) { return lowered(t * 300.0 / duration); }, dt, duration)}) {
+      INFO("dt " << dt << ": relative RMS error " << r.error_rms / r.rms << ", interpolated "
+                 << r.interpolated << ", samples per call " << r.samples_per_call);
+      CHECK(r.error_rms <= tolerance * r.rms);
+      CHECK(r.interpolated > 0.95);
+      CHECK(r.samples_per_call < (dt < 0.01 ? 0.05 : 0.8));
+    }
+  }
+}
+
+TEST_CASE("Near the surface and when time goes back the sampler evaluates exactly", "[waves][sampling]") {
+  // A node heaving 2.5 m about the mean level: above the crests it is dry, near the surface it may be
+  // crossed between samples, so every call there must equal the exact evaluation (to the tracked sums'
+  // rounding, 1e-9 of the motion); a step back in time rebuilds the samples rather than extrapolating.
+  const auto c = jonswap_sea(100.0, 600.0);
+  const Seas seas(c, 1e-3);
+  auto points = seas.sampled.track(1);
+  const double margin = seas.plan->surface_margin();
+  int near = 0, dry = 0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double t = 0.005 * i;
+    const Eigen::Vector3d p(1.0, 0.0, -1.0 + 2.5 * std::sin(0.8 * t));
+    const auto got = points->at(0, p, t);
+    const auto want = seas.exact.at(p, t);
+    if (p.z() <= seas.waves->elevation(p.x(), p.y(), t) - margin) continue;
+    ++near;
+    const double scale = 1e-9 * (1.0 + want.acceleration.norm());
+    CHECK((got.velocity - want.velocity).norm() <= scale);
+    CHECK((got.acceleration - want.acceleration).norm() <= scale);
+    if (p.z() > seas.waves->elevation(p.x(), p.y(), t)) {
+      ++dry;
+      CHECK(got.velocity.isZero(0.0));
+    }
+  }
+  CHECK(near > 1000);
+  CHECK(dry > 100);
+
+  const Eigen::Vector3d deep(0.0, 0.0, -30.0);
+  for (int i = 0; i <= 1000; ++i)
+    (void)points->at(0, deep, 100.0 + 0.01 * i);
+  for (const double t : {50.0, 50.01, 50.02, 73.0}) {
+    const auto want = seas.exact.at(deep, t).acceleration;
+    CHECK((points->at(0, deep, t).acceleration - want).norm() <= 1e-3 * 0.5);
+  }
+}
