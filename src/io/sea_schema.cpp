@@ -206,6 +206,13 @@ struct SeaSchemas {
     sea.key("infinite_depth", &Sea::infinite_depth)
         .doc("Deep-water wave kinematics whatever the water depth")
         .example("false");
+    sea.key("kinematics_tolerance", &Sea::kinematics_tolerance)
+        .at_least(0)
+        .at_most(0.1)
+        .doc(
+            "Relative RMS error allowed in the water acceleration at the nodes from sampling the wave "
+            "kinematics in time and interpolating between samples; 0 evaluates them at every node and step")
+        .example("1e-3");
     sea.optional_table("spectrum", &Sea::spectrum, spectrum);
     sea.optional_table("regular_wave", &Sea::regular_wave, regular);
     sea.table("realisation", &Sea::realisation, realisation, false);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "seacable/waves/jonswap.hpp"
+#include "seacable/waves/sampled_kinematics.hpp"
 #include "seacable/waves/sea_kinematics.hpp"
 #include "seacable/waves/tabulated_spectrum.hpp"
 #include "seacable/waves/torsethaugen.hpp"
@@ -89,8 +90,12 @@ std::shared_ptr<const WaterKinematics> make_water(const model::Sea& sea,
                                                   const WaveComponents& waves) {
   const auto stretching =
       sea.stretching == model::WaveStretching::wheeler ? Stretching::wheeler : Stretching::vertical;
+  std::shared_ptr<const SamplingPlan> sampling;
+  if (sea.kinematics_tolerance > 0.0 && !waves.components.empty())
+    sampling = std::make_shared<const SamplingPlan>(waves, sea.kinematics_tolerance);
   return std::make_shared<WavesAndCurrent>(std::make_shared<AiryWaves>(waves, stretching),
-                                           CurrentField(environment.current, environment.water_depth));
+                                           CurrentField(environment.current, environment.water_depth),
+                                           std::move(sampling));
 }
 
 }  // namespace seacable::waves

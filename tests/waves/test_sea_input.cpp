@@ -34,6 +34,7 @@ TEST_CASE("[sea] tables are read into model::Sea with SI units", "[waves][input]
   const auto [sea, d] = parse(io::detail::sea_schema(), R"(
 [sea]
 stretching = "vertical"
+kinematics_tolerance = 0.0
 [sea.spectrum]
 kind = "jonswap"
 hs = 3.0
@@ -51,6 +52,8 @@ rayleigh_amplitudes = true
   REQUIRE(d.empty());
   REQUIRE(sea.spectrum.has_value());
   CHECK(sea.stretching == model::WaveStretching::vertical);
+  CHECK(sea.kinematics_tolerance == 0.0);
+  CHECK(model::Sea{}.kinematics_tolerance == 1e-3);
   CHECK(sea.spectrum->hs == 3.0);
   CHECK(sea.spectrum->tz == 7.0);
   CHECK(!sea.spectrum->tp);
@@ -76,6 +79,7 @@ rayleigh_amplitudes = true
 TEST_CASE("bad [sea] values name their key; cross-key faults are found by model::check", "[waves][input]") {
   const auto [sea, d] = parse(io::detail::sea_schema(), R"(
 [sea]
+kinematics_tolerance = 0.5
 [sea.spectrum]
 hs = -1.0
 tp = 9.0
@@ -88,7 +92,8 @@ periodd = 8.0
 )",
                               "sea");
   const std::string text = d.text();
-  CHECK_THAT(text, Contains("test.toml:4: sea.spectrum.hs = -1: expected a number in (0, 30] (m)"));
+  CHECK_THAT(text, Contains("test.toml:3: sea.kinematics_tolerance = 0.5: expected a number in [0, 0.1]"));
+  CHECK_THAT(text, Contains("test.toml:5: sea.spectrum.hs = -1: expected a number in (0, 30] (m)"));
   CHECK_THAT(text, Contains("sea.regular_wave.periodd") && Contains("did you mean \"period\"?"));
   CHECK_THAT(text, Contains("sea.regular_wave.period") && Contains("missing required key"));
   const auto findings = model::check(sea);

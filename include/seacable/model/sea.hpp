@@ -57,6 +57,9 @@ struct Sea {
   WaveRealisation realisation{};
   WaveStretching stretching = WaveStretching::wheeler;
   bool infinite_depth = false;  ///< deep-water kinematics whatever the water depth
+  /// -: relative RMS error allowed in the water acceleration at moving nodes from sampling the kinematics
+  /// in time and interpolating (waves::SamplingPlan); 0 evaluates every node at every step.
+  double kinematics_tolerance = 1e-3;
 };
 
 enum class RaoPhase { lead, lag };        ///< x = A cos(w t + p) (lead) or A cos(w t - p) (lag)
