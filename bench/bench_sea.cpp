@@ -22,6 +22,7 @@
 #include "seacable/waves/airy_waves.hpp"
 #include "seacable/waves/jonswap.hpp"
 #include "seacable/waves/random_sea.hpp"
+#include "seacable/waves/sampled_kinematics.hpp"
 #include "seacable/waves/sea_kinematics.hpp"
 
 using namespace seacable;
@@ -58,15 +59,13 @@ class RecordingWater final : public waves::WaterKinematics {
     calls_recorded_.push_back({resize, Eigen::Vector3d::Zero(), static_cast<double>(points)});
     return std::make_unique<Points>(*this, water_.track(points));
   }
-  /// CPU time per call of `water`'s stateless at() over the recorded calls [s].
-  [[nodiscard]] double replay_stateless(const waves::WaterKinematics& water, double& sink) const {
-    const double start = Clock::now();
-    for (const auto& [slot, p, t] : calls_recorded_)
-      if (slot != resize) sink += water.at(p, t).velocity.x();
-    return since(start) / recorded();
-  }
-  /// CPU time per call of `water`'s moving-point evaluator over the recorded calls [s].
-  [[nodiscard]] double replay_tracked(const waves::WaterKinematics& water, double& sink) const {
+  struct Replay {
+    double per_call = 0.0;      ///< s: CPU time per call
+    double interpolated = 0.0;  ///< share of the calls a sampler answered by interpolation
+    double samples = 0.0;       ///< a sampler's samples per call
+  };
+  /// CPU time per call of `water`'s moving-point evaluator over the recorded calls, and what a sampler did.
+  [[nodiscard]] Replay replay_tracked(const waves::WaterKinematics& water, double& sink) const {
     const double start = Clock::now();
     std::unique_ptr<waves::MovingPointKinematics> points;
     for (const auto& [slot, p, t] : calls_recorded_) {
@@ -79,7 +78,13 @@ class RecordingWater final : public waves::WaterKinematics {
         sink += points->at(slot, p, t).velocity.x();
       }
     }
-    return since(start) / recorded();
+    Replay r{since(start) / recorded()};
+    if (const auto* sampled = dynamic_cast<const waves::SampledPointKinematics*>(points.get())) {
+      const auto calls = static_cast<double>(sampled->interpolated_count() + sampled->exact_count());
+      r.interpolated = static_cast<double>(sampled->interpolated_count()) / calls;
+      r.samples = static_cast<double>(sampled->sample_count()) / calls;
+    }
+    return r;
   }
   [[nodiscard]] double calls() const { return static_cast<double>(calls_); }
 
@@ -124,14 +129,17 @@ class RecordingWater final : public waves::WaterKinematics {
 /// still on the ship); "ship" is the realisation and the crane-tip series; "kinematics" is the run's calls
 /// of the water replayed alone through the moving-point evaluator the run uses (a lower bound: in the run the
 /// wave arrays also compete with the solver for the cache), and "waves - still" an upper bound (it includes
-/// the solver's extra work in waves). share = (ship + kinematics) / the run in waves.
+/// the solver's extra work in waves). share = (ship + kinematics) / the run in waves. Each case runs with
+/// every call evaluated ("exact") and sampled in time at the tolerance shown (SampledPointKinematics); the
+/// sampled run's top-tension maximum and standard deviation are compared with the exact run's, and
+/// "interp" is the share of its calls answered by interpolation, "samples" the samples per call.
 void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
   std::printf(
       "\nShare of the sea and the ship in issue 3's 50-segment cable run, %g s, fairlead on the ship\n",
       duration);
-  std::printf("%-9s %10s %9s %9s %9s %12s %10s %12s %12s %7s %13s\n", "scheme", "components", "still s",
-              "waves s", "ship s", "kinematics s", "calls", "tracked ns", "stateless ns", "share",
-              "upper bound");
+  std::printf("%-9s %5s %9s %8s %8s %7s %8s %9s %7s %6s %6s %9s %9s %7s %8s\n", "scheme", "comps",
+              "kinematics", "still s", "waves s", "ship s", "kinem s", "calls", "ns/call", "share", "upper",
+              "dTmax", "dTstd", "interp", "samples");
   const double depth = 100.0, g = 9.80665;
   const waves::StillWater still;
   for (const auto scheme : {model::Integrator::implicit, model::Integrator::explicit_}) {
@@ -140,37 +148,56 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
       waves::Discretisation d;
       d.duration = duration;
       d.components = n;
-      auto start = Clock::now();
-      const waves::RandomSea sea(std::make_shared<waves::Jonswap>(3.0, 9.0), waves::Spreading(), 0.0, d,
-                                 depth, g);
-      const auto components = sea.realise({1, 0, 0, 0});
-      const auto tip = std::make_shared<const vessel::SampledPointMotion>(
-          vessel::crane_tip_series(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5}, 0.1, duration));
-      const double ship_time = since(start);
-      const waves::AiryWaves waves_field(components);
-      // Explicit: the first 2e6 of 2.5e7 calls (the first 48 s), to keep the record under 100 MB.
-      const RecordingWater recording(waves_field,
-                                     scheme == model::Integrator::explicit_ ? 2000000 : 100000000);
+      // The ship's cost per run, as in a study: the FFTW plan for this length is made on the first call
+      // and kept (cached per size), so the second of two calls is timed.
+      double ship_time = 0.0;
+      std::shared_ptr<const vessel::SampledPointMotion> tip;
+      waves::WaveComponents components;
+      for (int repeat = 0; repeat < 2; ++repeat) {
+        const auto start = Clock::now();
+        const waves::RandomSea sea(std::make_shared<waves::Jonswap>(3.0, 9.0), waves::Spreading(), 0.0, d,
+                                   depth, g);
+        components = sea.realise({1, 0, 0, 0});
+        tip = std::make_shared<const vessel::SampledPointMotion>(
+            vessel::crane_tip_series(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5}, 0.1, duration));
+        ship_time = since(start);
+      }
       const auto model = cable_case(scheme, duration);
       cable::SimulateOptions options{
           .record_series = false, .steady_water = &still, .point_motions = {{1, tip}}};
-      start = Clock::now();
+      auto start = Clock::now();
       const auto calm = cable::simulate(model, still, options);
       const double still_time = since(start);
-      start = Clock::now();
-      const auto rough = cable::simulate(model, recording, options);
-      const double waves_time = since(start);
-      const double per_call = recording.replay_tracked(waves_field, sink),
-                   kinematics = per_call * recording.calls();
-      const double stateless = recording.replay_stateless(waves_field, sink);
-      const double share = (ship_time + kinematics) / waves_time;
-      const double upper = (ship_time + waves_time - still_time) / waves_time;
-      std::printf(
-          "%-9s %10zu %9.3f %9.3f %9.3f %12.3f %10.3g %12.0f %12.0f %6.0f%% %12.0f%%%s\n",
-          rough.integrator.c_str(), n, still_time, waves_time, ship_time, kinematics, recording.calls(),
-          1e9 * per_call, 1e9 * stateless, 100.0 * share, 100.0 * upper,
-          rough.status == cable::RunStatus::ok && calm.status == cable::RunStatus::ok ? "" : " (diverged)");
-      sink += rough.metrics.top_tension_max + calm.metrics.top_tension_max;
+      cable::RunMetrics reference;
+      for (const double tolerance : {0.0, 1e-3, 1e-2}) {
+        start = Clock::now();
+        std::shared_ptr<const waves::SamplingPlan> plan;
+        if (tolerance > 0.0) plan = std::make_shared<const waves::SamplingPlan>(components, tolerance);
+        const waves::WavesAndCurrent water(std::make_shared<const waves::AiryWaves>(components),
+                                           waves::CurrentField(model::Current{}, depth), plan);
+        const double plan_time = since(start);
+        // Explicit: the first 2e6 of 2.5e7 calls (the first 48 s), to keep the record under 100 MB.
+        const RecordingWater recording(water, scheme == model::Integrator::explicit_ ? 2000000 : 100000000);
+        start = Clock::now();
+        const auto rough = cable::simulate(model, recording, options);
+        const double waves_time = since(start);
+        const auto replay = recording.replay_tracked(water, sink);
+        const double kinematics = replay.per_call * recording.calls();
+        const double share = (ship_time + plan_time + kinematics) / waves_time;
+        const double upper = (ship_time + plan_time + waves_time - still_time) / waves_time;
+        if (tolerance == 0.0) reference = rough.metrics;
+        const auto& m = rough.metrics;
+        char name[16];
+        std::snprintf(name, sizeof name, tolerance > 0.0 ? "%.0e" : "exact", tolerance);
+        std::printf(
+            "%-9s %5zu %9s %8.3f %8.3f %7.3f %8.3f %9.3g %7.0f %5.1f%% %5.0f%% %9.1e %9.1e %6.1f%% %8.3f%s\n",
+            rough.integrator.c_str(), n, name, still_time, waves_time, ship_time, kinematics,
+            recording.calls(), 1e9 * replay.per_call, 100.0 * share, 100.0 * upper,
+            m.top_tension_max / reference.top_tension_max - 1.0,
+            m.top_tension_std / reference.top_tension_std - 1.0, 100.0 * replay.interpolated, replay.samples,
+            rough.status == cable::RunStatus::ok && calm.status == cable::RunStatus::ok ? "" : " (diverged)");
+        sink += m.top_tension_max + calm.metrics.top_tension_max;
+      }
     }
   }
 }
