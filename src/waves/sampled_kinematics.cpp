@@ -45,7 +45,7 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
   for (int level = 0; level <= max_level; ++level) {
     const double d = interval(level);
     double& z = shallowest_[static_cast<std::size_t>(level)];
-    if (relative_error(d, 0.0) <= tolerance) {
+    if (level == 0 || relative_error(d, 0.0) <= tolerance) {  // D_0 meets it at the surface by construction
       z = 0.0;
     } else if ((level > 0 && !std::isfinite(shallowest_[static_cast<std::size_t>(level - 1)])) ||
                relative_error(d, z_bottom) > tolerance) {

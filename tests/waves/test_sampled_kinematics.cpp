@@ -75,6 +75,8 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
       INFO("depth " << depth << " tolerance " << tolerance);
       // D_0 is solved in closed form from the error model: it must reproduce the tolerance exactly.
       CHECK_THAT(plan.relative_error(plan.interval(0), 0.0), WithinRel(tolerance, 1e-12));
+      CHECK(plan.level_limit(0) == std::numeric_limits<double>::infinity());  // level 0 holds everywhere
+      CHECK(plan.level_at(0.0) == 0);
       int levels = 0;
       for (int level = 1; level <= SamplingPlan::max_level; ++level) {
         const double z = plan.shallowest(level);
