@@ -10,8 +10,9 @@
 namespace seacable::waves {
 namespace {
 
-/// A point keeps its level while its depth stays within this of the depth it took the level at, so that a
-/// point heaving about a level's limit is not re-sampled at every crossing [m].
+/// A point takes the level it would have this much higher up and keeps it until it rises above that
+/// level's limit or sinks this far below the next level's, so that a point heaving about a limit is not
+/// re-sampled at every crossing [m].
 constexpr double level_hysteresis = 2.0;
 /// The elevation's standard deviations by which a point's depth is raised before its level is chosen.
 constexpr double trough_deviations = 3.0;
@@ -34,7 +35,7 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
       sigma_eta_(std::sqrt(sea.variance())) {
   if (!(tolerance > 0.0)) throw std::invalid_argument("SamplingPlan: the tolerance must be > 0");
   if (components_.empty()) throw std::invalid_argument("SamplingPlan: the sea has no components");
-  // The error is c4 D^4 times a frequency moment, so D_0 follows in closed form from the surface's.
+  // The error is c D^4 times a frequency moment, so D_0 follows in closed form from the surface's.
   base_interval_ = std::pow(tolerance / relative_error(1.0, 0.0), 0.25);
   surface_margin_ = sigma_eta_;
   double k_min = std::numeric_limits<double>::infinity();
@@ -50,8 +51,8 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
     } else if ((level > 0 && !std::isfinite(shallowest_[static_cast<std::size_t>(level - 1)])) ||
                relative_error(d, z_bottom) > tolerance) {
       z = -std::numeric_limits<double>::infinity();
-    } else {  // the error falls with depth as the short waves die out: bisect for where it meets the
-              // tolerance
+    } else {
+      // The error falls with depth as the short waves die out: bisect for where it meets the tolerance.
       double shallow = 0.0, deep = z_bottom;
       for (int i = 0; i < 30; ++i) {  // to 1e-9 of the depth
         const double mid = 0.5 * (shallow + deep);
