@@ -7,9 +7,11 @@
 // Times are the thread's CPU time, less disturbed than wall time on a shared machine.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -165,12 +167,23 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
       const auto model = cable_case(scheme, duration);
       cable::SimulateOptions options{
           .record_series = false, .steady_water = &still, .point_motions = {{1, tip}}};
-      auto start = Clock::now();
-      const auto calm = cable::simulate(model, still, options);
-      const double still_time = since(start);
+      // This machine is shared: the implicit runs (a quarter of a second) are timed three times and the
+      // fastest kept; the explicit ones (seconds) once.
+      const int repeats = scheme == model::Integrator::implicit ? 3 : 1;
+      const auto fastest = [repeats](auto&& run) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int r = 0; r < repeats; ++r) {
+          const auto begin = Clock::now();
+          run();
+          best = std::min(best, since(begin));
+        }
+        return best;
+      };
+      cable::RunResult calm;
+      const double still_time = fastest([&] { calm = cable::simulate(model, still, options); });
       cable::RunMetrics reference;
       for (const double tolerance : {0.0, 1e-3, 1e-2}) {
-        start = Clock::now();
+        auto start = Clock::now();
         std::shared_ptr<const waves::SamplingPlan> plan;
         if (tolerance > 0.0) plan = std::make_shared<const waves::SamplingPlan>(components, tolerance);
         const waves::WavesAndCurrent water(std::make_shared<const waves::AiryWaves>(components),
@@ -178,10 +191,15 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
         const double plan_time = since(start);
         // Explicit: the first 2e6 of 2.5e7 calls (the first 48 s), to keep the record under 100 MB.
         const RecordingWater recording(water, scheme == model::Integrator::explicit_ ? 2000000 : 100000000);
-        start = Clock::now();
-        const auto rough = cable::simulate(model, recording, options);
-        const double waves_time = since(start);
-        const auto replay = recording.replay_tracked(water, sink);
+        cable::RunResult rough;
+        const double waves_time = fastest([&] { rough = cable::simulate(model, water, options); });
+        (void)cable::simulate(model, recording, options);  // records the run's calls of the water
+        RecordingWater::Replay replay;
+        replay.per_call = std::numeric_limits<double>::infinity();
+        for (int r = 0; r < repeats; ++r) {
+          const auto once = recording.replay_tracked(water, sink);
+          if (once.per_call < replay.per_call) replay = once;
+        }
         const double kinematics = replay.per_call * recording.calls();
         const double share = (ship_time + plan_time + kinematics) / waves_time;
         const double upper = (ship_time + plan_time + waves_time - still_time) / waves_time;
