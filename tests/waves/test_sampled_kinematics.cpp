@@ -116,30 +116,36 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the Lagrange rem
 
 TEST_CASE("Sampled kinematics at moving nodes of a spread sea stay within the tolerance",
           "[waves][sampling]") {
-  // Nodes of a line 100 m deep: one heaving 1.5 m at 9 s at -12 m (a node under a moving crane tip),
-  // one drifting 0.3 m/s at -60 m, one lowered from -90 m to -8 m over the record (through every level),
-  // each sampled at explicit (0.002 s) and implicit (0.1 s) steps. The measured RMS error of the
-  // acceleration, relative to its RMS, must be within the tolerance: the plan bounds the interpolation
-  // error by it at each depth, the deviation guard keeps the path error within it, and the depth used
-  // to pick a level is raised by 3 sigma of the elevation, so the bound is conservative. The sampler must
-  // interpolate nearly every call and sample at most every few steps (or it would save nothing).
-  const auto c = jonswap_sea(100.0, 600.0);
+  // Nodes of a line in 100 m, 30 m and deep water, a fraction of the depth (60 m for deep water) giving
+  // the scale: one heaving 1.5 m at 9 s at -12 m (a node under a moving crane tip), one drifting 0.3 m/s
+  // at 0.6 of it, one lowered from 0.9 of it to -8 m over the record (through every level), each sampled
+  // at explicit (0.002 s) and implicit (0.1 s) steps. The measured RMS error of the acceleration,
+  // relative to its RMS, must be within the tolerance: the plan bounds the interpolation error by it at
+  // each depth, the deviation guard keeps the path error within it, and the depth used to pick a level
+  // is raised by 3 sigma of the elevation, so the bound is conservative. The sampler must interpolate
+  // nearly every call and sample at most every few steps (or it would save nothing).
   const double tolerance = 1e-3;
-  const Seas seas(c, tolerance);
-  const double w = 2.0 * std::numbers::pi / 9.0;
-  const auto heave = [w](double t) { return Eigen::Vector3d(0.0, 2.0, -12.0 + 1.5 * std::sin(w * t)); };
-  const auto drift = [](double t) { return Eigen::Vector3d(-40.0 + 0.3 * t, 5.0, -60.0); };
-  const auto lowered = [](double t) { return Eigen::Vector3d(10.0, 0.0, -90.0 + 82.0 * t / 300.0); };
-  for (const double dt : {0.002, 0.1}) {
-    const double duration = dt < 0.01 ? 60.0 : 300.0;
-    for (const auto& r : {along(seas, heave, dt, duration), along(seas, drift, dt, duration),
-                          along(
-                              seas, [&](double t) { return lowered(t * 300.0 / duration); }, dt, duration)}) {
-      INFO("dt " << dt << ": relative RMS error " << r.error_rms / r.rms << ", interpolated "
-                 << r.interpolated << ", samples per call " << r.samples_per_call);
-      CHECK(r.error_rms <= tolerance * r.rms);
-      CHECK(r.interpolated > 0.95);
-      CHECK(r.samples_per_call < (dt < 0.01 ? 0.05 : 0.8));
+  for (const double depth : {100.0, 30.0, std::numeric_limits<double>::infinity()}) {
+    const auto c = jonswap_sea(depth, 600.0);
+    const Seas seas(c, tolerance);
+    const double scale = std::isfinite(depth) ? depth : 100.0;
+    const double w = 2.0 * std::numbers::pi / 9.0;
+    const auto heave = [w](double t) { return Eigen::Vector3d(0.0, 2.0, -12.0 + 1.5 * std::sin(w * t)); };
+    const auto drift = [scale](double t) { return Eigen::Vector3d(-40.0 + 0.3 * t, 5.0, -0.6 * scale); };
+    const auto lowered = [scale](double t) {
+      return Eigen::Vector3d(10.0, 0.0, -0.9 * scale + (0.9 * scale - 8.0) * t / 300.0);
+    };
+    for (const double dt : {0.002, 0.1}) {
+      const double duration = dt < 0.01 ? 60.0 : 300.0;
+      const auto lowered_in_time = [&](double t) { return lowered(t * 300.0 / duration); };
+      for (const auto& r : {along(seas, heave, dt, duration), along(seas, drift, dt, duration),
+                            along(seas, lowered_in_time, dt, duration)}) {
+        INFO("depth " << depth << ", dt " << dt << ": relative RMS error " << r.error_rms / r.rms
+                      << ", interpolated " << r.interpolated << ", samples per call " << r.samples_per_call);
+        CHECK(r.error_rms <= tolerance * r.rms);
+        CHECK(r.interpolated > 0.95);
+        CHECK(r.samples_per_call < (dt < 0.01 ? 0.05 : 0.8));
+      }
     }
   }
 }
