@@ -157,6 +157,7 @@ void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, dou
   fills_ += 4;
   for (int k = 0; k < 4; ++k)
     sample(slot, point, k, static_cast<double>(point.m - 2 + k) * point.interval);
+  point.submerged = submerged(point.samples);
 }
 
 bool SampledPointKinematics::submerged(const Samples& samples) const {
@@ -196,7 +197,6 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
     const int level = plan_->level_at(p.z() + level_hysteresis);
     if (gap >= plan_->interval(level)) return exact(slot, p, t);  // steps too long to gain by sampling
     fill(slot, point, level, t);
-    point.submerged = submerged(point.samples);
   } else if (gap >= point.interval) {
     point.level = -1;
     return exact(slot, p, t);
@@ -205,7 +205,6 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
   const auto m = static_cast<std::int64_t>(std::floor(t * point.rate));
   if (m > point.m + 2) {
     fill(slot, point, point.level, t);
-    point.submerged = submerged(point.samples);
   } else if (m > point.m) {
     for (; point.m < m; ++point.m) {  // the samples move on by one interval; the new one is predicted
       for (int k = 0; k < 3; ++k)

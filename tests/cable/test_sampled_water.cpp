@@ -19,7 +19,8 @@ TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchan
   // Hs 3 m, Tp 9 s. The sampling tolerance, 1e-3 of the RMS water acceleration, enters the Morison
   // loads linearly (inertia) or nearly so (drag about a larger relative velocity); the tension statistics
   // are smoother still. The reference is the same run with every call evaluated (tolerance 0); the
-  // statistics must agree within the tolerance itself (bench_sea measures 1e-5 to 1e-6).
+  // statistics must agree within the tolerance itself (measured here: the standard deviation 2.2e-4
+  // apart, the others about 1e-6).
   const double depth = 100.0, tolerance = 1e-3;
   for (const auto& [integrator, duration] :
        {std::pair{model::Integrator::implicit, 200.0}, std::pair{model::Integrator::explicit_, 30.0}}) {

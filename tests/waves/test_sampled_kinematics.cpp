@@ -177,11 +177,17 @@ TEST_CASE("Near the surface and when time goes back the sampler evaluates exactl
   CHECK(near > 1000);
   CHECK(dry > 100);
 
+  // Back in time at 30 m: the rebuilt samples must interpolate within the tolerance of the RMS water
+  // acceleration there (a pointwise check of an RMS bound; measured 0.1 to 0.15 of it).
   const Eigen::Vector3d deep(0.0, 0.0, -30.0);
-  for (int i = 0; i <= 1000; ++i)
+  double a2 = 0.0;
+  for (int i = 0; i <= 1000; ++i) {
     (void)points->at(0, deep, 100.0 + 0.01 * i);
+    a2 += seas.exact.at(deep, 100.0 + 0.01 * i).acceleration.squaredNorm();
+  }
+  const double rms = std::sqrt(a2 / 1001.0);
   for (const double t : {50.0, 50.01, 50.02, 73.0}) {
     const auto want = seas.exact.at(deep, t).acceleration;
-    CHECK((points->at(0, deep, t).acceleration - want).norm() <= 1e-3 * 0.5);
+    CHECK((points->at(0, deep, t).acceleration - want).norm() <= seas.plan->tolerance() * rms);
   }
 }
