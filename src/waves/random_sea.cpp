@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -14,6 +16,23 @@ namespace {
 
 /// Grid frequencies per bin at least: the draw within a bin then has some room.
 constexpr double min_grid_points_per_bin = 8.0;
+
+/// The smallest whole number of seconds >= `seconds` with no prime factor above 5. The FFT synthesis of a
+/// record has T_rep / dt points; with a decimal dt that has the prime factors of T_rep and of 1/dt, and a
+/// large prime (2721 s = 3 x 907) made FFTW's transform 4x slower than a 5-smooth length. The rounding
+/// lengthens T_rep by at most 6 % above 1000 s.
+double five_smooth_seconds(double seconds) {
+  const auto target = static_cast<std::uint64_t>(std::ceil(seconds));
+  std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
+  for (std::uint64_t p2 = 1; p2 < best; p2 *= 2)
+    for (std::uint64_t p3 = p2; p3 < best; p3 *= 3)
+      for (std::uint64_t p5 = p3; p5 < best; p5 *= 5)
+        if (p5 >= target) {
+          best = p5;
+          break;
+        }
+  return static_cast<double>(best);
+}
 
 /// The frequency where the cumulative energy from 0 reaches `target`, by bisection on [0, top].
 double cumulative_root(const Spectrum& s, double target, double top) {
@@ -75,7 +94,8 @@ RandomSea::RandomSea(std::shared_ptr<const Spectrum> spectrum, Spreading spreadi
     throw std::invalid_argument("random sea: the band needs 0 < omega_min < omega_max");
   const auto n = static_cast<double>(d.components);
   const double bin = (omega_high_ - omega_low_) / n;
-  repeat_period_ = std::ceil(std::max(d.duration, min_grid_points_per_bin * 2.0 * std::numbers::pi / bin));
+  repeat_period_ =
+      five_smooth_seconds(std::max(d.duration, min_grid_points_per_bin * 2.0 * std::numbers::pi / bin));
   bin_energy_.resize(d.components);
   for (std::size_t j = 0; j < d.components; ++j) {
     const double lo = omega_low_ + bin * static_cast<double>(j);

@@ -2,8 +2,10 @@
 // Random realisations: ensemble variance, periodogram, reproducibility across threads, independence.
 #include <omp.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <numbers>
@@ -109,6 +111,37 @@ TEST_CASE("the record does not repeat within the duration", "[waves][realisation
   for (const auto& c : w.components)
     common = std::gcd(common, static_cast<std::size_t>(std::llround(c.omega / d_omega)));
   CHECK(common == 1);
+}
+
+TEST_CASE("the repeat period is the shortest 5-smooth whole number of seconds that is long enough",
+          "[waves][realisation]") {
+  // 5-smooth: 2^a 3^b 5^c, so that the FFT length T_rep / dt is fast for decimal dt. 10800 s already is;
+  // 601 s becomes 625 s (5^4); the 200-bin band of a Tp 9 s sea needs 8 grid frequencies per bin, 2721 s
+  // (3 x 907), which becomes 2880 s (2^6 3^2 5). Brute force is the reference.
+  const auto smooth = [](std::uint64_t n) {
+    for (std::uint64_t p : {2u, 3u, 5u})
+      while (n % p == 0)
+        n /= p;
+    return n == 1;
+  };
+  for (const double duration : {600.0, 601.0, 1000.5, 3000.0, 10800.0}) {
+    const auto sea = jonswap_sea(false, duration);
+    const double bin = (sea.omega_high() - sea.omega_low()) / 200.0;
+    const double needed = std::ceil(std::max(duration, 8.0 * 2.0 * std::numbers::pi / bin));
+    auto expected = static_cast<std::uint64_t>(needed);
+    while (!smooth(expected))
+      ++expected;
+    INFO("duration " << duration << " s, needed " << needed << " s");
+    CHECK(sea.repeat_period() == static_cast<double>(expected));
+    CHECK(sea.repeat_period() <= 1.06 * needed);
+  }
+  Discretisation d;
+  d.duration = 601.0;
+  d.omega_min = 0.5, d.omega_max = 0.6;  // one bin per component, 8 grid points need only 503 s
+  d.components = 1;
+  CHECK(
+      RandomSea(std::make_shared<Jonswap>(2.5, 9.0, 3.3), Spreading(), 0.0, d, 150.0, 9.81).repeat_period() ==
+      625.0);
 }
 
 TEST_CASE("a realisation is bit-identical whatever the number of threads", "[waves][realisation]") {

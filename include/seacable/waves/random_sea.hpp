@@ -32,8 +32,9 @@ struct Discretisation {
 /// The band is cut into N equal bins; bin j gets one component at a frequency drawn uniformly among the
 /// multiples of d_omega = 2 pi / T_rep inside the bin, with the whole energy of the bin (its integral of
 /// S, so that the band's m0 is kept exactly), a uniform random phase and, for a spread sea, a direction
-/// drawn from D. T_rep is the duration rounded up to whole seconds, or longer if needed to give every bin
-/// at least 8 grid frequencies: the record repeats only after T_rep, and the randomised frequencies
+/// drawn from D. T_rep is the duration rounded up to whole seconds with no prime factor above 5 (so that the
+/// FFT length T_rep / dt of a decimal dt is fast), or longer if needed to give every bin at least 8 grid
+/// frequencies: the record repeats only after T_rep, and the randomised frequencies
 /// break the 2 pi / bin-width period of equal spacing.
 class RandomSea {
  public:
