@@ -255,7 +255,7 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
   if (p.z() > eta) return {WaterMotion{}, eta};
 
   const double zs = std::min(waves_.stretched_z(p.z(), eta), 0.0);
-  const std::size_t reach = waves_.reaching(zs);
+  const std::size_t reach = waves_.reaching(zs, point.reach_hint);
   std::size_t kept = std::min(point.depth_valid, reach);
   const double dz = zs - point.zs;
   int depth_terms = 0;
@@ -268,7 +268,7 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
   point.zs = zs;
   point.depth_valid = reach;
 
-  const std::size_t n_image = waves_.with_image(zs, reach);
+  const std::size_t n_image = waves_.with_image(zs, reach, point.image_hint);
   double out[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   add_sum(0, kept, depth_terms, n_image, dz, e, em, out);
   add_sum(kept, reach, 0, n_image, dz, e, em, out);

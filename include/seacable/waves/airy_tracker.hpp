@@ -61,10 +61,11 @@ class AiryPointTracker final : public MovingPointKinematics {
 
  private:
   struct Point {
-    double x = 0.0, y = 0.0;      ///< m: where the kept spatial phasors are for
-    double zs = 0.0;              ///< m: the stretched depth the kept depth factors are for
-    std::size_t depth_valid = 0;  ///< the first depth_valid components' depth factors are kept
-    int updates = -1;             ///< updates since the last exact evaluation; -1: none yet
+    double x = 0.0, y = 0.0;                     ///< m: where the kept spatial phasors are for
+    double zs = 0.0;                             ///< m: the stretched depth the kept depth factors are for
+    std::size_t depth_valid = 0;                 ///< the first depth_valid components' depth factors are kept
+    int updates = -1;                            ///< updates since the last exact evaluation; -1: none yet
+    std::size_t reach_hint = 0, image_hint = 0;  ///< AiryWaves::reaching's and with_image's counts here
   };
   void exact_phasors(const Eigen::Vector3d& p, double* re, double* im) const;
   void add_sum(std::size_t begin, std::size_t end, int terms, std::size_t n_image, double dz, double* e,
