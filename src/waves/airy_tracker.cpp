@@ -226,7 +226,7 @@ void AiryPointTracker::exact_phasors(const Eigen::Vector3d& p, double* re, doubl
 }
 
 std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot, const Eigen::Vector3d& p,
-                                                                double t) {
+                                                                double t, std::size_t components) {
   const auto [t_re, t_im] = temporal(t);  // once per time for all points: e^{i (w t + phase)}
   Point& point = points_[slot];
   double *x_re = x_re_.data() + slot * n_, *x_im = x_im_.data() + slot * n_;
@@ -255,7 +255,7 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
   if (p.z() > eta) return {WaterMotion{}, eta};
 
   const double zs = std::min(waves_.stretched_z(p.z(), eta), 0.0);
-  const std::size_t reach = waves_.reaching(zs, point.reach_hint);
+  const std::size_t reach = std::min(waves_.reaching(zs, point.reach_hint), components);
   std::size_t kept = std::min(point.depth_valid, reach);
   const double dz = zs - point.zs;
   int depth_terms = 0;

@@ -35,8 +35,11 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
       sigma_eta_(std::sqrt(sea.variance())) {
   if (!(tolerance > 0.0)) throw std::invalid_argument("SamplingPlan: the tolerance must be > 0");
   if (components_.empty()) throw std::invalid_argument("SamplingPlan: the sea has no components");
+  std::stable_sort(components_.begin(), components_.end(),
+                   [](const WaveComponent& a, const WaveComponent& b) { return a.k < b.k; });
+  const double budget = interpolation_tolerance();
   // The error is c D^4 times a frequency moment, so D_0 follows in closed form from the surface's.
-  base_interval_ = std::pow(tolerance / relative_error(1.0, 0.0), 0.25);
+  base_interval_ = std::pow(budget / relative_error(1.0, 0.0), 0.25);
   surface_margin_ = sigma_eta_;
   double k_min = std::numeric_limits<double>::infinity();
   for (const auto& c : components_)
@@ -46,17 +49,17 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
   for (int level = 0; level <= max_level; ++level) {
     const double d = interval(level);
     double& z = shallowest_[static_cast<std::size_t>(level)];
-    if (level == 0 || relative_error(d, 0.0) <= tolerance) {  // D_0 meets it at the surface by construction
+    if (level == 0 || relative_error(d, 0.0) <= budget) {  // D_0 meets it at the surface by construction
       z = 0.0;
     } else if ((level > 0 && !std::isfinite(shallowest_[static_cast<std::size_t>(level - 1)])) ||
-               relative_error(d, z_bottom) > tolerance) {
+               relative_error(d, z_bottom) > budget) {
       z = -std::numeric_limits<double>::infinity();
     } else {
       // The error falls with depth as the short waves die out: bisect for where it meets the tolerance.
       double shallow = 0.0, deep = z_bottom;
       for (int i = 0; i < 30; ++i) {  // to 1e-9 of the depth
         const double mid = 0.5 * (shallow + deep);
-        (relative_error(d, mid) <= tolerance ? deep : shallow) = mid;
+        (relative_error(d, mid) <= budget ? deep : shallow) = mid;
       }
       z = deep;
     }
@@ -82,6 +85,60 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
     else
       limit = std::isfinite(depth_) && depth_ > a ? z * (depth_ - a) / depth_ - a : z - a;
   }
+
+  // The components each depth needs: the tail (shortest waves) is dropped while it holds at most
+  // (truncation_share x tolerance)^2 of the acceleration variance, horizontal and vertical.
+  z_bottom_ = z_bottom;
+  const double allowed = truncation_share * tolerance * truncation_share * tolerance;
+  const std::size_t n = components_.size();
+  std::vector<double> w_h(n), w_v(n);
+  kept_.resize(kept_depths + 1);
+  for (std::size_t i = 0; i <= kept_depths; ++i) {
+    const double u = static_cast<double>(i) / static_cast<double>(kept_depths);
+    const double zs = trough_stretched(z_bottom_ * u * u);
+    double total_h = 0.0, total_v = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto [ch, sh] = depth_factors(components_[j].k, zs, depth_);
+      const double a = components_[j].amplitude * components_[j].omega * components_[j].omega;
+      w_h[j] = ch * a * ch * a, w_v[j] = sh * a * sh * a;
+      total_h += w_h[j], total_v += w_v[j];
+    }
+    std::size_t kept = n;
+    double tail_h = 0.0, tail_v = 0.0;
+    while (kept > 1) {
+      tail_h += w_h[kept - 1], tail_v += w_v[kept - 1];
+      if (tail_h > allowed * total_h || tail_v > allowed * total_v) break;
+      --kept;
+    }
+    while (kept < n && components_[kept].k == components_[kept - 1].k)  // never split equal k
+      ++kept;
+    kept_[i] = kept;
+  }
+}
+
+double SamplingPlan::trough_stretched(double z) const {
+  const double a = trough_deviations * sigma_eta_;
+  const double zs = std::isfinite(depth_) && depth_ > a ? depth_ * (z + a) / (depth_ - a) : z + a;
+  return std::min(zs, 0.0);
+}
+
+std::size_t SamplingPlan::components_at(double z) const {
+  if (!(z < 0.0)) return kept_.front();
+  const double u = z / z_bottom_;
+  if (!(u < 1.0)) return kept_.back();
+  // Entry i is at z_bottom (i / N)^2 >= z: the shallower depth, which keeps at least as many components.
+  return kept_[static_cast<std::size_t>(std::floor(static_cast<double>(kept_depths) * std::sqrt(u)))];
+}
+
+double SamplingPlan::truncated_share(std::size_t kept, double zs) const {
+  double total_h = 0.0, total_v = 0.0, tail_h = 0.0, tail_v = 0.0;
+  for (std::size_t j = 0; j < components_.size(); ++j) {
+    const auto [ch, sh] = depth_factors(components_[j].k, zs, depth_);
+    const double a = components_[j].amplitude * components_[j].omega * components_[j].omega;
+    total_h += ch * a * ch * a, total_v += sh * a * sh * a;
+    if (j >= kept) tail_h += ch * a * ch * a, tail_v += sh * a * sh * a;
+  }
+  return std::max(total_h > 0.0 ? tail_h / total_h : 0.0, total_v > 0.0 ? tail_v / total_v : 0.0);
 }
 
 double SamplingPlan::relative_error(double interval, double zs) const {
@@ -132,7 +189,7 @@ Eigen::Vector3d SampledPointKinematics::predicted(const Point& point, double t) 
 void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, double t) {
   ++samples_;
   const Eigen::Vector3d x = predicted(point, t);
-  const auto [motion, eta] = exact_->with_elevation(slot, x, t);
+  const auto [motion, eta] = exact_->with_elevation(slot, x, t, plan_->components_at(x.z()));
   auto column = point.samples.col(k);
   column.segment<3>(0) = motion.velocity;
   column.segment<3>(3) = motion.acceleration;
@@ -142,7 +199,7 @@ void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, doubl
 
 WaterMotion SampledPointKinematics::exact(std::size_t slot, const Eigen::Vector3d& position, double t) {
   ++exact_calls_;
-  return exact_->with_elevation(slot, position, t).first;
+  return exact_->with_elevation(slot, position, t, SurfacePointKinematics::all_components).first;
 }
 
 void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, double t) {

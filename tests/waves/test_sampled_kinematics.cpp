@@ -8,6 +8,7 @@
 #include <memory>
 #include <numbers>
 
+#include "seacable/waves/airy_tracker.hpp"
 #include "seacable/waves/jonswap.hpp"
 #include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/sampled_kinematics.hpp"
@@ -73,8 +74,11 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
     for (const double tolerance : {1e-3, 1e-2}) {
       const SamplingPlan plan(c, tolerance);
       INFO("depth " << depth << " tolerance " << tolerance);
-      // D_0 is solved in closed form from the error model: it must reproduce the tolerance exactly.
-      CHECK_THAT(plan.relative_error(plan.interval(0), 0.0), WithinRel(tolerance, 1e-12));
+      // D_0 is solved in closed form from the error model: it must reproduce the interpolation's share of
+      // the tolerance exactly.
+      const double budget = plan.interpolation_tolerance();
+      CHECK(budget == SamplingPlan::interpolation_share * tolerance);
+      CHECK_THAT(plan.relative_error(plan.interval(0), 0.0), WithinRel(budget, 1e-12));
       CHECK(plan.level_limit(0) == std::numeric_limits<double>::infinity());  // level 0 holds everywhere
       CHECK(plan.level_at(0.0) == 0);
       int levels = 0;
@@ -84,9 +88,9 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
         ++levels;
         CHECK(z <= plan.shallowest(level - 1));
         CHECK(plan.level_limit(level) <= plan.level_limit(level - 1));
-        CHECK(plan.relative_error(plan.interval(level), z) <= tolerance * (1.0 + 1e-6));
+        CHECK(plan.relative_error(plan.interval(level), z) <= budget * (1.0 + 1e-6));
         if (z < 0.0) {  // the limit is where the tolerance is met: a metre higher it is not
-          CHECK(plan.relative_error(plan.interval(level), std::min(z + 1.0, 0.0)) > tolerance);
+          CHECK(plan.relative_error(plan.interval(level), std::min(z + 1.0, 0.0)) > budget);
         }
         CHECK(plan.level_at(plan.level_limit(level)) >= level);
       }
@@ -95,13 +99,62 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
   }
 }
 
+TEST_CASE("Samples leave out only short waves that hold less than their share of the tolerance",
+          "[waves][sampling]") {
+  // The plan's count at depth z must leave a tail whose acceleration variance at z (not raised: deeper than
+  // the depth the count was made for, so the tail has decayed further) is within (0.43 tolerance)^2,
+  // measured by the plan's own sum and by the tracker's truncated kinematics against the full sums at a
+  // fixed point over 600 s. It must also save something: at 40 m in 100 m of water the JONSWAP Tp 9 s sea
+  // needs under half of its 200 components (the 1.47 rad/s and longer waves), and all of them at the
+  // surface.
+  for (const double depth : {100.0, 30.0, std::numeric_limits<double>::infinity()}) {
+    const auto c = jonswap_sea(depth, 600.0);
+    const AiryWaves field(c);
+    for (const double tolerance : {1e-3, 1e-2}) {
+      const SamplingPlan plan(c, tolerance);
+      const double allowed = SamplingPlan::truncation_share * tolerance;
+      INFO("depth " << depth << " tolerance " << tolerance);
+      CHECK(plan.components_at(0.0) == c.components.size());
+      CHECK(plan.components_at(1.0) == c.components.size());
+      const double bottom = std::isfinite(depth) ? -depth : -200.0;
+      std::size_t previous = c.components.size();
+      for (double z = 0.0; z >= bottom; z -= 0.37 * (1.0 - z / 10.0)) {
+        const std::size_t kept = plan.components_at(z);
+        INFO("z " << z << " kept " << kept);
+        CHECK(kept <= previous);  // fewer with depth
+        CHECK(kept >= 1);
+        CHECK(plan.truncated_share(kept, z) <= allowed * allowed);
+        previous = kept;
+      }
+      if (depth == 100.0) CHECK(plan.components_at(-40.0) < c.components.size() / 2);
+      // The tracker's sums with and without the tail, at a fixed point 12 m and 40 m down (the second
+      // only where the sea is that deep).
+      for (const double z : {-12.0, -40.0}) {
+        if (z < bottom) continue;
+        const Eigen::Vector3d p(4.0, -2.0, z);
+        AiryPointTracker tracker(field, 1);
+        const std::size_t kept = plan.components_at(z);
+        double e2 = 0.0, a2 = 0.0;
+        for (int i = 0; i <= 3000; ++i) {
+          const double t = 0.2 * i;
+          const Eigen::Vector3d full = field.at(p, t).acceleration;
+          e2 += (tracker.with_elevation(0, p, t, kept).first.acceleration - full).squaredNorm();
+          a2 += full.squaredNorm();
+        }
+        INFO("at z " << z << " " << kept << " components: relative RMS " << std::sqrt(e2 / a2));
+        CHECK(std::sqrt(e2 / a2) <= allowed);
+      }
+    }
+  }
+}
+
 TEST_CASE("A regular wave interpolated at a fixed point errs as the Lagrange remainder predicts",
           "[waves][sampling]") {
   // One harmonic: the plan's RMS error model c (w D)^4, c = sqrt(int_0^1 l(s)^2 ds) / 4! (the leading term
   // of the Lagrange remainder), sets D_0 so that the relative RMS error of the acceleration is the
-  // tolerance. Measured over 500 s (62 periods) at steps incommensurate with D it must come out within
-  // 15 %: the terms the model leaves out are O(w D) relative to it (w D = 0.43 at 1e-3, 0.24 at 1e-4), and
-  // measured they add 7 % and 9 %.
+  // interpolation's share of the tolerance (one component: nothing is left out). Measured over 500 s (62
+  // periods) at steps incommensurate with D it must come out within 15 %: the terms the model leaves out are
+  // O(w D) relative to it (w D = 0.43 at 1e-3, 0.24 at 1e-4), and measured they add 7 % and 9 %.
   const auto c = regular_wave(2.0, 8.0, 0.0, 0.3, 100.0, g);
   for (const double tolerance : {1e-3, 1e-4}) {
     const Seas seas(c, tolerance);
@@ -110,7 +163,7 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the Lagrange rem
         seas, [](double) { return Eigen::Vector3d(3.0, 0.0, -10.0); }, d / 37.3, 500.0);
     INFO("tolerance " << tolerance << " interval " << d);
     CHECK(r.interpolated > 0.99);
-    CHECK_THAT(r.error_rms / r.rms, WithinRel(tolerance, 0.15));
+    CHECK_THAT(r.error_rms / r.rms, WithinRel(seas.plan->interpolation_tolerance(), 0.15));
   }
 }
 

@@ -49,9 +49,11 @@ class AiryPointTracker final : public MovingPointKinematics {
   [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override {
     return with_elevation(slot, position, t).first;
   }
-  /// The kinematics and the elevation above the point.
-  [[nodiscard]] std::pair<WaterMotion, double> with_elevation(std::size_t slot,
-                                                              const Eigen::Vector3d& position, double t);
+  /// The kinematics of the first `components` components (sorted by k: the longest waves; all by
+  /// default) and the elevation above the point (all of them).
+  [[nodiscard]] std::pair<WaterMotion, double> with_elevation(
+      std::size_t slot, const Eigen::Vector3d& position, double t,
+      std::size_t components = std::numeric_limits<std::size_t>::max());
   void reset(std::size_t points) override;
   [[nodiscard]] std::size_t points() const noexcept { return points_.size(); }
   [[nodiscard]] const AiryWaves& waves() const noexcept { return waves_; }

@@ -19,11 +19,14 @@ namespace seacable::waves {
 /// The exact kinematics at moving points and the elevation above each (what a sampler samples).
 class SurfacePointKinematics : public MovingPointKinematics {
  public:
+  static constexpr std::size_t all_components = static_cast<std::size_t>(-1);
+  /// The kinematics summed over the `components` longest waves (at most; the elevation, which sets the
+  /// stretching, over all of them) and the elevation above the point.
   [[nodiscard]] virtual std::pair<WaterMotion, double> with_elevation(std::size_t slot,
                                                                       const Eigen::Vector3d& position,
-                                                                      double t) = 0;
+                                                                      double t, std::size_t components) = 0;
   [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override {
-    return with_elevation(slot, position, t).first;
+    return with_elevation(slot, position, t, all_components).first;
   }
 };
 
@@ -40,10 +43,18 @@ class SurfacePointKinematics : public MovingPointKinematics {
 /// deviations of the elevation (its Wheeler-stretched depth under a deep trough). The acceleration is the
 /// stricter measure (it weighs the short waves by w^4 against the velocity's w^2); both the horizontal
 /// (cosh) and the vertical (sinh) depth factors are checked.
+///
+/// The samples also leave out the shortest waves where they have died out: at each depth only the
+/// longest components whose left-out tail holds at most (truncation share x tolerance)^2 of the
+/// acceleration variance are summed ("evaluate only the components that carry energy"; the elevation
+/// still sums all of them). The two errors are independent, so the interpolation gets 0.9 of the
+/// tolerance and the truncation 0.43: together sqrt(0.9^2 + 0.43^2) = 0.998 of it.
 class SamplingPlan {
  public:
   static constexpr int max_level = 6;  ///< coarsest interval 64 D_0
   static constexpr double interpolation_constant = 0.029369100968718;
+  /// Shares of the tolerance given to the interpolation and to leaving out the short waves.
+  static constexpr double interpolation_share = 0.9, truncation_share = 0.43;
 
   /// `tolerance` > 0; the sea must have at least one component.
   SamplingPlan(const WaveComponents& sea, double tolerance);
@@ -65,6 +76,16 @@ class SamplingPlan {
   /// surface may cross it between samples [m].
   [[nodiscard]] double surface_margin() const { return surface_margin_; }
   [[nodiscard]] double tolerance() const { return tolerance_; }
+  /// What the levels are set for: interpolation_share x tolerance.
+  [[nodiscard]] double interpolation_tolerance() const { return interpolation_share * tolerance_; }
+  /// How many of the longest components a sample at z [m] sums: its depth, raised by 3 sigma of the
+  /// elevation as for the levels and rounded up to a table's depth, leaves the rest with at most
+  /// (truncation_share x tolerance)^2 of the acceleration variance there. Never splits components of
+  /// equal k, so the count means the same set in any order.
+  [[nodiscard]] std::size_t components_at(double z) const;
+  /// The acceleration variance (the larger of horizontal and vertical) of all but the `kept` longest
+  /// components, relative to all of them, at stretched depth zs.
+  [[nodiscard]] double truncated_share(std::size_t kept, double zs) const;
   /// z_L: level L meets the tolerance at stretched depths at or below this [m] (-infinity: nowhere).
   [[nodiscard]] double shallowest(int level) const { return shallowest_[static_cast<std::size_t>(level)]; }
   /// The relative RMS interpolation error of the acceleration at stretched depth zs with interval D.
@@ -76,6 +97,12 @@ class SamplingPlan {
   std::array<double, max_level + 1> shallowest_{};  ///< z_L: level L holds at stretched depth <= z_L
   std::array<double, max_level + 1> max_deviation_{};
   std::array<double, max_level + 1> limit_{};  ///< level_limit
+  /// components_at at depths z_bottom (i / N)^2, i = 0..N: close together near the surface, where the
+  /// count falls fastest.
+  static constexpr std::size_t kept_depths = 128;
+  double z_bottom_ = 0.0;
+  std::vector<std::size_t> kept_;
+  [[nodiscard]] double trough_stretched(double z) const;
 };
 
 /// Samples the exact kinematics of each point on a global time grid of its level's interval and
