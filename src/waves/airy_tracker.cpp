@@ -113,6 +113,21 @@ SEACABLE_VECTOR_CLONES void depth_kernel(std::size_t n, const double* k, double 
   }
 }
 
+/// sum_j Re P_j + theta_j Im P_j, P_j = T_j A_j, theta_j = kx_j dx + ky_j dy: the elevation of components
+/// with anchored phasors A_j = a_j e^{-i k_j . x0} at x0 + (dx, dy), to first order in theta
+/// (a_j cos psi_j = Re(P_j e^{-i theta_j})).
+SEACABLE_VECTOR_CLONES double anchored_kernel(std::size_t n, const double* t_re, const double* t_im,
+                                              const double* a_re, const double* a_im, const double* kx,
+                                              const double* ky, double dx, double dy) {
+  double partial[detail::lanes] = {};
+  for_each_in_lanes(n, [&](std::size_t j, std::size_t l) {
+    const double re = t_re[j] * a_re[j] - t_im[j] * a_im[j];
+    const double im = t_re[j] * a_im[j] + t_im[j] * a_re[j];
+    partial[l] += re + (kx[j] * dx + ky[j] * dy) * im;
+  });
+  return detail::total(partial);
+}
+
 /// Per-component arrays of the kinematics sum, from the first component summed.
 struct TrackedTerms {
   const double *k, *e2kh, *inv_den, *a_omega, *a_omega2, *cos_heading, *sin_heading, *cos_psi, *sin_psi;
@@ -207,39 +222,64 @@ std::pair<const double*, const double*> AiryPointTracker::temporal(double t) {
 
 void AiryPointTracker::reset(std::size_t points) {
   points_.assign(points, Point{});
-  for (auto* v : {&x_re_, &x_im_, &e_, &em_})
+  for (auto* v : {&x_re_, &x_im_, &e_, &em_, &anchor_re_, &anchor_im_})
     v->assign(points * n_, 0.0);
 }
 
-void AiryPointTracker::exact_phasors(const Eigen::Vector3d& p, double* re, double* im) const {
+double AiryPointTracker::anchored_elevation(std::size_t slot, Point& point, const Eigen::Vector3d& p,
+                                            const double* t_re, const double* t_im, std::size_t first,
+                                            double anchor_radius) {
+  double *a_re = anchor_re_.data() + slot * n_, *a_im = anchor_im_.data() + slot * n_;
+  double dx = p.x() - point.ax, dy = p.y() - point.ay;
+  if (!point.anchored || !(dx * dx + dy * dy <= anchor_radius * anchor_radius)) {
+    exact_phasors(p, a_re, a_im, n_);
+    for (std::size_t j = 0; j < n_; ++j) {
+      a_re[j] *= waves_.amplitude_[j];
+      a_im[j] *= waves_.amplitude_[j];
+    }
+    point.anchored = true;
+    point.ax = p.x(), point.ay = p.y();
+    dx = dy = 0.0;
+    ++anchorings_;
+  }
+  return anchored_kernel(n_ - first, t_re + first, t_im + first, a_re + first, a_im + first,
+                         waves_.kx_.data() + first, waves_.ky_.data() + first, dx, dy);
+}
+
+void AiryPointTracker::exact_phasors(const Eigen::Vector3d& p, double* re, double* im,
+                                     std::size_t count) const {
   const double x = p.x(), y = p.y();
   const double *kx = waves_.kx_.data(), *ky = waves_.ky_.data();
   if (waves_.max_k_ * (std::abs(x) + std::abs(y)) > detail::sin_cos_max_argument) {
-    for (std::size_t j = 0; j < n_; ++j) {  // beyond the vectorised reduction's range: the C library
+    for (std::size_t j = 0; j < count; ++j) {  // beyond the vectorised reduction's range: the C library
       const double a = -(kx[j] * x + ky[j] * y);
       re[j] = std::cos(a);
       im[j] = std::sin(a);
     }
     return;
   }
-  spatial_kernel(n_, kx, ky, x, y, re, im);
+  spatial_kernel(count, kx, ky, x, y, re, im);
 }
 
 std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot, const Eigen::Vector3d& p,
-                                                                double t, std::size_t components) {
+                                                                double t, std::size_t components,
+                                                                double anchor_radius) {
   const auto [t_re, t_im] = temporal(t);  // once per time for all points: e^{i (w t + phase)}
   Point& point = points_[slot];
+  // The components whose phases are evaluated here; the others' elevation comes from the anchor.
+  const std::size_t m = std::min(components, n_);
   double *x_re = x_re_.data() + slot * n_, *x_im = x_im_.data() + slot * n_;
   double dx = 0.0, dy = 0.0;
   int terms = -1;
-  if (point.updates >= 0 && point.updates < resync_interval) {
+  if (point.updates >= 0 && point.updates < resync_interval && point.rotated >= m) {
     // The increment is that of the stored position, itself exact: the kept phasors follow the sum of the
     // rounded increments, within a few ulp of each increment (not of the position) of the point's track.
+    // Only the m longest waves are rotated, so the largest of their k sets the polynomial.
     dx = p.x() - point.x, dy = p.y() - point.y;
-    terms = terms_for(waves_.max_k_ * std::sqrt(dx * dx + dy * dy));
+    terms = terms_for((m == n_ ? waves_.max_k_ : waves_.k_[m - 1]) * std::sqrt(dx * dx + dy * dy));
   }
   if (terms < 0) {
-    exact_phasors(p, x_re, x_im);
+    exact_phasors(p, x_re, x_im, m);
     point.updates = 0;
     point.depth_valid = 0;
     terms = 0;
@@ -248,14 +288,16 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
     ++point.updates;
     ++update_count_;
   }
-  rotate_kernel(terms, n_, waves_.kx_.data(), waves_.ky_.data(), dx, dy, t_re, t_im, x_re, x_im,
+  rotate_kernel(terms, m, waves_.kx_.data(), waves_.ky_.data(), dx, dy, t_re, t_im, x_re, x_im,
                 cos_psi_.data(), sin_psi_.data());
   point.x = p.x(), point.y = p.y();
-  const double eta = detail::dot_kernel(n_, waves_.amplitude_.data(), cos_psi_.data());
+  point.rotated = m;
+  double eta = detail::dot_kernel(m, waves_.amplitude_.data(), cos_psi_.data());
+  if (m < n_) eta += anchored_elevation(slot, point, p, t_re, t_im, m, anchor_radius);
   if (p.z() > eta) return {WaterMotion{}, eta};
 
   const double zs = std::min(waves_.stretched_z(p.z(), eta), 0.0);
-  const std::size_t reach = std::min(waves_.reaching(zs, point.reach_hint), components);
+  const std::size_t reach = std::min(waves_.reaching(zs, point.reach_hint), m);
   std::size_t kept = std::min(point.depth_valid, reach);
   const double dz = zs - point.zs;
   int depth_terms = 0;

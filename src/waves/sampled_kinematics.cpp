@@ -93,6 +93,7 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
   const std::size_t n = components_.size();
   std::vector<double> w_h(n), w_v(n);
   kept_.resize(kept_depths + 1);
+  anchor_radius_.resize(kept_depths + 1);
   for (std::size_t i = 0; i <= kept_depths; ++i) {
     const double u = static_cast<double>(i) / static_cast<double>(kept_depths);
     const double zs = trough_stretched(z_bottom_ * u * u);
@@ -110,9 +111,29 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
       if (tail_h > allowed * total_h || tail_v > allowed * total_v) break;
       --kept;
     }
-    while (kept < n && components_[kept].k == components_[kept - 1].k)  // never split equal k
+    // A whole number of the kernels' 8 lanes (the remainder runs one component at a time, as slowly as
+    // a block of 8), and never splitting equal k.
+    kept = std::min(n, (kept + 7) / 8 * 8);
+    while (kept < n && components_[kept].k == components_[kept - 1].k)
       ++kept;
     kept_[i] = kept;
+
+    // The anchor radius: the tail's elevation errs by at most r^2 C / 2 (RMS), which moves the stretched
+    // depth by (1 + zs/h) of it, and the acceleration by k_s times that relative. d(fc)/dz = k fs and
+    // d(fs)/dz = k fc, so k_s^2 = sum (a k fs)^2 / sum (a fc)^2 (horizontal) or the same with fc and fs
+    // swapped (vertical), the larger.
+    double curvature2 = 0.0, slope_h = 0.0, slope_v = 0.0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double k = components_[j].k, a = components_[j].amplitude;
+      if (j >= kept) curvature2 += 0.5 * a * a * k * k * k * k;
+      slope_h += w_v[j] * k * k, slope_v += w_h[j] * k * k;  // w_v = (a w^2 fs)^2, w_h = (a w^2 fc)^2
+    }
+    const double k_s =
+        std::sqrt(std::max(total_h > 0.0 ? slope_h / total_h : 0.0, total_v > 0.0 ? slope_v / total_v : 0.0));
+    const double stretch = std::isfinite(depth_) ? 1.0 + zs / depth_ : 1.0;
+    const double scale = k_s * stretch * std::sqrt(curvature2);
+    anchor_radius_[i] = scale > 0.0 ? std::sqrt(2.0 * anchoring_share * tolerance / scale)
+                                    : std::numeric_limits<double>::infinity();
   }
 }
 
@@ -120,14 +141,6 @@ double SamplingPlan::trough_stretched(double z) const {
   const double a = trough_deviations * sigma_eta_;
   const double zs = std::isfinite(depth_) && depth_ > a ? depth_ * (z + a) / (depth_ - a) : z + a;
   return std::min(zs, 0.0);
-}
-
-std::size_t SamplingPlan::components_at(double z) const {
-  if (!(z < 0.0)) return kept_.front();
-  const double u = z / z_bottom_;
-  if (!(u < 1.0)) return kept_.back();
-  // Entry i is at z_bottom (i / N)^2 >= z: the shallower depth, which keeps at least as many components.
-  return kept_[static_cast<std::size_t>(std::floor(static_cast<double>(kept_depths) * std::sqrt(u)))];
 }
 
 double SamplingPlan::truncated_share(std::size_t kept, double zs) const {
@@ -189,7 +202,8 @@ Eigen::Vector3d SampledPointKinematics::predicted(const Point& point, double t) 
 void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, double t) {
   ++samples_;
   const Eigen::Vector3d x = predicted(point, t);
-  const auto [motion, eta] = exact_->with_elevation(slot, x, t, plan_->components_at(x.z()));
+  const auto [motion, eta] =
+      exact_->with_elevation(slot, x, t, plan_->components_at(x.z()), plan_->anchor_radius_at(x.z()));
   auto column = point.samples.col(k);
   column.segment<3>(0) = motion.velocity;
   column.segment<3>(3) = motion.acceleration;
@@ -199,7 +213,7 @@ void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, doubl
 
 WaterMotion SampledPointKinematics::exact(std::size_t slot, const Eigen::Vector3d& position, double t) {
   ++exact_calls_;
-  return exact_->with_elevation(slot, position, t, SurfacePointKinematics::all_components).first;
+  return exact_->with_elevation(slot, position, t, SurfacePointKinematics::all_components, 0.0).first;
 }
 
 void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, double t) {

@@ -102,7 +102,7 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
 TEST_CASE("Samples leave out only short waves that hold less than their share of the tolerance",
           "[waves][sampling]") {
   // The plan's count at depth z must leave a tail whose acceleration variance at z (not raised: deeper than
-  // the depth the count was made for, so the tail has decayed further) is within (0.43 tolerance)^2,
+  // the depth the count was made for, so the tail has decayed further) is within (0.4 tolerance)^2,
   // measured by the plan's own sum and by the tracker's truncated kinematics against the full sums at a
   // fixed point over 600 s. It must also save something: at 40 m in 100 m of water the JONSWAP Tp 9 s sea
   // needs under half of its 200 components (the 1.47 rad/s and longer waves), and all of them at the
@@ -127,22 +127,36 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
         previous = kept;
       }
       if (depth == 100.0) CHECK(plan.components_at(-40.0) < c.components.size() / 2);
-      // The tracker's sums with and without the tail, at a fixed point 12 m and 40 m down (the second
-      // only where the sea is that deep).
+      // The tracker's sums with and without the tail, at a point 12 m and 40 m down (the second only where
+      // the sea is that deep) circling at 0.9 of the anchor radius about where it was anchored: the error
+      // is the truncation's and the anchored elevation's, within sqrt(0.4^2 + 0.3^2) of the tolerance.
+      // The elevation's own error is within r^2 C / 2 (printed, with the error of the anchored
+      // elevation alone).
       for (const double z : {-12.0, -40.0}) {
         if (z < bottom) continue;
-        const Eigen::Vector3d p(4.0, -2.0, z);
+        const double r = plan.anchor_radius_at(z);
+        const auto path = [&](double t) {
+          return Eigen::Vector3d(4.0 + 0.9 * r * std::cos(0.05 * t), -2.0 + 0.9 * r * std::sin(0.05 * t), z);
+        };
         AiryPointTracker tracker(field, 1);
         const std::size_t kept = plan.components_at(z);
-        double e2 = 0.0, a2 = 0.0;
+        double e2 = 0.0, a2 = 0.0, eta_e2 = 0.0;
+        (void)tracker.with_elevation(0, path(-1.0) - Eigen::Vector3d(0.9 * r, 0.0, 0.0), -1.0, kept, r);
         for (int i = 0; i <= 3000; ++i) {
           const double t = 0.2 * i;
-          const Eigen::Vector3d full = field.at(p, t).acceleration;
-          e2 += (tracker.with_elevation(0, p, t, kept).first.acceleration - full).squaredNorm();
-          a2 += full.squaredNorm();
+          const Eigen::Vector3d p = path(t);
+          const auto [full, eta] = field.with_elevation(p, t);
+          const auto [truncated, truncated_eta] = tracker.with_elevation(0, p, t, kept, r);
+          e2 += (truncated.acceleration - full.acceleration).squaredNorm();
+          a2 += full.acceleration.squaredNorm();
+          eta_e2 += (truncated_eta - eta) * (truncated_eta - eta);
         }
-        INFO("at z " << z << " " << kept << " components: relative RMS " << std::sqrt(e2 / a2));
-        CHECK(std::sqrt(e2 / a2) <= allowed);
+        INFO("at z " << z << " " << kept << " components, anchor radius " << r << " m: relative RMS "
+                     << std::sqrt(e2 / a2) << ", elevation RMS error " << std::sqrt(eta_e2 / 3001.0)
+                     << " m, anchorings " << tracker.anchor_count());
+        CHECK(tracker.anchor_count() <= 2);  // the anchor holds within its radius
+        CHECK(std::sqrt(e2 / a2) <=
+              std::hypot(SamplingPlan::truncation_share, SamplingPlan::anchoring_share) * tolerance);
       }
     }
   }

@@ -50,16 +50,22 @@ class AiryPointTracker final : public MovingPointKinematics {
     return with_elevation(slot, position, t).first;
   }
   /// The kinematics of the first `components` components (sorted by k: the longest waves; all by
-  /// default) and the elevation above the point (all of them).
+  /// default) and the elevation above the point (all of them). With fewer than all, only those
+  /// components' spatial phasors are kept up to date; the rest of the elevation, which only sets the
+  /// stretched depth, is summed from phasors anchored at a nearby position, corrected to first order in
+  /// the offset from it, and re-anchored when the point is more than `anchor_radius` [m] away. The
+  /// second-order error of the rest is then at most r^2 / 2 sum_j a_j (k_j . e)^2 for an offset r e.
   [[nodiscard]] std::pair<WaterMotion, double> with_elevation(
       std::size_t slot, const Eigen::Vector3d& position, double t,
-      std::size_t components = std::numeric_limits<std::size_t>::max());
+      std::size_t components = std::numeric_limits<std::size_t>::max(), double anchor_radius = 0.0);
   void reset(std::size_t points) override;
   [[nodiscard]] std::size_t points() const noexcept { return points_.size(); }
   [[nodiscard]] const AiryWaves& waves() const noexcept { return waves_; }
   /// Evaluations of the spatial phasors made exactly and by update since construction (diagnostics).
   [[nodiscard]] std::uint64_t exact_count() const noexcept { return exact_count_; }
   [[nodiscard]] std::uint64_t update_count() const noexcept { return update_count_; }
+  /// Anchorings of the short waves' phasors for truncated evaluations (diagnostics).
+  [[nodiscard]] std::uint64_t anchor_count() const noexcept { return anchorings_; }
 
  private:
   struct Point {
@@ -68,15 +74,24 @@ class AiryPointTracker final : public MovingPointKinematics {
     std::size_t depth_valid = 0;                 ///< the first depth_valid components' depth factors are kept
     int updates = -1;                            ///< updates since the last exact evaluation; -1: none yet
     std::size_t reach_hint = 0, image_hint = 0;  ///< AiryWaves::reaching's and with_image's counts here
+    std::size_t rotated = 0;                     ///< the first `rotated` spatial phasors are those of (x, y)
+    bool anchored = false;                       ///< the anchored phasors a_j e^{-i k_j . (ax, ay)} are kept
+    double ax = 0.0, ay = 0.0;                   ///< m: the anchor
   };
-  void exact_phasors(const Eigen::Vector3d& p, double* re, double* im) const;
+  /// e^{-i k_j . p} of the first `count` components.
+  void exact_phasors(const Eigen::Vector3d& p, double* re, double* im, std::size_t count) const;
   void add_sum(std::size_t begin, std::size_t end, int terms, std::size_t n_image, double dz, double* e,
                double* em, double* out) const;
 
   const AiryWaves& waves_;
   std::size_t n_;  ///< components
   std::vector<Point> points_;
-  std::vector<double> x_re_, x_im_, e_, em_;  ///< per point, n_ each: spatial phasors and depth factors
+  std::vector<double> x_re_, x_im_, e_, em_;   ///< per point, n_ each: spatial phasors and depth factors
+  std::vector<double> anchor_re_, anchor_im_;  ///< per point, n_ each: amplitude x the anchor's phasors
+  /// The elevation of components [first, n_) at the point from its anchored phasors.
+  double anchored_elevation(std::size_t slot, Point& point, const Eigen::Vector3d& p, const double* t_re,
+                            const double* t_im, std::size_t first, double anchor_radius);
+  std::uint64_t anchorings_ = 0;
   /// Temporal phasors of the last `kept_times` distinct times (a sampler asks for several times per step,
   /// interleaved between points: one per sampling level), each n_ long, replaced oldest first.
   static constexpr std::size_t kept_times = 8;

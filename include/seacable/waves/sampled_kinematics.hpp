@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -20,13 +21,15 @@ namespace seacable::waves {
 class SurfacePointKinematics : public MovingPointKinematics {
  public:
   static constexpr std::size_t all_components = static_cast<std::size_t>(-1);
-  /// The kinematics summed over the `components` longest waves (at most; the elevation, which sets the
-  /// stretching, over all of them) and the elevation above the point.
+  /// The kinematics summed over the `components` longest waves (at most) and the elevation above the
+  /// point (over all of them; the rest from phasors anchored within `anchor_radius` [m] of the point, see
+  /// AiryPointTracker).
   [[nodiscard]] virtual std::pair<WaterMotion, double> with_elevation(std::size_t slot,
                                                                       const Eigen::Vector3d& position,
-                                                                      double t, std::size_t components) = 0;
+                                                                      double t, std::size_t components,
+                                                                      double anchor_radius) = 0;
   [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override {
-    return with_elevation(slot, position, t, all_components).first;
+    return with_elevation(slot, position, t, all_components, 0.0).first;
   }
 };
 
@@ -46,15 +49,19 @@ class SurfacePointKinematics : public MovingPointKinematics {
 ///
 /// The samples also leave out the shortest waves where they have died out: at each depth only the
 /// longest components whose left-out tail holds at most (truncation share x tolerance)^2 of the
-/// acceleration variance are summed ("evaluate only the components that carry energy"; the elevation
-/// still sums all of them). The two errors are independent, so the interpolation gets 0.9 of the
-/// tolerance and the truncation 0.43: together sqrt(0.9^2 + 0.43^2) = 0.998 of it.
+/// acceleration variance are summed ("evaluate only the components that carry energy"). The elevation,
+/// which sets the stretched depth, still sums the tail, from phasors anchored within a radius r of the
+/// point and corrected to first order (AiryPointTracker): the elevation then errs by at most r^2 C / 2 RMS,
+/// C^2 = sum_tail a^2 k^4 / 2, and the kinematics by k_s (1 + z/h) times that, k_s the RMS relative depth
+/// derivative of the acceleration; r is set so that this is the anchoring share of the tolerance. The
+/// three errors are independent, so the interpolation gets 0.85 of the tolerance, the truncation 0.4 and
+/// the anchoring 0.3: together sqrt(0.85^2 + 0.4^2 + 0.3^2) = 0.986 of it.
 class SamplingPlan {
  public:
   static constexpr int max_level = 6;  ///< coarsest interval 64 D_0
   static constexpr double interpolation_constant = 0.029369100968718;
   /// Shares of the tolerance given to the interpolation and to leaving out the short waves.
-  static constexpr double interpolation_share = 0.9, truncation_share = 0.43;
+  static constexpr double interpolation_share = 0.85, truncation_share = 0.4, anchoring_share = 0.3;
 
   /// `tolerance` > 0; the sea must have at least one component.
   SamplingPlan(const WaveComponents& sea, double tolerance);
@@ -82,7 +89,9 @@ class SamplingPlan {
   /// elevation as for the levels and rounded up to a table's depth, leaves the rest with at most
   /// (truncation_share x tolerance)^2 of the acceleration variance there. Never splits components of
   /// equal k, so the count means the same set in any order.
-  [[nodiscard]] std::size_t components_at(double z) const;
+  [[nodiscard]] std::size_t components_at(double z) const { return kept_[table_index(z)]; }
+  /// How far from its anchor a sample at z may be before the tail's phasors are anchored afresh [m].
+  [[nodiscard]] double anchor_radius_at(double z) const { return anchor_radius_[table_index(z)]; }
   /// The acceleration variance (the larger of horizontal and vertical) of all but the `kept` longest
   /// components, relative to all of them, at stretched depth zs.
   [[nodiscard]] double truncated_share(std::size_t kept, double zs) const;
@@ -102,7 +111,15 @@ class SamplingPlan {
   static constexpr std::size_t kept_depths = 128;
   double z_bottom_ = 0.0;
   std::vector<std::size_t> kept_;
+  std::vector<double> anchor_radius_;
   [[nodiscard]] double trough_stretched(double z) const;
+  /// The table's entry for a point at z: the nearest table depth at or above z (z_bottom (i/N)^2 >= z).
+  [[nodiscard]] std::size_t table_index(double z) const {
+    if (!(z < 0.0)) return 0;
+    const double u = z / z_bottom_;
+    if (!(u < 1.0)) return kept_depths;
+    return static_cast<std::size_t>(std::floor(static_cast<double>(kept_depths) * std::sqrt(u)));
+  }
 };
 
 /// Samples the exact kinematics of each point on a global time grid of its level's interval and
