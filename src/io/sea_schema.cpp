@@ -211,7 +211,8 @@ struct SeaSchemas {
         .at_most(0.1)
         .doc(
             "Relative RMS error allowed in the water acceleration at the nodes from sampling the wave "
-            "kinematics in time and interpolating between samples; 0 evaluates them at every node and step")
+            "kinematics in time and interpolating between samples; 0 evaluates them at every node and step, "
+            "otherwise at least 1e-5")
         .example("1e-3");
     sea.optional_table("spectrum", &Sea::spectrum, spectrum);
     sea.optional_table("regular_wave", &Sea::regular_wave, regular);

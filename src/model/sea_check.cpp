@@ -47,6 +47,10 @@ std::vector<Finding> check(const Sea& sea, const std::string& prefix) {
         out.push_back({sk("gamma"), number(*s.gamma), "gamma only with kind = \"jonswap\""});
     }
   }
+  if (sea.kinematics_tolerance > 0.0 && sea.kinematics_tolerance < Sea::min_kinematics_tolerance)
+    out.push_back({key("kinematics_tolerance"), number(sea.kinematics_tolerance),
+                   "0 (every call exact) or at least " + number(Sea::min_kinematics_tolerance) +
+                       " (the samples are kept in single precision)"});
   const WaveRealisation& r = sea.realisation;
   if (r.omega_min && r.omega_max && !(*r.omega_max > *r.omega_min))
     out.push_back({key("realisation.omega_max"), number(*r.omega_max),

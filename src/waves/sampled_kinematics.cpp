@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace seacable::waves {
 namespace {
@@ -33,7 +34,9 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
       depth_(sea.depth),
       tolerance_(tolerance),
       sigma_eta_(std::sqrt(sea.variance())) {
-  if (!(tolerance > 0.0)) throw std::invalid_argument("SamplingPlan: the tolerance must be > 0");
+  if (!(tolerance >= min_tolerance))
+    throw std::invalid_argument("SamplingPlan: the tolerance must be at least " +
+                                std::to_string(min_tolerance));
   if (components_.empty()) throw std::invalid_argument("SamplingPlan: the sea has no components");
   std::stable_sort(components_.begin(), components_.end(),
                    [](const WaveComponent& a, const WaveComponent& b) { return a.k < b.k; });
@@ -205,10 +208,10 @@ void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, doubl
   const auto [motion, eta] =
       exact_->with_elevation(slot, x, t, plan_->components_at(x.z()), plan_->anchor_radius_at(x.z()));
   auto column = point.samples.col(k);
-  column.segment<3>(0) = motion.velocity;
-  column.segment<3>(3) = motion.acceleration;
-  column(6) = eta;
-  column.segment<3>(7) = x;
+  column.segment<3>(0) = motion.velocity.cast<float>();
+  column.segment<3>(3) = motion.acceleration.cast<float>();
+  column(6) = static_cast<float>(eta);
+  column.segment<3>(7) = (x - point.origin).cast<float>();
 }
 
 WaterMotion SampledPointKinematics::exact(std::size_t slot, const Eigen::Vector3d& position, double t) {
@@ -225,14 +228,18 @@ void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, dou
                                                     : -std::numeric_limits<double>::infinity();
   point.m = static_cast<std::int64_t>(std::floor(t * point.rate));
   point.repredicted = false;
+  point.origin = point.position[static_cast<std::size_t>(point.calls - 1)];
   fills_ += 4;
   for (int k = 0; k < 4; ++k)
     sample(slot, point, k, static_cast<double>(point.m - 2 + k) * point.interval);
-  point.submerged = submerged(point.samples);
+  point.submerged = submerged(point);
 }
 
-bool SampledPointKinematics::submerged(const Samples& samples) const {
-  return ((samples.row(9).array() - samples.row(6).array()) <= -plan_->surface_margin()).all();
+bool SampledPointKinematics::submerged(const Point& point) const {
+  const auto& samples = point.samples;
+  return ((samples.row(9).array() - samples.row(6).array()).cast<double>() + point.origin.z() <=
+          -plan_->surface_margin())
+      .all();
 }
 
 WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& p, double t) {
@@ -283,23 +290,27 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
       sample(slot, point, 3, static_cast<double>(point.m + 2) * d);
     }
     point.repredicted = false;
-    point.submerged = submerged(point.samples);
+    point.submerged = submerged(point);
   }
 
   // Cubic Lagrange weights of the samples at m - 2, m - 1, m, m + 1 for s = t / d - m in [0, 1).
   const double s = t * point.rate - static_cast<double>(point.m);
-  const Eigen::Vector4d w(-(s + 1.0) * s * (s - 1.0) / 6.0, (s + 2.0) * s * (s - 1.0) / 2.0,
-                          -(s + 2.0) * (s + 1.0) * (s - 1.0) / 2.0, (s + 2.0) * (s + 1.0) * s / 6.0);
-  Eigen::Matrix<double, 10, 1> value = point.samples * w;
+  const Eigen::Vector4f w =
+      Eigen::Vector4d(-(s + 1.0) * s * (s - 1.0) / 6.0, (s + 2.0) * s * (s - 1.0) / 2.0,
+                      -(s + 2.0) * (s + 1.0) * (s - 1.0) / 2.0, (s + 2.0) * (s + 1.0) * s / 6.0)
+          .cast<float>();
+  Eigen::Matrix<double, 10, 1> value = (point.samples * w).cast<double>();
   const double max_deviation = plan_->max_deviation(point.level);
-  if ((p - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation) {
+  const Eigen::Vector3d offset = p - point.origin;
+  if ((offset - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation) {
     if (point.repredicted) return exact(slot, p, t);
     sample(slot, point, 3, static_cast<double>(point.m + 1) * d);
     point.repredicted = true;
     ++repredictions_;
-    point.submerged = submerged(point.samples);
-    value = point.samples * w;
-    if ((p - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation) return exact(slot, p, t);
+    point.submerged = submerged(point);
+    value = (point.samples * w).cast<double>();
+    if ((offset - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation)
+      return exact(slot, p, t);
   }
   // Interpolate only well under the surface: nearer, the surface may cross the point between samples.
   if (!point.submerged || p.z() > value(6) - plan_->surface_margin()) return exact(slot, p, t);

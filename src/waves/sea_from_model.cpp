@@ -91,6 +91,7 @@ std::shared_ptr<const WaterKinematics> make_water(const model::Sea& sea,
   const auto stretching =
       sea.stretching == model::WaveStretching::wheeler ? Stretching::wheeler : Stretching::vertical;
   std::shared_ptr<const SamplingPlan> sampling;
+  static_assert(SamplingPlan::min_tolerance == model::Sea::min_kinematics_tolerance);
   if (sea.kinematics_tolerance > 0.0 && !waves.components.empty())
     sampling = std::make_shared<const SamplingPlan>(waves, sea.kinematics_tolerance);
   return std::make_shared<WavesAndCurrent>(std::make_shared<AiryWaves>(waves, stretching),

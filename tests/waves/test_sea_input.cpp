@@ -105,6 +105,18 @@ periodd = 8.0
   CHECK(has("sea.regular_wave", "not both"));
   CHECK(has("sea.spectrum.tp", "exactly one of tp, tz and t1"));
   CHECK(has("sea.spectrum.gamma", "only with kind = \"jonswap\""));
+  // Below the single-precision samples' floor, other than 0.
+  model::Sea fine;
+  fine.kinematics_tolerance = 1e-6;
+  const auto tight = model::check(fine);
+  REQUIRE(tight.size() == 1);
+  CHECK(tight[0].key == "sea.kinematics_tolerance");
+  CHECK(tight[0].value == "1e-06");
+  CHECK_THAT(tight[0].expected, Contains("at least 1e-05"));
+  fine.kinematics_tolerance = 0.0;
+  CHECK(model::check(fine).empty());
+  fine.kinematics_tolerance = 1e-5;
+  CHECK(model::check(fine).empty());
 }
 
 TEST_CASE("[vessel] is read and builds the crane-tip motion from the shipped RAOs", "[waves][input]") {

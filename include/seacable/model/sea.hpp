@@ -60,6 +60,8 @@ struct Sea {
   /// -: relative RMS error allowed in the water acceleration at moving nodes from sampling the kinematics
   /// in time and interpolating (waves::SamplingPlan); 0 evaluates every node at every step.
   double kinematics_tolerance = 1e-3;
+  /// The smallest kinematics_tolerance other than 0: the samples are kept in single precision.
+  static constexpr double min_kinematics_tolerance = 1e-5;
 };
 
 enum class RaoPhase { lead, lag };        ///< x = A cos(w t + p) (lead) or A cos(w t - p) (lag)

@@ -60,10 +60,12 @@ class SamplingPlan {
  public:
   static constexpr int max_level = 6;  ///< coarsest interval 64 D_0
   static constexpr double interpolation_constant = 0.029369100968718;
+  /// The smallest tolerance other than 0 (the samples are kept in single precision).
+  static constexpr double min_tolerance = 1e-5;
   /// Shares of the tolerance given to the interpolation and to leaving out the short waves.
   static constexpr double interpolation_share = 0.85, truncation_share = 0.4, anchoring_share = 0.3;
 
-  /// `tolerance` > 0; the sea must have at least one component.
+  /// `tolerance` >= min_tolerance; the sea must have at least one component.
   SamplingPlan(const WaveComponents& sea, double tolerance);
 
   /// The coarsest level allowed for a point at z [m] (z up, 0 at the mean level).
@@ -148,12 +150,16 @@ class SampledPointKinematics final : public MovingPointKinematics {
   [[nodiscard]] std::uint64_t reprediction_count() const noexcept { return repredictions_; }
 
  private:
-  /// A sample's column: velocity (rows 0-2), acceleration (3-5), elevation (6), position (7-9).
-  using Samples = Eigen::Matrix<double, 10, 4>;
+  /// A sample's column: velocity (rows 0-2), acceleration (3-5), elevation (6), position relative to the
+  /// point's origin (7-9). Single precision: it rounds at 6e-8 relative, far inside any tolerance allowed
+  /// (min_tolerance), and halves the point's memory, which is what the interpolation's cost follows (an
+  /// explicit step does little else per node: 23 -> 19 ns per call).
+  using Samples = Eigen::Matrix<float, 10, 4>;
   struct Point {
     int level = -1;      ///< -1: no samples
     std::int64_t m = 0;  ///< samples at (m - 2 .. m + 1) D of the level
     Samples samples = Samples::Zero();
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< m: where the point was when it was filled
     bool submerged = false;                   ///< every sample's position is surface_margin under its surface
     bool repredicted = false;                 ///< the future sample was re-predicted in this interval
     double z_finer = 0.0, z_coarser = 0.0;    ///< m: the level holds for z_coarser < z <= z_finer
@@ -167,7 +173,7 @@ class SampledPointKinematics final : public MovingPointKinematics {
   /// Takes sample `k` of the point at its predicted position at time t.
   void sample(std::size_t slot, Point& point, int k, double t);
   void fill(std::size_t slot, Point& point, int level, double t);
-  [[nodiscard]] bool submerged(const Samples& samples) const;
+  [[nodiscard]] bool submerged(const Point& point) const;
   WaterMotion exact(std::size_t slot, const Eigen::Vector3d& position, double t);
 
   std::unique_ptr<SurfacePointKinematics> exact_;
