@@ -168,8 +168,9 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
       cable::SimulateOptions options{
           .record_series = false, .steady_water = &still, .point_motions = {{1, tip}}};
       // This machine is shared: the implicit runs (a quarter of a second) are timed three times and the
-      // fastest kept; the explicit ones (seconds) once.
-      const int repeats = scheme == model::Integrator::implicit ? 3 : 1;
+      // fastest kept; the explicit ones (seconds) twice, so that "upper", a difference of two runs, is not
+      // one run's noise.
+      const int repeats = scheme == model::Integrator::implicit ? 3 : 2;
       const auto fastest = [repeats](auto&& run) {
         double best = std::numeric_limits<double>::infinity();
         for (int r = 0; r < repeats; ++r) {
