@@ -172,11 +172,6 @@ std::size_t AiryWaves::reaching(double zs, std::size_t& hint) const {
   return count_up_to(k_, max_decay_exponent / -zs, hint);
 }
 
-std::size_t AiryWaves::with_image(double zs, std::size_t n, std::size_t& hint) const {
-  if (deep_) return 0;
-  return std::min(n, count_up_to(k_, image_decay_exponent / (depth_ + zs), hint));
-}
-
 std::pair<WaterMotion, double> AiryWaves::with_elevation(const Eigen::Vector3d& p, double t) const {
   if (omega_.size() > max_cached_phases) {
     const double eta = elevation(p.x(), p.y(), t);

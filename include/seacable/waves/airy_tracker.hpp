@@ -69,14 +69,14 @@ class AiryPointTracker final : public MovingPointKinematics {
 
  private:
   struct Point {
-    double x = 0.0, y = 0.0;                     ///< m: where the kept spatial phasors are for
-    double zs = 0.0;                             ///< m: the stretched depth the kept depth factors are for
-    std::size_t depth_valid = 0;                 ///< the first depth_valid components' depth factors are kept
-    int updates = -1;                            ///< updates since the last exact evaluation; -1: none yet
-    std::size_t reach_hint = 0, image_hint = 0;  ///< AiryWaves::reaching's and with_image's counts here
-    std::size_t rotated = 0;                     ///< the first `rotated` spatial phasors are those of (x, y)
-    bool anchored = false;                       ///< the anchored phasors a_j e^{-i k_j . (ax, ay)} are kept
-    double ax = 0.0, ay = 0.0;                   ///< m: the anchor
+    double x = 0.0, y = 0.0;      ///< m: where the kept spatial phasors are for
+    double zs = 0.0;              ///< m: the stretched depth the kept depth factors are for
+    std::size_t depth_valid = 0;  ///< the first depth_valid components' depth factors are kept
+    int updates = -1;             ///< updates since the last exact evaluation; -1: none yet
+    std::size_t reach_hint = 0;   ///< AiryWaves::reaching's count here
+    std::size_t rotated = 0;      ///< the first `rotated` spatial phasors are those of (x, y)
+    bool anchored = false;        ///< the anchored phasors a_j e^{-i k_j . (ax, ay)} are kept
+    double ax = 0.0, ay = 0.0;    ///< m: the anchor
   };
   /// e^{-i k_j . p} of the first `count` components.
   void exact_phasors(const Eigen::Vector3d& p, double* re, double* im, std::size_t count) const;

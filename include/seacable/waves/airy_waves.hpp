@@ -56,11 +56,10 @@ class AiryWaves final : public WaterKinematics {
   [[nodiscard]] std::size_t reaching(double zs) const;
   /// Of the first n components, how many need the seabed's image term at stretched depth zs.
   [[nodiscard]] std::size_t with_image(double zs, std::size_t n) const;
-  /// As reaching and with_image, searching from `hint` (the unclipped count at the point's previous depth,
-  /// updated): a moving point's count changes by a component or two between calls, and the binary search's
-  /// unpredictable branches cost as much as 20 components of the sum. The same counts.
+  /// As reaching, searching from `hint` (the count at the point's previous depth, updated): a moving
+  /// point's count changes by a component or two between calls, and the binary search's unpredictable
+  /// branches cost as much as 20 components of the sum. The same count.
   [[nodiscard]] std::size_t reaching(double zs, std::size_t& hint) const;
-  [[nodiscard]] std::size_t with_image(double zs, std::size_t n, std::size_t& hint) const;
   /// cos psi and sin psi of components [begin, begin + n) at (p.x, p.y) and t.
   void phases(const Eigen::Vector3d& p, double t, std::size_t begin, std::size_t n, double* cos_psi,
               double* sin_psi) const;
