@@ -306,7 +306,7 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
     if (depth_terms < 0) kept = 0, depth_terms = 0;
   }
   double *e = e_.data() + slot * n_, *em = em_.data() + slot * n_;
-  depth_kernel(reach - kept, waves_.k_.data() + kept, zs, e + kept, em + kept);
+  if (reach > kept) depth_kernel(reach - kept, waves_.k_.data() + kept, zs, e + kept, em + kept);
   point.zs = zs;
   point.depth_valid = reach;
 
