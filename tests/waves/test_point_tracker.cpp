@@ -79,8 +79,12 @@ Scales scales(const WaveComponents& sea, const AiryWaves& field, const Eigen::Ve
 }
 
 /// Follows the three nodes with dt 0.1 s up to `duration`, resetting all points (a regridding) at
-/// `reset_time`; returns the largest error found relative to the tolerance, and counts the checks.
-double follow(const WaveComponents& sea, double duration, double reset_time, int& checks, int& exact_seen) {
+/// `reset_time`; returns the largest error found relative to the tolerance, and counts the checks. With
+/// `truncated` > 0, every other step is a truncated evaluation of that many components (as a sampler's,
+/// unchecked) and only the full ones in between are checked: they must not use the phasors that the
+/// truncated ones left stale.
+double follow(const WaveComponents& sea, double duration, double reset_time, int& checks, int& exact_seen,
+              std::size_t truncated = 0) {
   const AiryWaves field(sea);
   AiryPointTracker tracker(field, 3);
   const double bottom = std::isinf(sea.depth) ? -200.0 : -sea.depth;
@@ -92,6 +96,10 @@ double follow(const WaveComponents& sea, double duration, double reset_time, int
     if (!was_reset && t >= reset_time) tracker.reset(3), was_reset = true;
     for (int kind = 0; kind < 3; ++kind) {
       const Eigen::Vector3d p = node(kind, t, bottom);
+      if (truncated > 0 && step % 2 == 0) {
+        (void)tracker.with_elevation(static_cast<std::size_t>(kind), p, t, truncated, 0.5);
+        continue;
+      }
       const auto [tracked, tracked_eta] = tracker.with_elevation(static_cast<std::size_t>(kind), p, t);
       const auto [direct, eta] = field.with_elevation(p, t);
       const double tolerance = tracker_tolerance(sea, p, t);
@@ -113,7 +121,8 @@ double follow(const WaveComponents& sea, double duration, double reset_time, int
     }
   }
   exact_seen = static_cast<int>(tracker.exact_count());
-  CHECK(tracker.update_count() > 20 * tracker.exact_count());  // the updates do serve most evaluations
+  // The updates do serve most evaluations (alternating with truncated ones, a full one is always exact).
+  if (truncated == 0) CHECK(tracker.update_count() > 20 * tracker.exact_count());
   return worst;
 }
 
@@ -129,6 +138,20 @@ TEST_CASE("kinematics tracked at moving points equal the stateless sums", "[wave
   CAPTURE(depth, worst, checks, exact);
   CHECK(worst <= 1.0);
   CHECK(checks > 8000);
+}
+
+TEST_CASE("full evaluations between truncated ones at the same points equal the stateless sums",
+          "[waves][kinematics]") {
+  // A sampler's samples (40 of 200 components, the rest of the elevation anchored) and its exact calls
+  // share a point's slot: each full call after a truncated one must rebuild what that left stale.
+  const double depth = GENERATE(40.0, std::numeric_limits<double>::infinity());
+  const auto sea = spread_sea(depth, 200);
+  int checks = 0, exact = 0;
+  const double worst = follow(sea, 100.0, 50.0, checks, exact, 40);
+  CAPTURE(depth, worst, checks, exact);
+  CHECK(worst <= 1.0);
+  CHECK(checks > 1400);
+  CHECK(exact >= checks);  // every full call after a truncated one is evaluated afresh
 }
 
 TEST_CASE("kinematics tracked at moving points stay within the bound over 1e4 s",
