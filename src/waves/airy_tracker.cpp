@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 #include "lane_sums.hpp"
 #include "vector_math.hpp"
@@ -310,40 +309,34 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
   point.zs = zs;
   point.depth_valid = reach;
 
-  // Every reached component takes the image kernel in finite depth, in one pass: past k (h + z') = 20
-  // (where AiryWaves::sum switches kernels) the image term is below half an ulp of e^{kz'} and
-  // 1 / (1 - e^{-2kh}) rounds to 1, so each term is the same, and one kernel call instead of two saved
-  // about 30 ns a sample.
-  const std::size_t n_image = waves_.deep_ ? 0 : reach;
   double out[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  add_sum(0, kept, depth_terms, n_image, dz, e, em, out);
-  add_sum(kept, reach, 0, n_image, dz, e, em, out);
+  add_sum(0, kept, depth_terms, dz, e, em, out);
+  add_sum(kept, reach, 0, dz, e, em, out);
   WaterMotion motion;
   motion.velocity = {out[0], out[1], out[2]};
   motion.acceleration = {out[3], out[4], out[5]};
   return {motion, eta};
 }
 
-void AiryPointTracker::add_sum(std::size_t begin, std::size_t end, int terms, std::size_t n_image, double dz,
-                               double* e, double* em, double* out) const {
+void AiryPointTracker::add_sum(std::size_t begin, std::size_t end, int terms, double dz, double* e,
+                               double* em, double* out) const {
+  if (end <= begin) return;
   const AiryWaves& w = waves_;
-  // Components below n_image take the seabed's image term, as in AiryWaves::sum.
-  for (const auto& [from, to, image] : {std::tuple{begin, std::clamp(n_image, begin, end), true},
-                                        std::tuple{std::clamp(n_image, begin, end), end, false}}) {
-    if (to <= from) continue;
-    const TrackedTerms in{w.k_.data() + from,
-                          w.e2kh_.data() + from,
-                          w.inv_den_.data() + from,
-                          w.a_omega_.data() + from,
-                          w.a_omega2_.data() + from,
-                          w.cos_heading_.data() + from,
-                          w.sin_heading_.data() + from,
-                          cos_psi_.data() + from,
-                          sin_psi_.data() + from,
-                          e + from,
-                          em + from};
-    tracked_sum_kernel(terms, image, to - from, in, dz, out);
-  }
+  const TrackedTerms in{w.k_.data() + begin,
+                        w.e2kh_.data() + begin,
+                        w.inv_den_.data() + begin,
+                        w.a_omega_.data() + begin,
+                        w.a_omega2_.data() + begin,
+                        w.cos_heading_.data() + begin,
+                        w.sin_heading_.data() + begin,
+                        cos_psi_.data() + begin,
+                        sin_psi_.data() + begin,
+                        e + begin,
+                        em + begin};
+  // Every component takes the image kernel in finite depth, in one pass: past k (h + z') = 20 (where
+  // AiryWaves::sum switches kernels) the image term is below half an ulp of e^{kz'} and 1 / (1 - e^{-2kh})
+  // rounds to 1, so each term is the same, and one kernel call instead of two saved about 30 ns a sample.
+  tracked_sum_kernel(terms, !w.deep_, end - begin, in, dz, out);
 }
 
 }  // namespace seacable::waves

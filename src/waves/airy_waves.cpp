@@ -155,21 +155,16 @@ std::size_t AiryWaves::reaching(double zs) const {
                                   k_.begin());
 }
 
-namespace {
-/// The number of leading k_j <= limit (k ascending), std::upper_bound's answer, by a walk from `hint`.
-std::size_t count_up_to(const std::vector<double>& k, double limit, std::size_t& hint) {
-  std::size_t r = std::min(hint, k.size());
-  while (r < k.size() && !(limit < k[r]))
-    ++r;
-  while (r > 0 && limit < k[r - 1])
-    --r;
-  return hint = r;
-}
-}  // namespace
-
 std::size_t AiryWaves::reaching(double zs, std::size_t& hint) const {
   if (!(zs < 0.0)) return k_.size();
-  return count_up_to(k_, max_decay_exponent / -zs, hint);
+  // The number of leading k_j <= limit, std::upper_bound's answer, by a walk from the hint.
+  const double limit = max_decay_exponent / -zs;
+  std::size_t r = std::min(hint, k_.size());
+  while (r < k_.size() && !(limit < k_[r]))
+    ++r;
+  while (r > 0 && limit < k_[r - 1])
+    --r;
+  return hint = r;
 }
 
 std::pair<WaterMotion, double> AiryWaves::with_elevation(const Eigen::Vector3d& p, double t) const {

@@ -94,19 +94,12 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
   z_bottom_ = z_bottom;
   const double allowed = truncation_share * tolerance * truncation_share * tolerance;
   const std::size_t n = components_.size();
-  std::vector<double> w_h(n), w_v(n);
-  kept_.resize(kept_depths + 1);
-  anchor_radius_.resize(kept_depths + 1);
+  std::vector<double> w_h, w_v;
+  truncation_.resize(kept_depths + 1);
   for (std::size_t i = 0; i <= kept_depths; ++i) {
     const double u = static_cast<double>(i) / static_cast<double>(kept_depths);
     const double zs = trough_stretched(z_bottom_ * u * u);
-    double total_h = 0.0, total_v = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const auto [ch, sh] = depth_factors(components_[j].k, zs, depth_);
-      const double a = components_[j].amplitude * components_[j].omega * components_[j].omega;
-      w_h[j] = ch * a * ch * a, w_v[j] = sh * a * sh * a;
-      total_h += w_h[j], total_v += w_v[j];
-    }
+    const auto [total_h, total_v] = acceleration_variances(zs, w_h, w_v);
     std::size_t kept = n;
     double tail_h = 0.0, tail_v = 0.0;
     while (kept > 1) {
@@ -119,7 +112,7 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
     kept = std::min(n, (kept + 7) / 8 * 8);
     while (kept < n && components_[kept].k == components_[kept - 1].k)
       ++kept;
-    kept_[i] = kept;
+    truncation_[i].components = kept;
 
     // The anchor radius: the tail's elevation errs by at most r^2 C / 2 (RMS), which moves the stretched
     // depth by (1 + zs/h) of it, and the acceleration by k_s times that relative. d(fc)/dz = k fs and
@@ -135,8 +128,8 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
         std::sqrt(std::max(total_h > 0.0 ? slope_h / total_h : 0.0, total_v > 0.0 ? slope_v / total_v : 0.0));
     const double stretch = std::isfinite(depth_) ? 1.0 + zs / depth_ : 1.0;
     const double scale = k_s * stretch * std::sqrt(curvature2);
-    anchor_radius_[i] = scale > 0.0 ? std::sqrt(2.0 * anchoring_share * tolerance / scale)
-                                    : std::numeric_limits<double>::infinity();
+    truncation_[i].anchor_radius = scale > 0.0 ? std::sqrt(2.0 * anchoring_share * tolerance / scale)
+                                               : std::numeric_limits<double>::infinity();
   }
 }
 
@@ -146,14 +139,26 @@ double SamplingPlan::trough_stretched(double z) const {
   return std::min(zs, 0.0);
 }
 
-double SamplingPlan::truncated_share(std::size_t kept, double zs) const {
-  double total_h = 0.0, total_v = 0.0, tail_h = 0.0, tail_v = 0.0;
+std::pair<double, double> SamplingPlan::acceleration_variances(double zs, std::vector<double>& w_h,
+                                                               std::vector<double>& w_v) const {
+  w_h.resize(components_.size());
+  w_v.resize(components_.size());
+  double total_h = 0.0, total_v = 0.0;
   for (std::size_t j = 0; j < components_.size(); ++j) {
     const auto [ch, sh] = depth_factors(components_[j].k, zs, depth_);
     const double a = components_[j].amplitude * components_[j].omega * components_[j].omega;
-    total_h += ch * a * ch * a, total_v += sh * a * sh * a;
-    if (j >= kept) tail_h += ch * a * ch * a, tail_v += sh * a * sh * a;
+    w_h[j] = ch * a * ch * a, w_v[j] = sh * a * sh * a;
+    total_h += w_h[j], total_v += w_v[j];
   }
+  return {total_h, total_v};
+}
+
+double SamplingPlan::truncated_share(std::size_t kept, double zs) const {
+  std::vector<double> w_h, w_v;
+  const auto [total_h, total_v] = acceleration_variances(zs, w_h, w_v);
+  double tail_h = 0.0, tail_v = 0.0;
+  for (std::size_t j = kept; j < components_.size(); ++j)
+    tail_h += w_h[j], tail_v += w_v[j];
   return std::max(total_h > 0.0 ? tail_h / total_h : 0.0, total_v > 0.0 ? tail_v / total_v : 0.0);
 }
 
@@ -205,8 +210,9 @@ Eigen::Vector3d SampledPointKinematics::predicted(const Point& point, double t) 
 void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, double t) {
   ++samples_;
   const Eigen::Vector3d x = predicted(point, t);
+  const auto& truncation = plan_->truncation_at(x.z());
   const auto [motion, eta] =
-      exact_->with_elevation(slot, x, t, plan_->components_at(x.z()), plan_->anchor_radius_at(x.z()));
+      exact_->with_elevation(slot, x, t, truncation.components, truncation.anchor_radius);
   auto column = point.samples.col(k);
   column.segment<3>(0) = motion.velocity.cast<float>();
   column.segment<3>(3) = motion.acceleration.cast<float>();

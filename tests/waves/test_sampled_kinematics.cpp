@@ -114,19 +114,19 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
       const SamplingPlan plan(c, tolerance);
       const double allowed = SamplingPlan::truncation_share * tolerance;
       INFO("depth " << depth << " tolerance " << tolerance);
-      CHECK(plan.components_at(0.0) == c.components.size());
-      CHECK(plan.components_at(1.0) == c.components.size());
+      CHECK(plan.truncation_at(0.0).components == c.components.size());
+      CHECK(plan.truncation_at(1.0).components == c.components.size());
       const double bottom = std::isfinite(depth) ? -depth : -200.0;
       std::size_t previous = c.components.size();
       for (double z = 0.0; z >= bottom; z -= 0.37 * (1.0 - z / 10.0)) {
-        const std::size_t kept = plan.components_at(z);
+        const std::size_t kept = plan.truncation_at(z).components;
         INFO("z " << z << " kept " << kept);
         CHECK(kept <= previous);  // fewer with depth
         CHECK(kept >= 1);
         CHECK(plan.truncated_share(kept, z) <= allowed * allowed);
         previous = kept;
       }
-      if (depth == 100.0) CHECK(plan.components_at(-40.0) < c.components.size() / 2);
+      if (depth == 100.0) CHECK(plan.truncation_at(-40.0).components < c.components.size() / 2);
       // The tracker's sums with and without the tail, at a point 12 m and 40 m down (the second only where
       // the sea is that deep) circling at 0.9 of the anchor radius about where it was anchored: the error
       // is the truncation's and the anchored elevation's, within sqrt(0.4^2 + 0.3^2) of the tolerance.
@@ -134,12 +134,12 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
       // elevation alone).
       for (const double z : {-12.0, -40.0}) {
         if (z < bottom) continue;
-        const double r = plan.anchor_radius_at(z);
+        const double r = plan.truncation_at(z).anchor_radius;
         const auto path = [&](double t) {
           return Eigen::Vector3d(4.0 + 0.9 * r * std::cos(0.05 * t), -2.0 + 0.9 * r * std::sin(0.05 * t), z);
         };
         AiryPointTracker tracker(field, 1);
-        const std::size_t kept = plan.components_at(z);
+        const std::size_t kept = plan.truncation_at(z).components;
         double e2 = 0.0, a2 = 0.0, eta_e2 = 0.0;
         (void)tracker.with_elevation(0, path(-1.0) - Eigen::Vector3d(0.9 * r, 0.0, 0.0), -1.0, kept, r);
         for (int i = 0; i <= 3000; ++i) {

@@ -80,8 +80,10 @@ class AiryPointTracker final : public MovingPointKinematics {
   };
   /// e^{-i k_j . p} of the first `count` components.
   void exact_phasors(const Eigen::Vector3d& p, double* re, double* im, std::size_t count) const;
-  void add_sum(std::size_t begin, std::size_t end, int terms, std::size_t n_image, double dz, double* e,
-               double* em, double* out) const;
+  /// Adds the kinematics of components [begin, end) to out, their depth factors first updated by `terms`
+  /// Taylor terms of e^{+-k dz} (0: kept as they are).
+  void add_sum(std::size_t begin, std::size_t end, int terms, double dz, double* e, double* em,
+               double* out) const;
 
   const AiryWaves& waves_;
   std::size_t n_;  ///< components

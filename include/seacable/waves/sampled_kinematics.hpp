@@ -87,13 +87,17 @@ class SamplingPlan {
   [[nodiscard]] double tolerance() const { return tolerance_; }
   /// What the levels are set for: interpolation_share x tolerance.
   [[nodiscard]] double interpolation_tolerance() const { return interpolation_share * tolerance_; }
-  /// How many of the longest components a sample at z [m] sums: its depth, raised by 3 sigma of the
-  /// elevation as for the levels and rounded up to a table's depth, leaves the rest with at most
-  /// (truncation_share x tolerance)^2 of the acceleration variance there. Never splits components of
-  /// equal k, so the count means the same set in any order.
-  [[nodiscard]] std::size_t components_at(double z) const { return kept_[table_index(z)]; }
-  /// How far from its anchor a sample at z may be before the tail's phasors are anchored afresh [m].
-  [[nodiscard]] double anchor_radius_at(double z) const { return anchor_radius_[table_index(z)]; }
+  /// What a sample at z [m] sums, from a table by depth: its depth raised by 3 sigma of the elevation as
+  /// for the levels, and rounded up to a table depth.
+  struct Truncation {
+    /// How many of the longest components: the rest hold at most (truncation_share x tolerance)^2 of the
+    /// acceleration variance there. Never splits components of equal k, so the count means the same set
+    /// in any order.
+    std::size_t components = 0;
+    /// How far from its anchor the sample may be before the rest's phasors are anchored afresh [m].
+    double anchor_radius = 0.0;
+  };
+  [[nodiscard]] const Truncation& truncation_at(double z) const { return truncation_[table_index(z)]; }
   /// The acceleration variance (the larger of horizontal and vertical) of all but the `kept` longest
   /// components, relative to all of them, at stretched depth zs.
   [[nodiscard]] double truncated_share(std::size_t kept, double zs) const;
@@ -108,13 +112,16 @@ class SamplingPlan {
   std::array<double, max_level + 1> shallowest_{};  ///< z_L: level L holds at stretched depth <= z_L
   std::array<double, max_level + 1> max_deviation_{};
   std::array<double, max_level + 1> limit_{};  ///< level_limit
-  /// components_at at depths z_bottom (i / N)^2, i = 0..N: close together near the surface, where the
+  /// truncation_at at depths z_bottom (i / N)^2, i = 0..N: close together near the surface, where the
   /// count falls fastest.
   static constexpr std::size_t kept_depths = 128;
   double z_bottom_ = 0.0;
-  std::vector<std::size_t> kept_;
-  std::vector<double> anchor_radius_;
+  std::vector<Truncation> truncation_;
   [[nodiscard]] double trough_stretched(double z) const;
+  /// The acceleration variance of each component at stretched depth zs, with the horizontal (cosh) and
+  /// the vertical (sinh) depth factor, and their totals.
+  [[nodiscard]] std::pair<double, double> acceleration_variances(double zs, std::vector<double>& w_h,
+                                                                 std::vector<double>& w_v) const;
   /// The table's entry for a point at z: the nearest table depth at or above z (z_bottom (i/N)^2 >= z).
   [[nodiscard]] std::size_t table_index(double z) const {
     if (!(z < 0.0)) return 0;
