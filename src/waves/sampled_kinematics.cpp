@@ -229,6 +229,7 @@ void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, dou
   point.level = level;
   point.interval = plan_->interval(level);
   point.rate = 1.0 / point.interval;
+  point.max_deviation2 = plan_->max_deviation(level) * plan_->max_deviation(level);
   point.z_finer = plan_->level_limit(level);
   point.z_coarser = level < SamplingPlan::max_level ? plan_->level_limit(level + 1) - level_hysteresis
                                                     : -std::numeric_limits<double>::infinity();
@@ -238,6 +239,18 @@ void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, dou
   fills_ += 4;
   for (int k = 0; k < 4; ++k)
     sample(slot, point, k, static_cast<double>(point.m - 2 + k) * point.interval);
+  refit(point);
+}
+
+void SampledPointKinematics::refit(Point& point) const {
+  // Cubic Lagrange through f0 .. f3 at s = -2, -1, 0, 1 in powers of s: the weights -(s^3 - s) / 6,
+  // (s^3 + s^2 - 2 s) / 2, -(s^3 + 2 s^2 - s - 2) / 2 and (s^3 + 3 s^2 + 2 s) / 6, collected.
+  const auto& f = point.samples;
+  auto& c = point.cubic;
+  c.topRows<10>().col(0) = f.col(2);
+  c.topRows<10>().col(1) = f.col(0) / 6.0f - f.col(1) + f.col(2) / 2.0f + f.col(3) / 3.0f;
+  c.topRows<10>().col(2) = (f.col(1) + f.col(3)) / 2.0f - f.col(2);
+  c.topRows<10>().col(3) = (f.col(3) - f.col(0)) / 6.0f + (f.col(1) - f.col(2)) / 2.0f;
   point.submerged = submerged(point);
 }
 
@@ -285,8 +298,8 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
     point.level = -1;
     return exact(slot, p, t);
   }
-  const double d = point.interval;
-  const auto m = static_cast<std::int64_t>(std::floor(t * point.rate));
+  const double d = point.interval, steps = t * point.rate;
+  const auto m = static_cast<std::int64_t>(std::floor(steps));
   if (m > point.m + 2) {
     fill(slot, point, point.level, t);
   } else if (m > point.m) {
@@ -296,35 +309,35 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
       sample(slot, point, 3, static_cast<double>(point.m + 2) * d);
     }
     point.repredicted = false;
-    point.submerged = submerged(point);
+    refit(point);
   }
 
-  // Cubic Lagrange weights of the samples at m - 2, m - 1, m, m + 1 for s = t / d - m in [0, 1).
-  const double s = t * point.rate - static_cast<double>(point.m);
-  const Eigen::Vector4f w =
-      Eigen::Vector4d(-(s + 1.0) * s * (s - 1.0) / 6.0, (s + 2.0) * s * (s - 1.0) / 2.0,
-                      -(s + 2.0) * (s + 1.0) * (s - 1.0) / 2.0, (s + 2.0) * (s + 1.0) * s / 6.0)
-          .cast<float>();
-  Eigen::Matrix<double, 10, 1> value = (point.samples * w).cast<double>();
-  const double max_deviation = plan_->max_deviation(point.level);
+  // The cubic at s = t / d - m in [0, 1), by Horner's rule.
+  const auto s = static_cast<float>(steps - static_cast<double>(point.m));
+  const auto interpolate = [&point, s] {
+    const auto& c = point.cubic;
+    return Eigen::Matrix<float, 12, 1>(((c.col(3) * s + c.col(2)) * s + c.col(1)) * s + c.col(0));
+  };
+  Eigen::Matrix<float, 12, 1> value = interpolate();
   const Eigen::Vector3d offset = p - point.origin;
-  if ((offset - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation) {
+  if ((offset - value.segment<3>(7).cast<double>()).squaredNorm() > point.max_deviation2) {
     if (point.repredicted) return exact(slot, p, t);
     sample(slot, point, 3, static_cast<double>(point.m + 1) * d);
     point.repredicted = true;
     ++repredictions_;
-    point.submerged = submerged(point);
-    value = (point.samples * w).cast<double>();
-    if ((offset - value.segment<3>(7)).squaredNorm() > max_deviation * max_deviation)
+    refit(point);
+    value = interpolate();
+    if ((offset - value.segment<3>(7).cast<double>()).squaredNorm() > point.max_deviation2)
       return exact(slot, p, t);
   }
   // Interpolate only well under the surface: nearer, the surface may cross the point between samples.
-  if (!point.submerged || p.z() > value(6) - plan_->surface_margin()) return exact(slot, p, t);
+  if (!point.submerged || p.z() > static_cast<double>(value(6)) - plan_->surface_margin())
+    return exact(slot, p, t);
 
   ++interpolated_;
   WaterMotion out;
-  out.velocity = value.segment<3>(0);
-  out.acceleration = value.segment<3>(3);
+  out.velocity = value.segment<3>(0).cast<double>();
+  out.acceleration = value.segment<3>(3).cast<double>();
   return out;
 }
 

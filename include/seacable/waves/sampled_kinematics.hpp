@@ -162,15 +162,22 @@ class SampledPointKinematics final : public MovingPointKinematics {
   /// (min_tolerance), and halves the point's memory, which is what the interpolation's cost follows (an
   /// explicit step does little else per node: 23 -> 19 ns per call).
   using Samples = Eigen::Matrix<float, 10, 4>;
+  /// The cubic through the samples in powers of s = t / D - m: value(s) = c0 + s (c1 + s (c2 + s c3)),
+  /// the samples' rows padded to 12 (three SSE vectors a column). A call evaluates it by Horner's rule;
+  /// it is refitted only when the samples change (every few calls of an implicit run, every few hundred of
+  /// an explicit one), which makes an interpolated call about 6 ns cheaper than weighting the samples.
+  using Cubic = Eigen::Matrix<float, 12, 4>;
   struct Point {
     int level = -1;      ///< -1: no samples
     std::int64_t m = 0;  ///< samples at (m - 2 .. m + 1) D of the level
     Samples samples = Samples::Zero();
+    Cubic cubic = Cubic::Zero();
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< m: where the point was when it was filled
     bool submerged = false;                   ///< every sample's position is surface_margin under its surface
     bool repredicted = false;                 ///< the future sample was re-predicted in this interval
     double z_finer = 0.0, z_coarser = 0.0;    ///< m: the level holds for z_coarser < z <= z_finer
     double interval = 0.0, rate = 0.0;        ///< s, 1/s: the level's sampling interval and its inverse
+    double max_deviation2 = 0.0;              ///< m^2: the square of the level's max_deviation
     std::array<Eigen::Vector3d, 3> position;  ///< the last calls, newest last
     std::array<double, 3> time{};
     int calls = 0;  ///< of the last three that are kept (0 to 3)
@@ -180,6 +187,8 @@ class SampledPointKinematics final : public MovingPointKinematics {
   /// Takes sample `k` of the point at its predicted position at time t.
   void sample(std::size_t slot, Point& point, int k, double t);
   void fill(std::size_t slot, Point& point, int level, double t);
+  /// Refits the point's cubic to its samples and rechecks that they are all under the surface.
+  void refit(Point& point) const;
   [[nodiscard]] bool submerged(const Point& point) const;
   WaterMotion exact(std::size_t slot, const Eigen::Vector3d& position, double t);
 
