@@ -103,6 +103,25 @@ SEACABLE_VECTOR_CLONES void spatial_kernel(std::size_t n, const double* kx, cons
     detail::sin_cos(-(kx[j] * x + ky[j] * y), im[j], re[j]);
 }
 
+/// e^{i w_j step}.
+SEACABLE_VECTOR_CLONES void rotation_kernel(std::size_t n, const double* omega, double step, double* re,
+                                            double* im) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j)
+    detail::sin_cos(omega[j] * step, im[j], re[j]);
+}
+
+/// (re, im) = (from_re + i from_im) (r_re + i r_im), element by element (in place allowed).
+SEACABLE_VECTOR_CLONES void advance_kernel(std::size_t n, const double* from_re, const double* from_im,
+                                           const double* r_re, const double* r_im, double* re, double* im) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    const double a = from_re[j] * r_re[j] - from_im[j] * r_im[j];
+    im[j] = from_re[j] * r_im[j] + from_im[j] * r_re[j];
+    re[j] = a;
+  }
+}
+
 /// e^{k_j zs} and e^{-k_j zs} (zs <= 0, k_j |zs| <= 30).
 SEACABLE_VECTOR_CLONES void depth_kernel(std::size_t n, const double* k, double zs, double* e, double* em) {
 #pragma omp simd
@@ -203,20 +222,59 @@ AiryPointTracker::AiryPointTracker(const AiryWaves& waves, std::size_t points)
       n_(waves.size()),
       t_re_(kept_times * n_),
       t_im_(kept_times * n_),
+      r_re_(kept_steps * n_),
+      r_im_(kept_steps * n_),
       cos_psi_(n_),
       sin_psi_(n_) {
   times_.fill(std::numeric_limits<double>::quiet_NaN());
+  steps_.fill(std::numeric_limits<double>::quiet_NaN());
+  unmatched_.fill(std::numeric_limits<double>::quiet_NaN());
   reset(points);
 }
 
-std::pair<const double*, const double*> AiryPointTracker::temporal(double t) {
-  for (std::size_t c = 0; c < kept_times; ++c)
-    if (times_[c] == t) return {t_re_.data() + c * n_, t_im_.data() + c * n_};
-  const std::size_t c = next_time_;
-  next_time_ = (next_time_ + 1) % kept_times;
+std::pair<const double*, const double*> AiryPointTracker::temporal(double t, Point& point) {
+  ++clock_;
+  const double previous = point.t;
+  point.t = t;
+  std::size_t c = 0, from = kept_times;
+  for (std::size_t i = 0; i < kept_times; ++i) {
+    if (times_[i] == t) {
+      used_[i] = clock_;
+      return {t_re_.data() + i * n_, t_im_.data() + i * n_};
+    }
+    if (times_[i] == previous) from = i;
+    if (used_[i] < used_[c]) c = i;
+  }
+  used_[c] = clock_;
   times_[c] = t;
-  waves_.phases(Eigen::Vector3d::Zero(), t, 0, n_, t_re_.data() + c * n_, t_im_.data() + c * n_);
-  return {t_re_.data() + c * n_, t_im_.data() + c * n_};
+  double *re = t_re_.data() + c * n_, *im = t_im_.data() + c * n_;
+  const double step = t - previous;
+  if (from < kept_times && chain_[from] < resync_interval && step > 0.0 &&
+      waves_.max_omega_ * step <= detail::sin_cos_max_argument) {
+    std::size_t r = kept_steps;
+    for (std::size_t i = 0; i < kept_steps && r == kept_steps; ++i)
+      if (steps_[i] == step) r = i;
+    if (r == kept_steps && std::find(unmatched_.begin(), unmatched_.end(), step) != unmatched_.end()) {
+      r = static_cast<std::size_t>(std::min_element(step_used_.begin(), step_used_.end()) -
+                                   step_used_.begin());
+      steps_[r] = step;
+      rotation_kernel(n_, waves_.omega_.data(), step, r_re_.data() + r * n_, r_im_.data() + r * n_);
+    }
+    if (r < kept_steps) {
+      step_used_[r] = clock_;
+      advance_kernel(n_, t_re_.data() + from * n_, t_im_.data() + from * n_, r_re_.data() + r * n_,
+                     r_im_.data() + r * n_, re, im);
+      chain_[c] = chain_[from] + 1;
+      ++advanced_times_;
+      return {re, im};
+    }
+    unmatched_[next_unmatched_] = step;
+    next_unmatched_ = (next_unmatched_ + 1) % kept_steps;
+  }
+  waves_.phases(Eigen::Vector3d::Zero(), t, 0, n_, re, im);
+  chain_[c] = 0;
+  ++exact_times_;
+  return {re, im};
 }
 
 void AiryPointTracker::reset(std::size_t points) {
@@ -263,8 +321,8 @@ void AiryPointTracker::exact_phasors(const Eigen::Vector3d& p, double* re, doubl
 std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot, const Eigen::Vector3d& p,
                                                                 double t, std::size_t components,
                                                                 double anchor_radius) {
-  const auto [t_re, t_im] = temporal(t);  // once per time for all points: e^{i (w t + phase)}
   Point& point = points_[slot];
+  const auto [t_re, t_im] = temporal(t, point);  // once per time for all points: e^{i (w t + phase)}
   // The components whose phases are evaluated here; the others' elevation comes from the anchor.
   const std::size_t m = std::min(components, n_);
   double *x_re = x_re_.data() + slot * n_, *x_im = x_im_.data() + slot * n_;

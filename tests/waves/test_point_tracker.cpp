@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Kinematics at moving points, updated from each point's previous evaluation, against the stateless sums.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -152,6 +154,49 @@ TEST_CASE("full evaluations between truncated ones at the same points equal the 
   CHECK(worst <= 1.0);
   CHECK(checks > 1400);
   CHECK(exact >= checks);  // every full call after a truncated one is evaluated afresh
+}
+
+TEST_CASE("temporal phasors advanced by kept steps equal the exact ones", "[waves][kinematics]") {
+  // As a sampler asks: each point on its own level's grid of times m D_L (D_L = D_0 2^(L/4), levels
+  // interleaved, the grids' steps differing from D_L by the products' rounding), with re-fills that jump
+  // a point's time. Past resync_interval steps running a time is computed exactly again.
+  const double depth = GENERATE(100.0, std::numeric_limits<double>::infinity());
+  const auto sea = spread_sea(depth, 200);
+  const AiryWaves field(sea);
+  constexpr std::size_t points = 12;
+  AiryPointTracker tracker(field, points);
+  std::array<std::int64_t, points> m{};
+  double worst = 0.0;
+  int checks = 0;
+  for (double t = 0.0; t < 2000.0; t += 0.1) {
+    for (std::size_t i = 0; i < points; ++i) {
+      const double d = 0.137 * std::exp2(static_cast<double>(i % 9) / 4.0);
+      if (static_cast<double>(m[i]) * d > t) continue;
+      // every 500th sample of a point jumps 17 intervals ahead (a re-fill after a level change)
+      m[i] += (m[i] + static_cast<std::int64_t>(i)) % 500 == 0 ? 17 : 1;
+      const double ts = static_cast<double>(m[i]) * d;
+      const Eigen::Vector3d p(-45.0 + 4.0 * static_cast<double>(i), 0.5 * static_cast<double>(i),
+                              -8.0 * static_cast<double>(i + 1));
+      const auto [tracked, tracked_eta] = tracker.with_elevation(i, p, ts);
+      const auto [direct, eta] = field.with_elevation(p, ts);
+      const double tolerance = tracker_tolerance(sea, p, ts);
+      const Scales s = scales(sea, field, p, eta);
+      double error = std::abs(tracked_eta - eta) / (tolerance * s.eta);
+      for (int k = 0; k < 3; ++k) {
+        error =
+            std::max(error, std::abs(tracked.velocity[k] - direct.velocity[k]) / (tolerance * s.velocity));
+        error = std::max(
+            error, std::abs(tracked.acceleration[k] - direct.acceleration[k]) / (tolerance * s.acceleration));
+      }
+      worst = std::max(worst, error);
+      ++checks;
+    }
+  }
+  CAPTURE(depth, worst, checks, tracker.advanced_time_count(), tracker.exact_time_count());
+  CHECK(worst <= 1.0);
+  CHECK(checks > 50000);
+  // Most new times were advanced (one in resync_interval + 1 of a chain is exact, and each re-fill's).
+  CHECK(tracker.advanced_time_count() > 20 * tracker.exact_time_count());
 }
 
 TEST_CASE("kinematics tracked at moving points stay within the bound over 1e4 s",

@@ -26,7 +26,8 @@ namespace seacable::waves {
 /// Accuracy: an update multiplies a kept factor by one within truncation_bound + 4 eps of the exact
 /// increment (the polynomial's and the complex product's rounding), so between exact evaluations each
 /// kept factor stays within resync_interval (truncation_bound + 4 eps) = 7e-14 of its exact value, and a
-/// term (a product of two kept factors and the exact temporal phasor) within `drift_bound`. The sums are
+/// term (a product of two kept factors and the temporal phasor, itself exact or at most resync_interval
+/// products of exact rotations away from it) within `drift_bound`. The sums are
 /// then AiryWaves's within drift_bound times the sum of the terms' magnitudes, plus the phase's rounding
 /// (a few ulp of |psi| in both) and, with Wheeler stretching, the shift of z' by the elevation's error.
 /// The sums run in the same fixed lanes as AiryWaves's, so every instruction-set variant gives the same
@@ -40,7 +41,7 @@ class AiryPointTracker final : public MovingPointKinematics {
   static constexpr double truncation_bound = 2e-16;
   /// Bound of a term's relative error from the kept factors.
   static constexpr double drift_bound =
-      2.0 * resync_interval * (truncation_bound + 4.0 * std::numeric_limits<double>::epsilon()) +
+      3.0 * resync_interval * (truncation_bound + 4.0 * std::numeric_limits<double>::epsilon()) +
       4.0 * std::numeric_limits<double>::epsilon();
 
   /// `waves` must outlive the tracker.
@@ -66,6 +67,10 @@ class AiryPointTracker final : public MovingPointKinematics {
   [[nodiscard]] std::uint64_t update_count() const noexcept { return update_count_; }
   /// Anchorings of the short waves' phasors for truncated evaluations (diagnostics).
   [[nodiscard]] std::uint64_t anchor_count() const noexcept { return anchorings_; }
+  /// New times whose temporal phasors were advanced from a kept time by a kept step's rotation, and
+  /// those computed exactly (diagnostics).
+  [[nodiscard]] std::uint64_t advanced_time_count() const noexcept { return advanced_times_; }
+  [[nodiscard]] std::uint64_t exact_time_count() const noexcept { return exact_times_; }
 
  private:
   struct Point {
@@ -77,6 +82,7 @@ class AiryPointTracker final : public MovingPointKinematics {
     std::size_t rotated = 0;      ///< the first `rotated` spatial phasors are those of (x, y)
     bool anchored = false;        ///< the anchored phasors a_j e^{-i k_j . (ax, ay)} are kept
     double ax = 0.0, ay = 0.0;    ///< m: the anchor
+    double t = std::numeric_limits<double>::quiet_NaN();  ///< s: the time of the last evaluation
   };
   /// e^{-i k_j . p} of the first `count` components.
   void exact_phasors(const Eigen::Vector3d& p, double* re, double* im, std::size_t count) const;
@@ -94,15 +100,30 @@ class AiryPointTracker final : public MovingPointKinematics {
   double anchored_elevation(std::size_t slot, Point& point, const Eigen::Vector3d& p, const double* t_re,
                             const double* t_im, std::size_t first, double anchor_radius);
   std::uint64_t anchorings_ = 0;
-  /// Temporal phasors of the last `kept_times` distinct times (a sampler asks for several times per step,
-  /// interleaved between points: one per sampling level), each n_ long, replaced oldest first.
-  static constexpr std::size_t kept_times = 8;
+  /// Temporal phasors of `kept_times` distinct times (a sampler asks for several times per step,
+  /// interleaved between points: one per sampling level in use), each n_ long; the least recently used
+  /// is replaced, so that each level's latest sample time is still kept when its next one comes.
+  static constexpr std::size_t kept_times = 16;
   std::vector<double> t_re_, t_im_;
   std::array<double, kept_times> times_;
-  std::size_t next_time_ = 0;
+  /// Multiplications by a step's rotation since each kept time's phasors were computed exactly.
+  std::array<int, kept_times> chain_{};
+  std::array<std::uint64_t, kept_times> used_{};  ///< when each kept time was last asked for
+  std::uint64_t clock_ = 0;
+  /// Rotations e^{i w_j step} of the steps by which points' times advance (a sampling level's interval,
+  /// a run's time step): a time one such step after the point's previous one, if that is kept, takes its
+  /// phasors times the rotation, a complex product per component instead of a sine and cosine, for up to
+  /// resync_interval steps running. A step gets its rotation when it is met a second time among the last
+  /// `kept_steps` without one; the least recently used rotation is replaced.
+  static constexpr std::size_t kept_steps = 16;
+  std::vector<double> r_re_, r_im_;
+  std::array<double, kept_steps> steps_, unmatched_;
+  std::array<std::uint64_t, kept_steps> step_used_{};
+  std::size_t next_unmatched_ = 0;
+  std::uint64_t advanced_times_ = 0, exact_times_ = 0;
   std::vector<double> cos_psi_, sin_psi_;  ///< workspace
-  /// The temporal phasors at t, computed unless kept.
-  std::pair<const double*, const double*> temporal(double t);
+  /// The temporal phasors at t, asked for `point` (whose previous time it takes as the step's start).
+  std::pair<const double*, const double*> temporal(double t, Point& point);
   std::uint64_t exact_count_ = 0, update_count_ = 0;
 };
 
