@@ -40,7 +40,7 @@ class SurfacePointKinematics : public MovingPointKinematics {
 /// (s+2)(s+1)s(s-1) (the Lagrange remainder): at most 0.039 (w D)^4 A (s = 1/2), and in the mean square over
 /// the interval and the phase c (w D)^4 A / sqrt(2), c = sqrt(int_0^1 l^2 ds) / 4! = 0.029369, the
 /// constant used here. Summed over the components, the relative RMS error is c D^4 sqrt(sum w^8 W / sum
-/// W), W the acceleration variance of each component at the depth. Level L samples every D_L = 2^L D_0;
+/// W), W the acceleration variance of each component at the depth. Level L samples every D_L = 2^(L/4) D_0;
 /// D_0 meets the tolerance at the surface and level L is allowed at stretched depths below z_L, where the
 /// short waves that would break it have died out. A point is placed by its depth raised by 3 standard
 /// deviations of the elevation (its Wheeler-stretched depth under a deep trough). The acceleration is the
@@ -58,7 +58,12 @@ class SurfacePointKinematics : public MovingPointKinematics {
 /// the anchoring 0.3: together sqrt(0.85^2 + 0.4^2 + 0.3^2) = 0.986 of it.
 class SamplingPlan {
  public:
-  static constexpr int max_level = 6;  ///< coarsest interval 64 D_0
+  /// Levels per doubling of the interval. With 1 (intervals doubling), a node got on average 0.7 of the
+  /// interval its depth allows (the error, as D^4, a quarter of the tolerance); with 4 it gets 0.92 of
+  /// it: 18 % fewer samples in issue 3's benchmark run. The levels' sample times are not shared, but the
+  /// tracker advances each level's temporal phasors by its interval's rotation, which is cheap.
+  static constexpr int levels_per_octave = 4;
+  static constexpr int max_level = 6 * levels_per_octave;  ///< coarsest interval 64 D_0
   static constexpr double interpolation_constant = 0.029369100968718;
   /// The smallest tolerance other than 0 (the samples are kept in single precision).
   static constexpr double min_tolerance = 1e-5;
@@ -74,7 +79,9 @@ class SamplingPlan {
   /// allows nowhere); level_at(z) is the coarsest level whose limit is at or above z.
   [[nodiscard]] double level_limit(int level) const { return limit_[static_cast<std::size_t>(level)]; }
   /// Sampling interval of a level [s].
-  [[nodiscard]] double interval(int level) const { return base_interval_ * static_cast<double>(1 << level); }
+  [[nodiscard]] double interval(int level) const {
+    return base_interval_ * std::exp2(static_cast<double>(level) / levels_per_octave);
+  }
   /// How far a point may stray from the path through its samples' positions before the interpolated
   /// kinematics would err by more than the tolerance (tolerance / the RMS wave number at the level's
   /// shallowest depth) [m].
