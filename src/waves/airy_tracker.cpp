@@ -236,10 +236,15 @@ std::pair<const double*, const double*> AiryPointTracker::temporal(double t, Poi
   ++clock_;
   const double previous = point.t;
   point.t = t;
+  if (times_[last_time_] == t) {  // the commonest case: the points of a level one after another
+    used_[last_time_] = clock_;
+    return {t_re_.data() + last_time_ * n_, t_im_.data() + last_time_ * n_};
+  }
   std::size_t c = 0, from = kept_times;
   for (std::size_t i = 0; i < kept_times; ++i) {
     if (times_[i] == t) {
       used_[i] = clock_;
+      last_time_ = i;
       return {t_re_.data() + i * n_, t_im_.data() + i * n_};
     }
     if (times_[i] == previous) from = i;
@@ -247,6 +252,7 @@ std::pair<const double*, const double*> AiryPointTracker::temporal(double t, Poi
   }
   used_[c] = clock_;
   times_[c] = t;
+  last_time_ = c;
   double *re = t_re_.data() + c * n_, *im = t_im_.data() + c * n_;
   const double step = t - previous;
   if (from < kept_times && chain_[from] < resync_interval && step > 0.0 &&
@@ -359,8 +365,16 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
   const double dz = zs - point.zs;
   int depth_terms = 0;
   if (kept > 0) {
-    depth_terms = terms_for(waves_.k_[kept - 1] * std::abs(dz));
-    if (depth_terms < 0) kept = 0, depth_terms = 0;
+    // The longest waves' depth factors are updated while k |dz| is within the polynomials' range; the
+    // shorter ones' (sorted by k) computed afresh, rather than all of them when the shortest is out of it.
+    if (!(waves_.k_[kept - 1] * std::abs(dz) <= tier_limit[3]))
+      kept = static_cast<std::size_t>(std::upper_bound(waves_.k_.begin(),
+                                                       waves_.k_.begin() + static_cast<std::ptrdiff_t>(kept),
+                                                       tier_limit[3] / std::abs(dz)) -
+                                      waves_.k_.begin());
+    while (kept > 0 && !(waves_.k_[kept - 1] * std::abs(dz) <= tier_limit[3]))
+      --kept;  // the division's rounding
+    if (kept > 0) depth_terms = terms_for(waves_.k_[kept - 1] * std::abs(dz));
   }
   double *e = e_.data() + slot * n_, *em = em_.data() + slot * n_;
   if (reach > kept) depth_kernel(reach - kept, waves_.k_.data() + kept, zs, e + kept, em + kept);

@@ -110,6 +110,7 @@ class AiryPointTracker final : public MovingPointKinematics {
   std::array<int, kept_times> chain_{};
   std::array<std::uint64_t, kept_times> used_{};  ///< when each kept time was last asked for
   std::uint64_t clock_ = 0;
+  std::size_t last_time_ = 0;  ///< the kept time asked for last
   /// Rotations e^{i w_j step} of the steps by which points' times advance (a sampling level's interval,
   /// a run's time step): a time one such step after the point's previous one, if that is kept, takes its
   /// phasors times the rotation, a complex product per component instead of a sine and cosine, for up to
