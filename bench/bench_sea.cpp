@@ -128,9 +128,10 @@ class RecordingWater final : public waves::WaterKinematics {
 
 /// The sea and the ship in the cable run: JONSWAP Hs 3 m, Tp 9 s, 100 m of water; the fairlead 5 m below
 /// the RAO reference point of the generic vessel. "still" is the same run in still water (the fairlead
-/// still on the ship); "ship" is the realisation and the crane-tip series; "kinematics" is the run's calls
-/// of the water replayed alone through the moving-point evaluator the run uses (a lower bound: in the run the
-/// wave arrays also compete with the solver for the cache), and "waves - still" an upper bound (it includes
+/// still on the ship); "ship" is the realisation and the crane-tip series (at vessel::sample_interval, as a
+/// study takes it); "kinematics" is the run's calls of the water replayed alone through the moving-point
+/// evaluator the run uses (a lower bound: in the run the wave arrays also compete with the solver for the
+/// cache), and "waves - still" an upper bound (it includes
 /// the solver's extra work in waves). share = (ship + kinematics) / the run in waves. Each case runs with
 /// every call evaluated ("exact") and sampled in time at the tolerance shown (SampledPointKinematics); the
 /// sampled run's top-tension maximum and standard deviation are compared with the exact run's, and
@@ -160,8 +161,11 @@ void cable_share(const vessel::RaoTable& rao, double duration, double& sink) {
         const waves::RandomSea sea(std::make_shared<waves::Jonswap>(3.0, 9.0), waves::Spreading(), 0.0, d,
                                    depth, g);
         components = sea.realise({1, 0, 0, 0});
+        // As a study samples it: at the longest interval that keeps its acceleration within
+        // vessel::crane_tip_tolerance (1/3 s in this sea).
+        const double h = vessel::sample_interval(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5});
         tip = std::make_shared<const vessel::SampledPointMotion>(
-            vessel::crane_tip_series(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5}, 0.1, duration));
+            vessel::crane_tip_series(components, rao, {{0, 0, 0}, 0.0}, {0, 0, -5}, h, duration));
         ship_time = since(start);
       }
       const auto model = cable_case(scheme, duration);
@@ -240,8 +244,10 @@ int main(int argc, char** argv) {
 
   std::printf("3-hour crane-tip realisation, JONSWAP Hs 3 m Tp 9 s, dt %.1f s (%zu samples x 18 series)\n",
               dt, static_cast<std::size_t>(duration / dt) + 1);
-  std::printf("%-12s %14s %14s %16s %14s\n", "components", "sea state ms", "realise ms", "crane tip ms",
-              "total ms");
+  std::printf("(and at the interval a study takes, vessel::sample_interval: crane_tip_tolerance %.0e)\n",
+              vessel::crane_tip_tolerance);
+  std::printf("%-12s %14s %14s %16s %14s %12s %16s\n", "components", "sea state ms", "realise ms",
+              "crane tip ms", "total ms", "interval s", "crane tip ms");
   for (std::size_t n : {100u, 200u, 400u}) {
     waves::Discretisation d;
     d.components = n;
@@ -251,7 +257,7 @@ int main(int argc, char** argv) {
                                g);
     const double prepare = since(start);
     const int repeats = 5;
-    double realise = 0.0, tip_time = 0.0;
+    double realise = 0.0, tip_time = 0.0, auto_time = 0.0, interval = 0.0;
     for (int r = 0; r < repeats; ++r) {
       start = Clock::now();
       const auto w = sea.realise({1, 0, static_cast<std::uint64_t>(r), 0});
@@ -260,9 +266,15 @@ int main(int argc, char** argv) {
       const auto motion = vessel::crane_tip_series(w, rao, ship, tip, dt, duration);
       tip_time += since(start);
       sink += motion.at(1234.5).position.z();
+      start = Clock::now();
+      interval = vessel::sample_interval(w, rao, ship, tip);
+      const auto sampled = vessel::crane_tip_series(w, rao, ship, tip, interval, duration);
+      auto_time += since(start);
+      sink += sampled.at(1234.5).position.z();
     }
-    std::printf("%-12zu %14.2f %14.3f %16.1f %14.1f\n", n, 1e3 * prepare, 1e3 * realise / repeats,
-                1e3 * tip_time / repeats, 1e3 * (realise + tip_time) / repeats);
+    std::printf("%-12zu %14.2f %14.3f %16.1f %14.1f %12.3f %16.1f\n", n, 1e3 * prepare,
+                1e3 * realise / repeats, 1e3 * tip_time / repeats, 1e3 * (realise + tip_time) / repeats,
+                interval, 1e3 * auto_time / repeats);
   }
 
   std::printf(

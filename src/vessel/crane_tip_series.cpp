@@ -2,6 +2,7 @@
 // Crane-tip motion by FFT synthesis of the ship's six DOF.
 #include "seacable/vessel/crane_tip_series.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
@@ -52,6 +53,36 @@ SampledPointMotion crane_tip_series(const waves::WaveComponents& sea, const RaoT
     states[n] = ship_point_state(placement, offset, dof[n]);
   }
   return SampledPointMotion(std::move(times), std::move(states));
+}
+
+double sample_interval(const waves::WaveComponents& sea, const RaoTable& rao, const ShipPlacement& placement,
+                       const Eigen::Vector3d& offset, double tolerance) {
+  // The constant of the acceleration's RMS error, 3.3176e-4 (w h)^4 relative: sqrt of the mean over the
+  // interval and the phase of the squared second derivative of the remainder, computed numerically.
+  constexpr double hermite_constant = 3.3176e-4;
+  const auto harmonics = dof_harmonics(sea, rao, placement);
+  // Sums of W = |w^2 A|^2 over the components and the axes, A the point's complex amplitude, and of W w^8:
+  // the error relative to the RMS of the acceleration vector (an axis that hardly moves does not set it).
+  double variance = 0.0, moment = 0.0;
+  const Eigen::Vector3cd r = offset.cast<std::complex<double>>();
+  for (const auto& h : harmonics) {
+    const auto& c = h.c;
+    const Eigen::Vector3cd translation(c[0], c[1], c[2]), rotation(c[3], c[4], c[5]);
+    const double w2 = h.omega * h.omega, w8 = w2 * w2 * w2 * w2;
+    const double v = (translation + rotation.cross(r)).squaredNorm() * w2 * w2;
+    variance += v;
+    moment += v * w8;
+  }
+  // error(h) = hermite_constant h^4 sqrt(moment / variance) <= tolerance
+  const double longest =
+      moment > 0.0 ? std::pow(tolerance / (hermite_constant * std::sqrt(moment / variance)), 0.25) : 1.0;
+  for (int q = 1;; ++q) {
+    int rest = q;
+    for (const int p : {2, 3, 5})
+      while (rest % p == 0)
+        rest /= p;
+    if (rest == 1 && 1.0 / q <= longest) return 1.0 / q;
+  }
 }
 
 }  // namespace seacable::vessel

@@ -40,7 +40,7 @@ std::shared_ptr<const PointMotion> make_vessel_motion(const model::Vessel& vesse
                                                       const std::filesystem::path& base_directory,
                                                       const waves::WaveComponents& sea,
                                                       const Eigen::Vector3d& point_position, double duration,
-                                                      double dt) {
+                                                      std::optional<double> dt) {
   const auto resolve = [&](const std::string& name) {
     const std::filesystem::path p(name);
     return p.is_absolute() ? p : base_directory / p;
@@ -53,8 +53,9 @@ std::shared_ptr<const PointMotion> make_vessel_motion(const model::Vessel& vesse
   const ShipPlacement placement{vessel.position, vessel.heading};
   if (sea.components.size() <= 1)  // still water or a regular wave: exact and cheap at any time
     return std::make_shared<RaoPointMotion>(sea, rao, placement, vessel.point_offset);
+  const double interval = dt ? *dt : sample_interval(sea, rao, placement, vessel.point_offset);
   return std::make_shared<SampledPointMotion>(
-      crane_tip_series(sea, rao, placement, vessel.point_offset, dt, duration));
+      crane_tip_series(sea, rao, placement, vessel.point_offset, interval, duration));
 }
 
 }  // namespace seacable::vessel

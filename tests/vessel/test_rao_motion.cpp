@@ -172,3 +172,48 @@ TEST_CASE("crane-tip heave: the response spectrum is |RAO|^2 S band by band", "[
                WithinAbs(expected, bound + 1e-3 * expected));  // + midpoint-rule error of expected
   }
 }
+
+TEST_CASE("the automatic sample interval keeps the crane tip's acceleration within its tolerance",
+          "[vessel]") {
+  // The generic vessel in spread JONSWAP seas of short, middle and long period, its crane tip and a
+  // fairlead below the keel: the series at sample_interval (the longest 1/q s whose quintic Hermite
+  // interpolation errs by crane_tip_tolerance RMS in acceleration by the leading term of its remainder,
+  // the finite rotations left out) against the exact motion at times incommensurate with it. Measured
+  // (printed with -s): 0.3 to 0.8 of the tolerance.
+  const auto rao =
+      read_rao_csv(std::string(SEACABLE_SOURCE_DIR) + "/studies/data/generic_ocv_rao.csv",
+                   model::RaoPhase::lead, model::RaoHeading::towards, model::RaoRotationUnit::degrees);
+  const ShipPlacement ship{{10.0, -5.0, 0.0}, 0.4};
+  for (const double tp : {5.0, 9.0, 14.0}) {
+    waves::Discretisation d;
+    d.components = 200;
+    d.duration = 600.0;
+    const waves::RandomSea random_sea(std::make_shared<waves::Jonswap>(3.0, tp),
+                                      waves::Spreading(waves::SpreadingKind::cos_2s, 4.0), 0.5, d, 100.0, g);
+    const auto sea = random_sea.realise({4, 0, 0, 0});
+    for (const Eigen::Vector3d& tip : {Eigen::Vector3d(-30.0, 15.0, 25.0), Eigen::Vector3d(0.0, 0.0, -5.0)}) {
+      const double h = sample_interval(sea, rao, ship, tip);
+      const double q = 1.0 / h;
+      auto rest = static_cast<long>(std::lround(q));
+      CHECK_THAT(q, WithinAbs(static_cast<double>(rest), 1e-9));
+      for (const long p : {2L, 3L, 5L})
+        while (rest % p == 0)
+          rest /= p;
+      CHECK(rest == 1);  // no prime factor above 5: the FFT length stays fast
+      const auto series = crane_tip_series(sea, rao, ship, tip, h, 600.0);
+      const RaoPointMotion exact(sea, rao, ship, tip);
+      double e2 = 0.0, a2 = 0.0;
+      for (int i = 0; i < 8000; ++i) {
+        const double t = 0.0731 * i;
+        const Eigen::Vector3d a = exact.at(t).acceleration;
+        e2 += (series.at(t).acceleration - a).squaredNorm();
+        a2 += a.squaredNorm();
+      }
+      const double error = std::sqrt(e2 / a2);
+      INFO("Tp " << tp << " s, tip (" << tip.transpose() << "): interval " << h << " s, relative RMS error "
+                 << error);
+      CHECK(error <= crane_tip_tolerance);
+      if (tp >= 9.0) CHECK(h >= 0.25);  // 2.5 times fewer samples than 0.1 s
+    }
+  }
+}

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "seacable/model/sea.hpp"
 #include "seacable/vessel/point_motion.hpp"
@@ -13,12 +14,13 @@ namespace seacable::vessel {
 
 /// The motion of the vessel's point over [0, duration] s. With a motion file: its time series about
 /// `point_position` (the point's input position). With an RAO file: the ship's response to `sea`, exact
-/// for a regular wave, and for an irregular sea synthesised by FFT at `dt` [s] (default 0.1 s; the
-/// sea's repeat period must be a whole number of dt) and interpolated. Relative file names are taken
-/// from `base_directory` (the model file's folder). Throws std::runtime_error for an unreadable file.
+/// for a regular wave, and for an irregular sea synthesised by FFT at `dt` [s] (the sea's repeat period
+/// must be a whole number of dt; by default sample_interval's, the longest whose interpolation errs by at
+/// most crane_tip_tolerance in acceleration) and interpolated. Relative file names are taken from
+/// `base_directory` (the model file's folder). Throws std::runtime_error for an unreadable file.
 [[nodiscard]] std::shared_ptr<const PointMotion> make_vessel_motion(
     const model::Vessel& vessel, const std::filesystem::path& base_directory,
     const waves::WaveComponents& sea, const Eigen::Vector3d& point_position, double duration,
-    double dt = 0.1);
+    std::optional<double> dt = std::nullopt);
 
 }  // namespace seacable::vessel
