@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "lane_sums.hpp"
+#include "vector_math.hpp"
+
 namespace seacable::waves {
 namespace {
 
@@ -18,13 +21,20 @@ constexpr double level_hysteresis = 2.0;
 /// The elevation's standard deviations by which a point's depth is raised before its level is chosen.
 constexpr double trough_deviations = 3.0;
 
-/// The horizontal (cosh) and vertical (sinh) depth factors of linear theory at z <= 0, normalised by
-/// sinh kh, written with decaying exponentials so that they neither overflow nor cancel.
-std::pair<double, double> depth_factors(double k, double z, double depth) {
-  const double e = std::exp(k * z);
-  if (!std::isfinite(depth)) return {e, e};
-  const double image = std::exp(-2.0 * k * (z + depth)), den = -std::expm1(-2.0 * k * depth);
-  return {e * (1.0 + image) / den, e * (1.0 - image) / den};
+/// Acceleration variances (a w^2 f)^2 of each component with the horizontal (cosh, into h) and vertical
+/// (sinh, into v) depth factors f at stretched depth zs, from decaying exponentials only: cosh and sinh of
+/// k (z + d) over sinh k d are (e^{kz} +- e^{-k(z + 2d)}) / (1 - e^{-2kd}); two_d = +infinity for deep
+/// water (both e^{kz}).
+SEACABLE_VECTOR_CLONES void variance_kernel(std::size_t n, const double* k, const double* acc,
+                                            const double* inv_den, double zs, double two_d, double* h,
+                                            double* v) {
+#pragma omp simd
+  for (std::size_t j = 0; j < n; ++j) {
+    const double e = detail::exp_nonpositive(k[j] * zs),
+                 image = detail::exp_nonpositive(-k[j] * (zs + two_d));
+    const double fc = (e + image) * inv_den[j] * acc[j], fs = (e - image) * inv_den[j] * acc[j];
+    h[j] = fc * fc, v[j] = fs * fs;
+  }
 }
 
 }  // namespace
@@ -40,6 +50,14 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
   if (components_.empty()) throw std::invalid_argument("SamplingPlan: the sea has no components");
   std::stable_sort(components_.begin(), components_.end(),
                    [](const WaveComponent& a, const WaveComponent& b) { return a.k < b.k; });
+  for (const auto& c : components_) {
+    k_.push_back(c.k);
+    acceleration_amplitude_.push_back(c.amplitude * c.omega * c.omega);
+    const double w2 = c.omega * c.omega;
+    omega8_.push_back(w2 * w2 * w2 * w2);
+    inv_den_.push_back(std::isfinite(depth_) ? 1.0 / -std::expm1(-2.0 * c.k * depth_) : 1.0);
+  }
+  std::vector<double> w_h, w_v;  // workspace of acceleration_variances
   const double budget = interpolation_tolerance();
   // The error is c D^4 times a frequency moment, so D_0 follows in closed form from the surface's.
   base_interval_ = std::pow(budget / relative_error(1.0, 0.0), 0.25);
@@ -58,9 +76,10 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
                relative_error(d, z_bottom) > budget) {
       z = -std::numeric_limits<double>::infinity();
     } else {
-      // The error falls with depth as the short waves die out: bisect for where it meets the tolerance.
-      double shallow = 0.0, deep = z_bottom;
-      for (int i = 0; i < 30; ++i) {  // to 1e-9 of the depth
+      // The error falls with depth as the short waves die out: bisect for where it meets the tolerance,
+      // below the finer level's depth (every coarser level is allowed only deeper down).
+      double shallow = shallowest_[static_cast<std::size_t>(level - 1)], deep = z_bottom;
+      for (int i = 0; i < 24; ++i) {  // to 6e-8 of the depth
         const double mid = 0.5 * (shallow + deep);
         (relative_error(d, mid) <= budget ? deep : shallow) = mid;
       }
@@ -68,12 +87,10 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
     }
     // The RMS wave number of the acceleration at the level's shallowest depth bounds its spatial gradient.
     const double zl = std::isfinite(z) ? z : z_bottom;
-    double sum_w = 0.0, sum_wk2 = 0.0;
-    for (const auto& c : components_) {
-      const double f = depth_factors(c.k, zl, depth_).first * c.amplitude * c.omega * c.omega;
-      sum_w += f * f;
-      sum_wk2 += f * f * c.k * c.k;
-    }
+    const double sum_w = acceleration_variances(zl, w_h, w_v).first;
+    double sum_wk2 = 0.0;
+    for (std::size_t j = 0; j < k_.size(); ++j)
+      sum_wk2 += w_h[j] * k_[j] * k_[j];
     const double k_rms = sum_w > 0.0 ? std::sqrt(sum_wk2 / sum_w) : 0.0;
     max_deviation_[static_cast<std::size_t>(level)] =
         k_rms > 0.0 ? tolerance / k_rms : std::numeric_limits<double>::infinity();
@@ -94,7 +111,6 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
   z_bottom_ = z_bottom;
   const double allowed = truncation_share * tolerance * truncation_share * tolerance;
   const std::size_t n = components_.size();
-  std::vector<double> w_h, w_v;
   truncation_.resize(kept_depths + 1);
   for (std::size_t i = 0; i <= kept_depths; ++i) {
     const double u = static_cast<double>(i) / static_cast<double>(kept_depths);
@@ -141,15 +157,16 @@ double SamplingPlan::trough_stretched(double z) const {
 
 std::pair<double, double> SamplingPlan::acceleration_variances(double zs, std::vector<double>& w_h,
                                                                std::vector<double>& w_v) const {
-  w_h.resize(components_.size());
-  w_v.resize(components_.size());
+  const std::size_t n = k_.size();
+  w_h.resize(n);
+  w_v.resize(n);
+  variance_kernel(n, k_.data(), acceleration_amplitude_.data(), inv_den_.data(), zs,
+                  std::isfinite(depth_) ? 2.0 * depth_ : std::numeric_limits<double>::infinity(), w_h.data(),
+                  w_v.data());
+  const double *h = w_h.data(), *v = w_v.data();
   double total_h = 0.0, total_v = 0.0;
-  for (std::size_t j = 0; j < components_.size(); ++j) {
-    const auto [ch, sh] = depth_factors(components_[j].k, zs, depth_);
-    const double a = components_[j].amplitude * components_[j].omega * components_[j].omega;
-    w_h[j] = ch * a * ch * a, w_v[j] = sh * a * sh * a;
-    total_h += w_h[j], total_v += w_v[j];
-  }
+  for (std::size_t j = 0; j < n; ++j)
+    total_h += h[j], total_v += v[j];
   return {total_h, total_v};
 }
 
@@ -157,21 +174,21 @@ double SamplingPlan::truncated_share(std::size_t kept, double zs) const {
   std::vector<double> w_h, w_v;
   const auto [total_h, total_v] = acceleration_variances(zs, w_h, w_v);
   double tail_h = 0.0, tail_v = 0.0;
-  for (std::size_t j = kept; j < components_.size(); ++j)
+  for (std::size_t j = kept; j < k_.size(); ++j)
     tail_h += w_h[j], tail_v += w_v[j];
   return std::max(total_h > 0.0 ? tail_h / total_h : 0.0, total_v > 0.0 ? tail_v / total_v : 0.0);
 }
 
 double SamplingPlan::relative_error(double interval, double zs) const {
-  double w_h = 0.0, w_v = 0.0, err_h = 0.0, err_v = 0.0;
-  for (const auto& c : components_) {
-    const auto [ch, sh] = depth_factors(c.k, zs, depth_);
-    const double a = c.amplitude * c.omega * c.omega, fh = ch * a, fv = sh * a;
-    const double wd = c.omega * interval, e = interpolation_constant * wd * wd * wd * wd;
-    w_h += fh * fh, w_v += fv * fv;
-    err_h += fh * fh * e * e, err_v += fv * fv * e * e;
-  }
-  return std::max(w_h > 0.0 ? std::sqrt(err_h / w_h) : 0.0, w_v > 0.0 ? std::sqrt(err_v / w_v) : 0.0);
+  // Each component errs by c (w D)^4 relative: the error's variance is (c D^4)^2 sum W w^8.
+  std::vector<double> w_h, w_v;
+  const auto [total_h, total_v] = acceleration_variances(zs, w_h, w_v);
+  double err_h = 0.0, err_v = 0.0;
+  for (std::size_t j = 0; j < k_.size(); ++j)
+    err_h += w_h[j] * omega8_[j], err_v += w_v[j] * omega8_[j];
+  const double d2 = interval * interval, scale = interpolation_constant * d2 * d2;
+  return scale * std::max(total_h > 0.0 ? std::sqrt(err_h / total_h) : 0.0,
+                          total_v > 0.0 ? std::sqrt(err_v / total_v) : 0.0);
 }
 
 int SamplingPlan::level_at(double z) const {

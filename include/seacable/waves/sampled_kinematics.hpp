@@ -115,6 +115,8 @@ class SamplingPlan {
 
  private:
   std::vector<WaveComponent> components_;
+  /// Per component (sorted by k as components_): k, a w^2, w^8 and 1 / (1 - e^{-2kd}) (1 in deep water).
+  std::vector<double> k_, acceleration_amplitude_, omega8_, inv_den_;
   double depth_, tolerance_, sigma_eta_, base_interval_ = 0.0, surface_margin_ = 0.0;
   std::array<double, max_level + 1> shallowest_{};  ///< z_L: level L holds at stretched depth <= z_L
   std::array<double, max_level + 1> max_deviation_{};
