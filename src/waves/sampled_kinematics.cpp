@@ -316,7 +316,9 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
     return exact(slot, p, t);
   }
   const double d = point.interval, steps = t * point.rate;
-  const auto m = static_cast<std::int64_t>(std::floor(steps));
+  // floor, without a library call at every step for the usual t >= 0
+  auto m = static_cast<std::int64_t>(steps);
+  if (static_cast<double>(m) > steps) --m;
   if (m > point.m + 2) {
     fill(slot, point, point.level, t);
   } else if (m > point.m) {
