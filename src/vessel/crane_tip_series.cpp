@@ -76,13 +76,14 @@ double sample_interval(const waves::WaveComponents& sea, const RaoTable& rao, co
   // error(h) = hermite_constant h^4 sqrt(moment / variance) <= tolerance
   const double longest =
       moment > 0.0 ? std::pow(tolerance / (hermite_constant * std::sqrt(moment / variance)), 0.25) : 1.0;
-  for (int q = 1;; ++q) {
+  for (int q = 1; q < max_samples_per_second; ++q) {
     int rest = q;
     for (const int p : {2, 3, 5})
       while (rest % p == 0)
         rest /= p;
     if (rest == 1 && 1.0 / q <= longest) return 1.0 / q;
   }
+  return 1.0 / max_samples_per_second;
 }
 
 }  // namespace seacable::vessel

@@ -217,3 +217,18 @@ TEST_CASE("the automatic sample interval keeps the crane tip's acceleration with
     }
   }
 }
+
+TEST_CASE("the automatic sample interval is never finer than 1 / max_samples_per_second", "[vessel]") {
+  // Heave RAO 1 in a short, steep sea (Tp 2 s): the interval the tolerance asks for is
+  // shorter than the floor, which bounds the FFT's length.
+  waves::Discretisation d;
+  d.components = 100;
+  d.duration = 600.0;
+  const waves::RandomSea random_sea(std::make_shared<waves::Jonswap>(0.5, 2.0), waves::Spreading(), 0.0, d,
+                                    inf, g);
+  const auto sea = random_sea.realise({5, 0, 0, 0});
+  const double h = sample_interval(sea, uniform_rao(only(Dof::heave, 1.0)), {}, Eigen::Vector3d::Zero());
+  CHECK(h == 1.0 / max_samples_per_second);
+  // and a tolerance a hundred times looser is met at a longer interval
+  CHECK(sample_interval(sea, uniform_rao(only(Dof::heave, 1.0)), {}, Eigen::Vector3d::Zero(), 1e-3) > h);
+}

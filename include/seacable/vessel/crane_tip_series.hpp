@@ -20,6 +20,9 @@ namespace seacable::vessel {
 
 /// The relative RMS error of the acceleration allowed of the interpolated series by sample_interval.
 inline constexpr double crane_tip_tolerance = 1e-5;
+/// sample_interval's finest interval is 1 / this [s]: the FFT of a 3-hour repeat period then has at most
+/// 216 000 points a series, whatever the response's band.
+inline constexpr int max_samples_per_second = 20;
 
 /// The longest sample interval 1/q s (q a whole number with no prime factor above 5, so that the FFT of the
 /// repeat period stays fast) at which the quintic Hermite interpolant of the point's motion errs in
@@ -29,7 +32,8 @@ inline constexpr double crane_tip_tolerance = 1e-5;
 /// its remainder, averaged over the interval and the phase); summed over the components of the linearised
 /// point response (translation plus rotation times the offset), weighted by each one's acceleration
 /// variance. The finite rotations' harmonics are small (second order in the angles) and left out; the
-/// tests measure the whole error against a series at 0.02 s.
+/// tests measure the whole error against the exact motion. Never finer than 1 / max_samples_per_second
+/// (a response reaching far above the seas' usual band then errs by more than the tolerance).
 [[nodiscard]] double sample_interval(const waves::WaveComponents& sea, const RaoTable& rao,
                                      const ShipPlacement& placement, const Eigen::Vector3d& offset,
                                      double tolerance = crane_tip_tolerance);
