@@ -208,19 +208,21 @@ void SampledPointKinematics::reset(std::size_t points) {
 }
 
 Eigen::Vector3d SampledPointKinematics::predicted(const Point& point, double t) {
+  // The kept calls oldest first: i0, i1, i2 (i2 the newest).
+  const std::size_t i2 = point.newest, i1 = i2 == 0 ? 2 : i2 - 1, i0 = i1 == 0 ? 2 : i1 - 1;
   const auto& x = point.position;
   const auto& s = point.time;
   switch (point.calls) {
     case 3: {  // quadratic through the last three calls
-      const double l0 = (t - s[1]) * (t - s[2]) / ((s[0] - s[1]) * (s[0] - s[2]));
-      const double l1 = (t - s[0]) * (t - s[2]) / ((s[1] - s[0]) * (s[1] - s[2]));
-      const double l2 = (t - s[0]) * (t - s[1]) / ((s[2] - s[0]) * (s[2] - s[1]));
-      return l0 * x[0] + l1 * x[1] + l2 * x[2];
+      const double l0 = (t - s[i1]) * (t - s[i2]) / ((s[i0] - s[i1]) * (s[i0] - s[i2]));
+      const double l1 = (t - s[i0]) * (t - s[i2]) / ((s[i1] - s[i0]) * (s[i1] - s[i2]));
+      const double l2 = (t - s[i0]) * (t - s[i1]) / ((s[i2] - s[i0]) * (s[i2] - s[i1]));
+      return l0 * x[i0] + l1 * x[i1] + l2 * x[i2];
     }
     case 2:
-      return x[1] + (t - s[1]) / (s[1] - s[0]) * (x[1] - x[0]);
+      return x[i2] + (t - s[i2]) / (s[i2] - s[i1]) * (x[i2] - x[i1]);
     default:
-      return x[static_cast<std::size_t>(std::max(point.calls - 1, 0))];
+      return x[i2];
   }
 }
 
@@ -252,7 +254,7 @@ void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, dou
                                                     : -std::numeric_limits<double>::infinity();
   point.m = static_cast<std::int64_t>(std::floor(t * point.rate));
   point.repredicted = false;
-  point.origin = point.position[static_cast<std::size_t>(point.calls - 1)];
+  point.origin = point.position[point.newest];
   fills_ += 4;
   for (int k = 0; k < 4; ++k)
     sample(slot, point, k, static_cast<double>(point.m - 2 + k) * point.interval);
@@ -280,28 +282,24 @@ bool SampledPointKinematics::submerged(const Point& point) const {
 
 WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& p, double t) {
   Point& point = points_[slot];
-  // Keep the last three calls (one per time: a repeated time keeps the newest position).
+  // Keep the last three calls (one per time: a repeated time keeps the newest position), in a ring.
   double gap = 0.0;
   if (point.calls > 0) {
-    const auto newest = static_cast<std::size_t>(point.calls - 1);
-    if (t < point.time[newest]) {  // time went back (a retried step): start this point afresh
+    const double newest = point.time[point.newest];
+    if (t < newest) {  // time went back (a retried step): start this point afresh
       point.calls = 0;
       point.level = -1;
     } else {
-      gap = t - point.time[newest];
+      gap = t - newest;
     }
   }
   if (point.calls > 0 && gap == 0.0) {
-    point.position[static_cast<std::size_t>(point.calls - 1)] = p;
+    point.position[point.newest] = p;
   } else {
-    if (point.calls == 3) {
-      point.position[0] = point.position[1], point.position[1] = point.position[2];
-      point.time[0] = point.time[1], point.time[1] = point.time[2];
-      point.calls = 2;
-    }
-    point.position[static_cast<std::size_t>(point.calls)] = p;
-    point.time[static_cast<std::size_t>(point.calls)] = t;
-    ++point.calls;
+    point.newest = point.newest == 2 ? 0 : point.newest + 1;
+    point.position[point.newest] = p;
+    point.time[point.newest] = t;
+    if (point.calls < 3) ++point.calls;
   }
 
   // A point keeps its level while it stays between the limit of that level (above it, a finer one is

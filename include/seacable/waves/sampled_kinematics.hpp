@@ -187,9 +187,10 @@ class SampledPointKinematics final : public MovingPointKinematics {
     double z_finer = 0.0, z_coarser = 0.0;    ///< m: the level holds for z_coarser < z <= z_finer
     double interval = 0.0, rate = 0.0;        ///< s, 1/s: the level's sampling interval and its inverse
     double max_deviation2 = 0.0;              ///< m^2: the square of the level's max_deviation
-    std::array<Eigen::Vector3d, 3> position;  ///< the last calls, newest last
+    std::array<Eigen::Vector3d, 3> position;  ///< the last calls, in a ring
     std::array<double, 3> time{};
-    int calls = 0;  ///< of the last three that are kept (0 to 3)
+    std::size_t newest = 2;  ///< where in the ring the newest call is
+    int calls = 0;           ///< of the last three that are kept (0 to 3)
   };
   /// Where the point is expected at time t, from its kept calls.
   [[nodiscard]] static Eigen::Vector3d predicted(const Point& point, double t);
