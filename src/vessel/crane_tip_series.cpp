@@ -3,8 +3,10 @@
 #include "seacable/vessel/crane_tip_series.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <stdexcept>
 
 #include "seacable/vessel/rao_response.hpp"
@@ -76,14 +78,12 @@ double sample_interval(const waves::WaveComponents& sea, const RaoTable& rao, co
   // error(h) = hermite_constant h^4 sqrt(moment / variance) <= tolerance
   const double longest =
       moment > 0.0 ? std::pow(tolerance / (hermite_constant * std::sqrt(moment / variance)), 0.25) : 1.0;
-  for (int q = 1; q < max_samples_per_second; ++q) {
-    int rest = q;
-    for (const int p : {2, 3, 5})
-      while (rest % p == 0)
-        rest /= p;
-    if (rest == 1 && 1.0 / q <= longest) return 1.0 / q;
-  }
-  return 1.0 / max_samples_per_second;
+  // q >= 1 / longest samples a second, the FFT-friendly count, at most max_samples_per_second (itself
+  // 5-smooth).
+  const double needed = std::min(1.0 / longest, static_cast<double>(max_samples_per_second));
+  const auto q = std::min(waves::five_smooth_at_least(static_cast<std::uint64_t>(std::ceil(needed))),
+                          static_cast<std::uint64_t>(max_samples_per_second));
+  return 1.0 / static_cast<double>(q);
 }
 
 }  // namespace seacable::vessel

@@ -367,13 +367,9 @@ std::pair<WaterMotion, double> AiryPointTracker::with_elevation(std::size_t slot
   if (kept > 0) {
     // The longest waves' depth factors are updated while k |dz| is within the polynomials' range; the
     // shorter ones' (sorted by k) computed afresh, rather than all of them when the shortest is out of it.
-    if (!(waves_.k_[kept - 1] * std::abs(dz) <= tier_limit[3]))
-      kept = static_cast<std::size_t>(std::upper_bound(waves_.k_.begin(),
-                                                       waves_.k_.begin() + static_cast<std::ptrdiff_t>(kept),
-                                                       tier_limit[3] / std::abs(dz)) -
-                                      waves_.k_.begin());
+    // (A walk: each component it passes gets an exp below, which costs more than the step.)
     while (kept > 0 && !(waves_.k_[kept - 1] * std::abs(dz) <= tier_limit[3]))
-      --kept;  // the division's rounding
+      --kept;
     if (kept > 0) depth_terms = terms_for(waves_.k_[kept - 1] * std::abs(dz));
   }
   double *e = e_.data() + slot * n_, *em = em_.data() + slot * n_;

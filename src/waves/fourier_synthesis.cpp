@@ -5,12 +5,26 @@
 #include <fftw3.h>
 
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <unordered_map>
 
 namespace seacable::waves {
+
+std::uint64_t five_smooth_at_least(std::uint64_t n) {
+  std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
+  for (std::uint64_t p2 = 1; p2 < best; p2 *= 2)
+    for (std::uint64_t p3 = p2; p3 < best; p3 *= 3)
+      for (std::uint64_t p5 = p3; p5 < best; p5 *= 5)
+        if (p5 >= n) {
+          best = p5;
+          break;
+        }
+  return best;
+}
+
 namespace {
 /// FFTW's planner (plan creation and destruction) is the one part of FFTW that is not thread-safe.
 std::mutex& planner_mutex() {

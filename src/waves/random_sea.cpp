@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "seacable/waves/dispersion.hpp"
+#include "seacable/waves/fourier_synthesis.hpp"
 
 namespace seacable::waves {
 namespace {
@@ -22,16 +23,7 @@ constexpr double min_grid_points_per_bin = 8.0;
 /// large prime (2721 s = 3 x 907) made FFTW's transform 4x slower than a 5-smooth length. The rounding
 /// lengthens T_rep by at most 6 % above 1000 s.
 double five_smooth_seconds(double seconds) {
-  const auto target = static_cast<std::uint64_t>(std::ceil(seconds));
-  std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
-  for (std::uint64_t p2 = 1; p2 < best; p2 *= 2)
-    for (std::uint64_t p3 = p2; p3 < best; p3 *= 3)
-      for (std::uint64_t p5 = p3; p5 < best; p5 *= 5)
-        if (p5 >= target) {
-          best = p5;
-          break;
-        }
-  return static_cast<double>(best);
+  return static_cast<double>(five_smooth_at_least(static_cast<std::uint64_t>(std::ceil(seconds))));
 }
 
 /// The frequency where the cumulative energy from 0 reaches `target`, by bisection on [0, top].

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <complex>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <vector>
@@ -10,6 +11,10 @@
 #include "seacable/waves/wave_components.hpp"
 
 namespace seacable::waves {
+
+/// The smallest whole number >= n with no prime factor above 5: FFTW's transforms of such lengths are
+/// fast, and a large prime factor (27 210 = 2 3 5 907 points) made one 4x slower.
+[[nodiscard]] std::uint64_t five_smooth_at_least(std::uint64_t n);
 
 /// Synthesises x(n dt) = sum_j Re{c_j exp(i omega_j n dt)}, n = 0 .. count-1, for frequencies that are whole
 /// multiples of 2 pi / repeat_period, with one c2r FFT of N = repeat_period / dt points: O(N log N)
