@@ -302,14 +302,23 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
     if (point.calls < 3) ++point.calls;
   }
 
+  // The point's step: this call's gap, or for a repeated time (an implicit step's iterations) the gap
+  // that led to it. A point whose steps reach its interval gains nothing by sampling and is evaluated
+  // exactly; judged by the gap alone, each step's second iteration (gap 0) refilled its four samples.
+  double step = gap;
+  if (step == 0.0 && point.calls >= 2) {
+    const std::size_t previous = point.newest == 0 ? 2 : point.newest - 1;
+    step = point.time[point.newest] - point.time[previous];
+  }
+
   // A point keeps its level while it stays between the limit of that level (above it, a finer one is
   // needed) and `level_hysteresis` below the next level's limit (there a coarser one will do).
   if (point.level >= 0 && !(p.z() <= point.z_finer && p.z() > point.z_coarser)) point.level = -1;
   if (point.level < 0) {
     const int level = plan_->level_at(p.z() + level_hysteresis);
-    if (gap >= plan_->interval(level)) return exact(slot, p, t);  // steps too long to gain by sampling
+    if (step >= plan_->interval(level)) return exact(slot, p, t);  // steps too long to gain by sampling
     fill(slot, point, level, t);
-  } else if (gap >= point.interval) {
+  } else if (step >= point.interval) {
     point.level = -1;
     return exact(slot, p, t);
   }

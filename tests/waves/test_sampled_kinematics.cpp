@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -257,4 +258,40 @@ TEST_CASE("Near the surface and when time goes back the sampler evaluates exactl
     const auto want = seas.exact.at(deep, t).acceleration;
     CHECK((points->at(0, deep, t).acceleration - want).norm() <= seas.plan->tolerance() * rms);
   }
+}
+
+TEST_CASE(
+    "A node whose steps reach its sampling interval is evaluated exactly through an implicit step's "
+    "iterations",
+    "[waves][sampling]") {
+  // An implicit run calls each node two or more times per step at the same time. A node whose step is at
+  // least its level's interval gains nothing by sampling, so every call after the first step must be
+  // exact, including the repeated ones (which see no time gap): before, each step's second call refilled
+  // the node's four samples, and a node 3 m down in a 0.2 s step cost an exact sum plus four samples a
+  // step. Only the first call fills (it has no step yet).
+  const auto c = jonswap_sea(100.0, 600.0);
+  const Seas seas(c, 1e-3);
+  const double z = -3.0;
+  const double interval = seas.plan->interval(seas.plan->level_at(z + 2.0));
+  const double dt = 1.5 * interval;
+  auto points = seas.sampled.track(1);
+  int calls = 0;
+  for (int i = 0; i <= 400; ++i) {
+    const double t = i * dt;
+    for (int iteration = 0; iteration < 3; ++iteration) {
+      const Eigen::Vector3d p(2.0, 1.0, z + 0.3 * std::sin(0.7 * t) + 1e-4 * iteration);
+      const auto got = points->at(0, p, t);
+      ++calls;
+      if (i == 0) continue;
+      const auto want = seas.exact.at(p, t);
+      const double scale = 1e-9 * (1.0 + want.acceleration.norm());
+      CHECK((got.acceleration - want.acceleration).norm() <= scale);
+      CHECK((got.velocity - want.velocity).norm() <= scale);
+    }
+  }
+  const auto& s = dynamic_cast<const SampledPointKinematics&>(*points);
+  INFO("interval " << interval << " s, step " << dt << " s: samples " << s.sample_count() << ", exact "
+                   << s.exact_count() << " of " << calls << " calls");
+  CHECK(s.sample_count() == 4);
+  CHECK(s.exact_count() == static_cast<std::uint64_t>(calls - 3));
 }

@@ -146,7 +146,8 @@ class SamplingPlan {
 /// calls), so the samples follow the point's path; a call whose position strays from that path by more
 /// than max_deviation re-predicts the sample and, if still off, is evaluated exactly, as is every call
 /// within surface_margin of the free surface, every call whose time step reaches the interval (the steps
-/// are then too coarse to gain) and every call when time goes backwards (the samples are rebuilt). A
+/// are then too coarse to gain; a repeated time counts the step that led to it) and every call when time
+/// goes backwards (the samples are rebuilt). A
 /// point takes the level it would have 2 m higher up; it is re-sampled at once when it rises above its
 /// level's limit, and moves to a coarser level when it sinks 2 m below that one's. Deterministic in the
 /// sequence of calls; one object per run.
