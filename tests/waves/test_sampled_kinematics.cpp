@@ -261,14 +261,15 @@ TEST_CASE("Near the surface and when time goes back the sampler evaluates exactl
 }
 
 TEST_CASE(
-    "A node whose steps reach its sampling interval is evaluated exactly through an implicit step's "
-    "iterations",
+    "A node whose steps reach its sampling interval is evaluated exactly through repeated calls at one "
+    "time",
     "[waves][sampling]") {
-  // An implicit run calls each node two or more times per step at the same time. A node whose step is at
-  // least its level's interval gains nothing by sampling, so every call after the first step must be
-  // exact, including the repeated ones (which see no time gap): before, each step's second call refilled
-  // the node's four samples, and a node 3 m down in a 0.2 s step cost an exact sum plus four samples a
-  // step. Only the first call fills (it has no step yet).
+  // The interface allows several calls per point at the same time (an iterative solver re-evaluating the
+  // water at each iteration; the cable system itself asks once per time). A node whose step is at least
+  // its level's interval gains nothing by sampling, so every call after the first step must be exact,
+  // including the repeated ones (which see no time gap): before, each step's second call refilled the
+  // node's four samples, an exact sum plus four samples a step. Only the first call fills (it has no
+  // step yet).
   const auto c = jonswap_sea(100.0, 600.0);
   const Seas seas(c, 1e-3);
   const double z = -3.0;
