@@ -302,14 +302,11 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
     if (point.calls < 3) ++point.calls;
   }
 
-  // The point's step: this call's gap, or for a repeated time (an implicit step's iterations) the gap
-  // that led to it. A point whose steps reach its interval gains nothing by sampling and is evaluated
-  // exactly; judged by the gap alone, each step's second iteration (gap 0) refilled its four samples.
-  double step = gap;
-  if (step == 0.0 && point.calls >= 2) {
-    const std::size_t previous = point.newest == 0 ? 2 : point.newest - 1;
-    step = point.time[point.newest] - point.time[previous];
-  }
+  // The point's step: the spacing of its last two kept times, so a repeated call at one time counts the
+  // step that led to it (its own gap is 0, which made a node whose steps reach its interval refill its
+  // four samples at every repeat). Such a node gains nothing by sampling and is evaluated exactly.
+  const std::size_t previous = point.newest == 0 ? 2 : point.newest - 1;
+  const double step = point.calls >= 2 ? point.time[point.newest] - point.time[previous] : 0.0;
 
   // A point keeps its level while it stays between the limit of that level (above it, a finer one is
   // needed) and `level_hysteresis` below the next level's limit (there a coarser one will do).
