@@ -147,6 +147,44 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
     truncation_[i].anchor_radius = scale > 0.0 ? std::sqrt(2.0 * anchoring_share * tolerance / scale)
                                                : std::numeric_limits<double>::infinity();
   }
+
+  // The interpolation's gain: the mean of w^4 over each kinematic's variance at the mean depth (not the
+  // trough's: the gain is an average over the sea, and the deeper depth is the likelier). The velocity's
+  // variance is the acceleration's over w^2.
+  gain_moments_.resize(kept_depths + 1);
+  for (std::size_t i = 0; i <= kept_depths; ++i) {
+    const double u = static_cast<double>(i) / static_cast<double>(kept_depths);
+    (void)acceleration_variances(z_bottom_ * u * u, w_h, w_v);
+    std::array<double, 4> m4{}, m6{}, den{};
+    for (std::size_t j = 0; j < n; ++j) {
+      const double w2 = components_[j].omega * components_[j].omega, w4 = w2 * w2;
+      const double h = w_h[j], v = w_v[j];
+      m4[0] += h * w2, m6[0] += h * w4, den[0] += h / w2;  // velocity: weights W / w^2
+      m4[1] += v * w2, m6[1] += v * w4, den[1] += v / w2;
+      m4[2] += h * w4, m6[2] += h * w4 * w2, den[2] += h;
+      m4[3] += v * w4, m6[3] += v * w4 * w2, den[3] += v;
+    }
+    for (std::size_t q = 0; q < 4; ++q) {
+      gain_moments_[i][q][0] = den[q] > 0.0 ? m4[q] / den[q] : 0.0;
+      gain_moments_[i][q][1] = den[q] > 0.0 ? m6[q] / den[q] : 0.0;
+    }
+  }
+}
+
+SamplingPlan::Gain SamplingPlan::gain(double interval, double z) const {
+  const double u = z < 0.0 ? std::min(z / z_bottom_, 1.0) : 0.0;
+  const double x = static_cast<double>(kept_depths) * std::sqrt(u);
+  const auto i = std::min(static_cast<std::size_t>(x), kept_depths - 1);
+  const double f = x - static_cast<double>(i);
+  const double d2 = interval * interval, d4 = d2 * d2;
+  Gain out;
+  for (std::size_t q = 0; q < 4; ++q) {
+    const auto& a = gain_moments_[i][q];
+    const auto& b = gain_moments_[i + 1][q];
+    out.fourth[q] = d4 * ((1.0 - f) * a[0] + f * b[0]);
+    out.sixth[q] = d4 * d2 * ((1.0 - f) * a[1] + f * b[1]);
+  }
+  return out;
 }
 
 double SamplingPlan::trough_stretched(double z) const {
@@ -230,18 +268,18 @@ void SampledPointKinematics::sample(std::size_t slot, Point& point, int k, doubl
   ++samples_;
   const Eigen::Vector3d x = predicted(point, t);
   const auto& truncation = plan_->truncation_at(x.z());
-  const auto [motion, eta] =
-      exact_->with_elevation(slot, x, t, truncation.components, truncation.anchor_radius);
+  const auto taken = exact_->with_elevation(slot, x, t, truncation.components, truncation.anchor_radius);
   auto column = point.samples.col(k);
-  column.segment<3>(0) = motion.velocity.cast<float>();
-  column.segment<3>(3) = motion.acceleration.cast<float>();
-  column(6) = static_cast<float>(eta);
+  column.segment<3>(0) = (taken.motion.velocity - taken.current).cast<float>();
+  column.segment<3>(3) = taken.motion.acceleration.cast<float>();
+  column(6) = static_cast<float>(taken.elevation);
   column.segment<3>(7) = (x - point.origin).cast<float>();
+  column.segment<2>(10) = taken.current.head<2>().cast<float>();
 }
 
 WaterMotion SampledPointKinematics::exact(std::size_t slot, const Eigen::Vector3d& position, double t) {
   ++exact_calls_;
-  return exact_->with_elevation(slot, position, t, SurfacePointKinematics::all_components, 0.0).first;
+  return exact_->with_elevation(slot, position, t, SurfacePointKinematics::all_components, 0.0).motion;
 }
 
 void SampledPointKinematics::fill(std::size_t slot, Point& point, int level, double t) {
@@ -266,10 +304,37 @@ void SampledPointKinematics::refit(Point& point) const {
   // (s^3 + s^2 - 2 s) / 2, -(s^3 + 2 s^2 - s - 2) / 2 and (s^3 + 3 s^2 + 2 s) / 6, collected.
   const auto& f = point.samples;
   auto& c = point.cubic;
-  c.topRows<10>().col(0) = f.col(2);
-  c.topRows<10>().col(1) = f.col(0) / 6.0f - f.col(1) + f.col(2) / 2.0f + f.col(3) / 3.0f;
-  c.topRows<10>().col(2) = (f.col(1) + f.col(3)) / 2.0f - f.col(2);
-  c.topRows<10>().col(3) = (f.col(3) - f.col(0)) / 6.0f + (f.col(1) - f.col(2)) / 2.0f;
+  c.col(0) = f.col(2);
+  c.col(1) = f.col(0) / 6.0f - f.col(1) + f.col(2) / 2.0f + f.col(3) / 3.0f;
+  c.col(2) = (f.col(1) + f.col(3)) / 2.0f - f.col(2);
+  c.col(3) = (f.col(3) - f.col(0)) / 6.0f + (f.col(1) - f.col(2)) / 2.0f;
+  // The cubic's error on a harmonic, to sixth order in w D, its mean over the spectrum at the point's
+  // depth taken out (SamplingPlan::gain): the gain (w D)^4 pi/24 (1 - (w D)^2 (2s^2 + 2s + 1)/6) on the
+  // value and the phase (w D)^4 pi (2s + 1)/60 on its derivative in s, pi = (s+2)(s+1)s(s-1). The
+  // correction is 0 at s = 0 and 1 (the samples), so it is folded into the cubic as s (s - 1)(alpha +
+  // beta s) through its values at s = 1/3 and 2/3: the rest of pi's shape, s(s-1)(s-1/3)(s-2/3), is 1 %
+  // of it, and a call costs what it did. Rows 0-5 (the waves' kinematics; the current is steady).
+  const auto g = plan_->gain(point.interval, point.position[point.newest].z());
+  Eigen::Matrix<float, 6, 1> fourth, sixth;
+  for (const auto& [row, q] : {std::pair{0, 0}, {1, 0}, {2, 1}, {3, 2}, {4, 2}, {5, 3}}) {
+    fourth(row) = static_cast<float>(g.fourth[static_cast<std::size_t>(q)]);
+    sixth(row) = static_cast<float>(g.sixth[static_cast<std::size_t>(q)]);
+  }
+  const auto correction = [&c, &fourth, &sixth](float s) {
+    const float pi = (s + 2.0f) * (s + 1.0f) * s * (s - 1.0f), a = pi / 24.0f,
+                b = a * (2.0f * s * s + 2.0f * s + 1.0f) / 6.0f, phase = pi * (2.0f * s + 1.0f) / 60.0f;
+    const auto k = c.topRows<6>();
+    const Eigen::Matrix<float, 6, 1> value = ((k.col(3) * s + k.col(2)) * s + k.col(1)) * s + k.col(0);
+    const Eigen::Matrix<float, 6, 1> slope = (k.col(3) * (3.0f * s) + k.col(2) * 2.0f) * s + k.col(1);
+    return Eigen::Matrix<float, 6, 1>((a * fourth - b * sixth).cwiseProduct(value) -
+                                      phase * fourth.cwiseProduct(slope));
+  };
+  // s (s - 1)(alpha + beta s) through d1 at 1/3 and d2 at 2/3, where s (s - 1) = -2/9.
+  const Eigen::Matrix<float, 6, 1> d1 = correction(1.0f / 3.0f), d2 = correction(2.0f / 3.0f);
+  const Eigen::Matrix<float, 6, 1> beta = -13.5f * (d2 - d1), alpha = 4.5f * d2 - 9.0f * d1;
+  c.topRows<6>().col(1) -= alpha;
+  c.topRows<6>().col(2) += alpha - beta;
+  c.topRows<6>().col(3) += beta;
   point.submerged = submerged(point);
 }
 
@@ -360,6 +425,7 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
   ++interpolated_;
   WaterMotion out;
   out.velocity = value.segment<3>(0).cast<double>();
+  out.velocity.head<2>() += value.segment<2>(10).cast<double>();
   out.acceleration = value.segment<3>(3).cast<double>();
   return out;
 }

@@ -14,13 +14,14 @@ class TrackedWavesAndCurrent final : public SurfacePointKinematics {
  public:
   TrackedWavesAndCurrent(const AiryWaves& waves, const CurrentField& current, std::size_t points)
       : waves_(waves, points), current_(current) {}
-  std::pair<WaterMotion, double> with_elevation(std::size_t slot, const Eigen::Vector3d& p, double t,
-                                                std::size_t components, double anchor_radius) override {
+  SurfaceSample with_elevation(std::size_t slot, const Eigen::Vector3d& p, double t, std::size_t components,
+                               double anchor_radius) override {
     auto [m, eta] = waves_.with_elevation(slot, p, t, components, anchor_radius);
     if (p.z() > eta) return {WaterMotion{}, eta};
     const Eigen::Vector3d stretched(p.x(), p.y(), std::min(waves_.waves().stretched_z(p.z(), eta), 0.0));
-    m.velocity += current_.at(stretched, t).velocity;
-    return {m, eta};
+    const Eigen::Vector3d current = current_.at(stretched, t).velocity;
+    m.velocity += current;
+    return {m, eta, current};
   }
   void reset(std::size_t points) override { waves_.reset(points); }
 

@@ -19,8 +19,9 @@ TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchan
   // Hs 3 m, Tp 9 s. The sampling tolerance, 1e-3 of the RMS water acceleration, enters the Morison
   // loads linearly (inertia) or nearly so (drag about a larger relative velocity); the tension statistics
   // are smoother still. The reference is the same run with every call evaluated (tolerance 0); the
-  // statistics must agree within the tolerance itself (measured here: the standard deviation 2.2e-4
-  // apart, the others about 1e-6).
+  // statistics must agree within the tolerance itself (measured here: the standard deviation 5.8e-5
+  // apart in the implicit run and 3.5e-4 in the explicit one, the others about 1e-6), the standard
+  // deviation of the implicit run within 0.1 of it (below).
   const double depth = 100.0, tolerance = 1e-3;
   for (const auto& [integrator, duration] :
        {std::pair{model::Integrator::implicit, 200.0}, std::pair{model::Integrator::explicit_, 30.0}}) {
@@ -42,10 +43,17 @@ TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchan
     const auto b = cable::simulate(model, sampled, options);
     REQUIRE(a.status == cable::RunStatus::ok);
     REQUIRE(b.status == cable::RunStatus::ok);
-    INFO(a.integrator << ": Tmax " << a.metrics.top_tension_max << " vs " << b.metrics.top_tension_max);
+    INFO(a.integrator << ": Tmax " << a.metrics.top_tension_max << " vs " << b.metrics.top_tension_max
+                      << ", Tstd " << a.metrics.top_tension_std << " vs " << b.metrics.top_tension_std);
     CHECK_THAT(b.metrics.top_tension_max, WithinRel(a.metrics.top_tension_max, tolerance));
     CHECK_THAT(b.metrics.top_tension_min, WithinRel(a.metrics.top_tension_min, tolerance));
-    CHECK_THAT(b.metrics.top_tension_std, WithinRel(a.metrics.top_tension_std, tolerance));
+    // The standard deviation is the measure that a gain error of the kinematics moves at first order:
+    // the cubic's own (SamplingPlan::gain) moved it by +0.38 of the tolerance in the implicit run. With it
+    // taken out, what is left is the spread of (w D)^4 about its mean, uncorrelated with the kinematics:
+    // 0.06 of the tolerance, measured, so 0.1 here. The explicit record is 30 s, 14 s after the ramp, a
+    // transient in which the rest still shows (0.35 of the tolerance; 0.06 over 200 s): the tolerance.
+    const double std_tolerance = integrator == model::Integrator::implicit ? 0.1 * tolerance : tolerance;
+    CHECK_THAT(b.metrics.top_tension_std, WithinRel(a.metrics.top_tension_std, std_tolerance));
     CHECK_THAT(b.metrics.top_tension_mean, WithinRel(a.metrics.top_tension_mean, tolerance));
     // The waves alone move this line: in still water it hangs still, so the comparison above can fail.
     const auto c = cable::simulate(model, still, options);

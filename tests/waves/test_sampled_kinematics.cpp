@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -36,11 +37,12 @@ struct Seas {
   std::shared_ptr<const AiryWaves> waves;
   std::shared_ptr<const SamplingPlan> plan;
   WavesAndCurrent exact, sampled;
-  Seas(const WaveComponents& c, double tolerance)
-      : waves(std::make_shared<const AiryWaves>(c)),
+  Seas(const WaveComponents& c, double tolerance, Stretching stretching = Stretching::wheeler,
+       const seacable::model::Current& current = {})
+      : waves(std::make_shared<const AiryWaves>(c, stretching)),
         plan(std::make_shared<const SamplingPlan>(c, tolerance)),
-        exact(waves, CurrentField({}, c.depth)),
-        sampled(waves, CurrentField({}, c.depth), plan) {}
+        exact(waves, CurrentField(current, c.depth)),
+        sampled(waves, CurrentField(current, c.depth), plan) {}
 };
 
 /// RMS of the acceleration error and of the exact acceleration along a path, with the sampler's counts.
@@ -163,22 +165,132 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
   }
 }
 
-TEST_CASE("A regular wave interpolated at a fixed point errs as the Lagrange remainder predicts",
+/// The cubic through m-2 .. m+1 of one harmonic of w D = e, at s (unit amplitude, phase 0 at s = 0), and
+/// its derivative in s.
+std::pair<std::complex<double>, std::complex<double>> harmonic_cubic(double e, double s) {
+  const double nodes[4] = {-2.0, -1.0, 0.0, 1.0};
+  std::complex<double> p = 0.0, dp = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    double weight = 1.0, slope = 0.0;  // L_i(s) and L_i'(s)
+    for (int m = 0; m < 4; ++m) {
+      if (m == i) continue;
+      double term = 1.0 / (nodes[i] - nodes[m]);
+      for (int r = 0; r < 4; ++r)
+        if (r != i && r != m) term *= (s - nodes[r]) / (nodes[i] - nodes[r]);
+      slope += term;
+      weight *= (s - nodes[m]) / (nodes[i] - nodes[m]);
+    }
+    const auto f = std::polar(1.0, e * nodes[i]);
+    p += weight * f, dp += slope * f;
+  }
+  return {p, dp};
+}
+
+/// The relative RMS error over s in [0, 1) of the sampler's interpolation of one harmonic at w D = e, as
+/// SampledPointKinematics computes it: the cubic p with the correction (one harmonic: the means of
+/// SamplingPlan::gain are e^4 and e^6 exactly) e^4 pi/24 (1 - e^2 (2s^2 + 2s + 1)/6) p - e^4 pi (2s + 1)/60
+/// p', pi = (s+2)(s+1)s(s-1), folded into the cubic as s (s - 1)(alpha + beta s) through its values at
+/// s = 1/3 and 2/3. Midpoint rule, 4000 points.
+double corrected_harmonic_error(double e) {
+  const double e4 = e * e * e * e;
+  const auto correction = [e, e4](double s) {
+    const auto [p, dp] = harmonic_cubic(e, s);
+    const double pi = (s + 2.0) * (s + 1.0) * s * (s - 1.0);
+    return (e4 * pi / 24.0 - e4 * e * e * pi * (2.0 * s * s + 2.0 * s + 1.0) / 144.0) * p -
+           e4 * pi * (2.0 * s + 1.0) / 60.0 * dp;
+  };
+  const auto d1 = correction(1.0 / 3.0), d2 = correction(2.0 / 3.0);
+  const auto beta = -13.5 * (d2 - d1), alpha = 4.5 * d2 - 9.0 * d1;
+  double sum = 0.0;
+  const int n = 4000;
+  for (int k = 0; k < n; ++k) {
+    const double s = (k + 0.5) / n;
+    const auto value = harmonic_cubic(e, s).first + s * (s - 1.0) * (alpha + beta * s);
+    sum += std::norm(std::polar(1.0, e * s) - value);
+  }
+  return std::sqrt(sum / n);
+}
+
+TEST_CASE("A regular wave interpolated at a fixed point errs as the corrected Lagrange remainder predicts",
           "[waves][sampling]") {
-  // One harmonic: the plan's RMS error model c (w D)^4, c = sqrt(int_0^1 l(s)^2 ds) / 4! (the leading term
-  // of the Lagrange remainder), sets D_0 so that the relative RMS error of the acceleration is the
-  // interpolation's share of the tolerance (one component: nothing is left out). Measured over 500 s (62
-  // periods) at steps incommensurate with D it must come out within 15 %: the terms the model leaves out are
-  // O(w D) relative to it (w D = 0.43 at 1e-3, 0.24 at 1e-4), and measured they add 7 % and 9 %.
+  // One harmonic. The plan's RMS error model c (w D)^4, c = sqrt(int_0^1 l(s)^2 ds) / 4! (the leading term
+  // of the Lagrange remainder), sets D_0 so that the uncorrected cubic's relative RMS error of the
+  // acceleration would be the interpolation's share of the tolerance (one component: nothing is left out).
+  // The sampler takes the remainder's mean gain and phase out, which for one harmonic leaves the O((w D)^7)
+  // rest and what folding the correction into the cubic leaves of it: 1.9 % of the uncorrected error at
+  // w D = 0.43 (tolerance 1e-3), 1.1 % at 0.24 (1e-4).
+  // Measured over 500 s (62 periods) at steps incommensurate with D it must come out within 15 % of that
+  // rest computed from the same formula (corrected_harmonic_error): the samples' single precision (6e-8 of
+  // the amplitude) is the only other error, and adds in quadrature (measured: 1.58229e-5 against
+  // 1.58231e-5 at 1e-3, 9.537e-7 against 9.526e-7 at 1e-4).
+  // Without stretching, so that the kinematics at the fixed point are one harmonic: Wheeler's moves the
+  // point's stretched depth with the elevation, which adds harmonics at 2w of about k a / 2 = 2 % whose
+  // errors, 16 times larger per unit and not taken out at this w, would dominate the rest.
   const auto c = regular_wave(2.0, 8.0, 0.0, 0.3, 100.0, g);
   for (const double tolerance : {1e-3, 1e-4}) {
-    const Seas seas(c, tolerance);
+    const Seas seas(c, tolerance, Stretching::vertical);
     const double d = seas.plan->interval(0);
     const auto r = along(
         seas, [](double) { return Eigen::Vector3d(3.0, 0.0, -10.0); }, d / 37.3, 500.0);
-    INFO("tolerance " << tolerance << " interval " << d);
+    const double expected = corrected_harmonic_error(c.components[0].omega * d);
+    INFO("tolerance " << tolerance << " interval " << d << ": measured " << r.error_rms / r.rms
+                      << ", predicted " << expected);
     CHECK(r.interpolated > 0.99);
-    CHECK_THAT(r.error_rms / r.rms, WithinRel(seas.plan->interpolation_tolerance(), 0.15));
+    CHECK(expected < 0.02 * seas.plan->interpolation_tolerance());
+    CHECK_THAT(r.error_rms / r.rms, WithinRel(expected, 0.15));
+  }
+}
+
+TEST_CASE("Sampled kinematics in an irregular sea carry no gain error", "[waves][sampling]") {
+  // The cubic alone amplifies every harmonic by 0.0264 (w D)^4 on average over the interval, 0.9 of its
+  // RMS error: the sampled kinematics' regression on the exact ones, beta = <e a> / <a a>, came out at
+  // 0.05 to 0.32 of the tolerance at the points below without that correction (tolerance 1e-2, -8 to
+  // -50 m), and a cable's tension standard deviation followed it (+0.35 of the tolerance). With the mean gain
+  // and phase taken out (SamplingPlan::gain), what is left is the spread of (w D)^4 over the spectrum about
+  // its mean, which is uncorrelated with the kinematics to leading order: beta must be under 0.05 of the
+  // tolerance for the velocity and the acceleration (measured 1e-3 to 0.017), while the RMS error stays
+  // within it. The same with a 1 m/s current across the waves: the current is steady, so it must not be
+  // corrected (had it been, the velocity would err by up to 0.04 (w D)^4 of it, here 1.1 tolerance times the
+  // current, 4 to 40 times the waves' velocity RMS); the velocity's error, relative to the waves' part,
+  // must stay within the tolerance.
+  const auto c = jonswap_sea(100.0, 600.0);
+  const double tolerance = 1e-2;
+  const Seas seas(c, tolerance);
+  const Seas with_current(c, tolerance, Stretching::wheeler, {.surface_speed = 1.0, .heading = 1.2});
+  for (const double z : {-8.0, -20.0, -50.0}) {
+    {
+      auto points = with_current.sampled.track(1);
+      double e2 = 0.0, v2 = 0.0;
+      for (int i = 0; i <= 6000; ++i) {
+        const double t = 0.1 * i;
+        const Eigen::Vector3d p(0.0, 0.0, z + 0.3 * std::sin(0.7 * t));
+        const auto exact = with_current.exact.at(p, t);
+        const auto sampled = points->at(0, p, t);
+        const auto waves_only = seas.exact.at(p, t);
+        if (t < 20.0) continue;
+        e2 += (sampled.velocity - exact.velocity).squaredNorm(), v2 += waves_only.velocity.squaredNorm();
+      }
+      INFO("z " << z << " with current: velocity RMS error " << std::sqrt(e2 / v2) << " of the waves'");
+      CHECK(std::sqrt(e2 / v2) < tolerance);
+    }
+    auto points = seas.sampled.track(1);
+    double ev = 0.0, vv = 0.0, ea = 0.0, aa = 0.0, e2 = 0.0;
+    for (int i = 0; i <= 6000; ++i) {
+      const double t = 0.1 * i;
+      const Eigen::Vector3d p(0.06 * std::sin(0.7 * t), 0.0,
+                              z + 0.3 * std::sin(0.7 * t));  // heaving a little
+      const auto exact = seas.exact.at(p, t);
+      const auto sampled = points->at(0, p, t);
+      if (t < 20.0) continue;
+      ev += (sampled.velocity - exact.velocity).dot(exact.velocity), vv += exact.velocity.squaredNorm();
+      ea += (sampled.acceleration - exact.acceleration).dot(exact.acceleration);
+      aa += exact.acceleration.squaredNorm(), e2 += (sampled.acceleration - exact.acceleration).squaredNorm();
+    }
+    INFO("z " << z << ": beta velocity " << ev / vv << ", acceleration " << ea / aa << ", RMS error "
+              << std::sqrt(e2 / aa));
+    CHECK(std::abs(ev / vv) < 0.05 * tolerance);
+    CHECK(std::abs(ea / aa) < 0.05 * tolerance);
+    CHECK(std::sqrt(e2 / aa) < tolerance);
   }
 }
 

@@ -17,6 +17,15 @@
 
 namespace seacable::waves {
 
+/// What a sampler takes at a point: the water's motion (waves and current), the elevation above the
+/// point, and the current's part of the velocity, kept apart because only the waves' part is corrected
+/// for the interpolation's gain (SampledPointKinematics).
+struct SurfaceSample {
+  WaterMotion motion;
+  double elevation = 0.0;                             ///< m
+  Eigen::Vector3d current = Eigen::Vector3d::Zero();  ///< m/s, horizontal
+};
+
 /// The exact kinematics at moving points and the elevation above each (what a sampler samples).
 class SurfacePointKinematics : public MovingPointKinematics {
  public:
@@ -24,12 +33,11 @@ class SurfacePointKinematics : public MovingPointKinematics {
   /// The kinematics summed over the `components` longest waves (at most) and the elevation above the
   /// point (over all of them; the rest from phasors anchored within `anchor_radius` [m] of the point, see
   /// AiryPointTracker).
-  [[nodiscard]] virtual std::pair<WaterMotion, double> with_elevation(std::size_t slot,
-                                                                      const Eigen::Vector3d& position,
-                                                                      double t, std::size_t components,
-                                                                      double anchor_radius) = 0;
+  [[nodiscard]] virtual SurfaceSample with_elevation(std::size_t slot, const Eigen::Vector3d& position,
+                                                     double t, std::size_t components,
+                                                     double anchor_radius) = 0;
   [[nodiscard]] WaterMotion at(std::size_t slot, const Eigen::Vector3d& position, double t) override {
-    return with_elevation(slot, position, t, all_components, 0.0).first;
+    return with_elevation(slot, position, t, all_components, 0.0).motion;
   }
 };
 
@@ -105,6 +113,21 @@ class SamplingPlan {
     double anchor_radius = 0.0;
   };
   [[nodiscard]] const Truncation& truncation_at(double z) const { return truncation_[table_index(z)]; }
+  /// The interpolation's error to take out at a point at mean depth z [m] sampled every `interval` [s]:
+  /// the mean of (w D)^4 and (w D)^6 over the variance of each kinematic there, {velocity_h, velocity_v,
+  /// acceleration_h, acceleration_v}, linear between table depths.
+  /// The cubic over m-2 .. m+1 gives, on a harmonic f of frequency w, f (1 + E) with E = -(w D)^4 pi / 4!
+  /// + i (w D)^5 pi (2s + 1) / 60 + (w D)^6 pi (2s^2 + 2s + 1) / 144 + ..., pi = (s+2)(s+1)s(s-1) <= 0 on
+  /// [0, 1] (the sums of the Lagrange weights times (s_i - s)^k). The leading term is a gain of one sign
+  /// over the whole interval, not a noise: left alone, it amplifies the kinematics by 0.0264 (w D)^4 on
+  /// average (0.9 of the error's RMS), and a cable's tension standard deviation followed it (+0.35 of the
+  /// tolerance, in every sea tried). The sampler takes E out with these means, the phase term as (w D)^4
+  /// times the cubic's derivative in s; what is left is the spread of (w D)^4 about its mean, uncorrelated
+  /// with the kinematics to leading order.
+  struct Gain {
+    std::array<double, 4> fourth{}, sixth{};
+  };
+  [[nodiscard]] Gain gain(double interval, double z) const;
   /// The acceleration variance (the larger of horizontal and vertical) of all but the `kept` longest
   /// components, relative to all of them, at stretched depth zs.
   [[nodiscard]] double truncated_share(std::size_t kept, double zs) const;
@@ -126,6 +149,9 @@ class SamplingPlan {
   static constexpr std::size_t kept_depths = 128;
   double z_bottom_ = 0.0;
   std::vector<Truncation> truncation_;
+  /// The mean of w^4 and w^6 over each kinematic's variance (as gain()), at the depths of truncation_
+  /// but not raised to a trough: the gain is an average over the sea.
+  std::vector<std::array<std::array<double, 2>, 4>> gain_moments_;
   [[nodiscard]] double trough_stretched(double z) const;
   /// The acceleration variance of each component at stretched depth zs, with the horizontal (cosh) and
   /// the vertical (sinh) depth factor, and their totals.
@@ -167,13 +193,14 @@ class SampledPointKinematics final : public MovingPointKinematics {
   [[nodiscard]] std::uint64_t reprediction_count() const noexcept { return repredictions_; }
 
  private:
-  /// A sample's column: velocity (rows 0-2), acceleration (3-5), elevation (6), position relative to the
-  /// point's origin (7-9). Single precision: it rounds at 6e-8 relative, far inside any tolerance allowed
-  /// (min_tolerance), and halves the point's memory, which is what the interpolation's cost follows (an
-  /// explicit step does little else per node: 23 -> 19 ns per call).
-  using Samples = Eigen::Matrix<float, 10, 4>;
+  /// A sample's column: the waves' velocity (rows 0-2) and acceleration (3-5), elevation (6), position
+  /// relative to the point's origin (7-9) and the current's velocity (10-11, horizontal). Single precision:
+  /// it rounds at 6e-8 relative, far inside any tolerance allowed (min_tolerance), and halves the point's
+  /// memory, which is what the interpolation's cost follows (an explicit step does little else per node: 23
+  /// -> 19 ns per call).
+  using Samples = Eigen::Matrix<float, 12, 4>;
   /// The cubic through the samples in powers of s = t / D - m: value(s) = c0 + s (c1 + s (c2 + s c3)),
-  /// the samples' rows padded to 12 (three SSE vectors a column). A call evaluates it by Horner's rule;
+  /// the samples' 12 rows (three SSE vectors a column). A call evaluates it by Horner's rule;
   /// it is refitted only when the samples change (every few calls of an implicit run, every few hundred of
   /// an explicit one), which makes an interpolated call about 6 ns cheaper than weighting the samples.
   using Cubic = Eigen::Matrix<float, 12, 4>;
