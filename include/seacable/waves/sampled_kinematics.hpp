@@ -42,7 +42,8 @@ class SurfacePointKinematics : public MovingPointKinematics {
 };
 
 /// How often the kinematics of a sea must be sampled at each depth for a tolerance `tolerance`: the RMS
-/// error of cubic interpolation in time of the water acceleration, relative to its RMS at that depth.
+/// error of cubic interpolation in time of the water acceleration, relative to its RMS at that depth
+/// (the error of the plain cubic, which bounds that of the corrected one the sampler uses, see gain()).
 /// Cubic Lagrange interpolation through samples at m-2, m-1, m, m+1 (interval D) errs on a harmonic of
 /// frequency w and amplitude A at s = t / D - m in [0, 1) by l(s) / 4! (w D)^4 A to leading order, l(s) =
 /// (s+2)(s+1)s(s-1) (the Lagrange remainder): at most 0.039 (w D)^4 A (s = 1/2), and in the mean square over
@@ -167,7 +168,8 @@ class SamplingPlan {
 };
 
 /// Samples the exact kinematics of each point on a global time grid of its level's interval and
-/// interpolates them (cubic Lagrange over the samples m-2 .. m+1) for the times in between. The future
+/// interpolates them (cubic Lagrange over the samples m-2 .. m+1, its mean gain and phase error over the
+/// spectrum taken out: SamplingPlan::gain) for the times in between. The future
 /// sample m+1 is taken where the point is predicted to be (quadratic extrapolation of its last three
 /// calls), so the samples follow the point's path; a call whose position strays from that path by more
 /// than max_deviation re-predicts the sample and, if still off, is evaluated exactly, as is every call
