@@ -18,8 +18,6 @@ namespace {
 /// level's limit or sinks this far below the next level's, so that a point heaving about a limit is not
 /// re-sampled at every crossing [m].
 constexpr double level_hysteresis = 2.0;
-/// The elevation's standard deviations by which a point's depth is raised before its level is chosen.
-constexpr double trough_deviations = 3.0;
 
 /// Acceleration variances (a w^2 f)^2 of each component with the horizontal (cosh, into h) and vertical
 /// (sinh, into v) depth factors f at stretched depth zs, from decaying exponentials only: cosh and sinh of
@@ -342,7 +340,8 @@ bool SampledPointKinematics::submerged(const Point& point) const {
   const auto& samples = point.samples;
   return ((samples.row(9).array() - samples.row(6).array()).cast<double>() + point.origin.z() <=
           -plan_->surface_margin())
-      .all();
+             .all() &&
+         (samples.row(6).array().cast<double>() >= -plan_->deepest_trough()).all();
 }
 
 WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& p, double t) {
@@ -418,8 +417,10 @@ WaterMotion SampledPointKinematics::at(std::size_t slot, const Eigen::Vector3d& 
     if ((offset - value.segment<3>(7).cast<double>()).squaredNorm() > point.max_deviation2)
       return exact(slot, p, t);
   }
-  // Interpolate only well under the surface: nearer, the surface may cross the point between samples.
-  if (!point.submerged || p.z() > static_cast<double>(value(6)) - plan_->surface_margin())
+  // Interpolate only well under the surface (nearer, the surface may cross the point between samples)
+  // and under a trough no deeper than the plan allows for.
+  const auto eta = static_cast<double>(value(6));
+  if (!point.submerged || p.z() > eta - plan_->surface_margin() || eta < -plan_->deepest_trough())
     return exact(slot, p, t);
 
   ++interpolated_;

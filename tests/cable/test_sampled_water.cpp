@@ -60,3 +60,36 @@ TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchan
     CHECK(c.metrics.top_tension_std < 0.1 * a.metrics.top_tension_std);
   }
 }
+
+TEST_CASE("Sampled wave kinematics leave a cable's minimum tension under a deep trough unchanged",
+          "[cable][waves]") {
+  // The same wire, fairlead held, in a JONSWAP sea of Hs 6 m, Tp 11 s whose deepest trough (6.4 m, 4.2
+  // sigma, at 572 s) uncovers the top node (at -5 m) and sets the minimum tension. Interpolated through it,
+  // at tolerance 1e-2, the minimum moved by 35 N (6.2e-3, 0.28 of the tension's standard deviation);
+  // evaluated exactly there (SamplingPlan::deepest_trough), by 0.1 N. The minimum and the standard
+  // deviation must agree with the all-exact run within 0.1 of the tolerance (measured: the minimum
+  // 2.3e-5 apart, 6.2e-3 before the rule; the standard deviation 2.3e-4, 1.2e-3 before).
+  const double depth = 100.0, duration = 600.0, tolerance = 1e-2;
+  waves::Discretisation d;
+  d.duration = duration;
+  const waves::RandomSea sea(std::make_shared<waves::Jonswap>(6.0, 11.0), waves::Spreading(), 0.0, d, depth,
+                             9.80665);
+  const auto components = sea.realise({2, 0, 0, 0});
+  const auto airy = std::make_shared<const waves::AiryWaves>(components);
+  const waves::WavesAndCurrent exact(airy, waves::CurrentField({}, depth));
+  const waves::WavesAndCurrent sampled(airy, waves::CurrentField({}, depth),
+                                       std::make_shared<const waves::SamplingPlan>(components, tolerance));
+  const waves::StillWater still;
+  const cable::SimulateOptions options{.record_series = false, .steady_water = &still};
+  auto model = bench::benchmark_case(50, model::Integrator::implicit, std::nullopt, duration);
+  model.points[1].kind = model::PointKind::fixed;
+  model.points[1].motion.reset();
+  const auto a = cable::simulate(model, exact, options);
+  const auto b = cable::simulate(model, sampled, options);
+  REQUIRE(a.status == cable::RunStatus::ok);
+  REQUIRE(b.status == cable::RunStatus::ok);
+  INFO("Tmin " << a.metrics.top_tension_min << " vs " << b.metrics.top_tension_min << ", Tstd "
+               << a.metrics.top_tension_std << " vs " << b.metrics.top_tension_std);
+  CHECK_THAT(b.metrics.top_tension_min, WithinRel(a.metrics.top_tension_min, 0.1 * tolerance));
+  CHECK_THAT(b.metrics.top_tension_std, WithinRel(a.metrics.top_tension_std, 0.1 * tolerance));
+}

@@ -294,6 +294,46 @@ TEST_CASE("Sampled kinematics in an irregular sea carry no gain error", "[waves]
   }
 }
 
+TEST_CASE("Under a trough deeper than the plan allows for the sampler evaluates exactly",
+          "[waves][sampling]") {
+  // Wheeler stretching lifts a point's stretched depth in a trough into the short waves and modulates
+  // them; the levels allow for a trough of 3 sigma. A point at -13.2 m in a JONSWAP sea of Hs 6 m,
+  // Tp 11 s (this realisation has a 4.2 sigma trough at 572 s): every call under a deeper trough must
+  // equal the exact one (to the tracked sums' rounding), and the largest error of any call must stay
+  // within 6 tolerances of the record's RMS acceleration. Measured: 4.4 (in a trough of 2 to 3 sigma),
+  // where interpolating through the 4.2 sigma trough erred by 10.8; without stretching 0.7.
+  seacable::waves::Discretisation d;
+  d.duration = 600.0;
+  const RandomSea sea(std::make_shared<Jonswap>(6.0, 11.0), Spreading(), 0.0, d, 100.0, 9.80665);
+  const auto c = sea.realise({2, 0, 0, 0});
+  const double tolerance = 1e-2;
+  const Seas seas(c, tolerance);
+  auto points = seas.sampled.track(1);
+  const Eigen::Vector3d p(-5.0, 0.0, -13.2);
+  double a2 = 0.0, worst = 0.0, deepest = 0.0;
+  int deep_calls = 0;
+  for (int i = 0; i <= 6000; ++i) {
+    const double t = 0.1 * i;
+    const auto exact = seas.exact.at(p, t);
+    const auto sampled = points->at(0, p, t);
+    const double e = (sampled.acceleration - exact.acceleration).norm();
+    const double eta = seas.waves->elevation(p.x(), p.y(), t);
+    deepest = std::min(deepest, eta);
+    if (eta < -seas.plan->deepest_trough() - 0.05) {  // clear of the interpolated elevation's error
+      ++deep_calls;
+      CHECK(e <= 1e-9 * exact.acceleration.norm());
+    }
+    if (t < 20.0) continue;
+    a2 += exact.acceleration.squaredNorm(), worst = std::max(worst, e);
+  }
+  const double rms = std::sqrt(a2 / 5800.0);
+  INFO("deepest trough " << deepest << " m, calls under the deepest allowed " << deep_calls
+                         << ", largest error " << worst / rms << " of the RMS");
+  CHECK(deepest < -4.0 * 6.0 / 4.0);  // the case holds a 4 sigma trough
+  CHECK(deep_calls >= 5);
+  CHECK(worst <= 6.0 * tolerance * rms);
+}
+
 TEST_CASE("Sampled kinematics at moving nodes of a spread sea stay within the tolerance",
           "[waves][sampling]") {
   // Nodes of a line in 100 m, 30 m and deep water, a fraction of the depth (60 m for deep water) giving

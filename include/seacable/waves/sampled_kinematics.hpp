@@ -78,6 +78,9 @@ class SamplingPlan {
   static constexpr double min_tolerance = 1e-5;
   /// Shares of the tolerance given to the interpolation and to leaving out the short waves.
   static constexpr double interpolation_share = 0.85, truncation_share = 0.4, anchoring_share = 0.3;
+  /// The elevation's standard deviations by which a point's depth is raised before its level and its
+  /// components are chosen: the trough the plan allows for.
+  static constexpr double trough_deviations = 3.0;
 
   /// `tolerance` >= min_tolerance; the sea must have at least one component.
   SamplingPlan(const WaveComponents& sea, double tolerance);
@@ -100,6 +103,13 @@ class SamplingPlan {
   /// A point and its samples must be this far under the free surface to be interpolated; nearer, the
   /// surface may cross it between samples [m].
   [[nodiscard]] double surface_margin() const { return surface_margin_; }
+  /// The deepest trough the levels and the truncation allow for (3 sigma of the elevation) [m]: a point
+  /// under a deeper one, or with a sample under one, is evaluated exactly. Under Wheeler stretching a
+  /// trough lifts a point's stretched depth into the short waves, whose kinematics it also modulates;
+  /// past the trough the plan assumed, the interpolation erred by up to 10 times the tolerance (4
+  /// sigma, Hs 6 m), and at tolerance 1e-2 a cable's minimum tension moved by 0.28 of its standard
+  /// deviation there (35 N; 1 N evaluated exactly). Such troughs hold 0.13 % of the time.
+  [[nodiscard]] double deepest_trough() const { return trough_deviations * sigma_eta_; }
   [[nodiscard]] double tolerance() const { return tolerance_; }
   /// What the levels are set for: interpolation_share x tolerance.
   [[nodiscard]] double interpolation_tolerance() const { return interpolation_share * tolerance_; }
