@@ -146,9 +146,9 @@ SamplingPlan::SamplingPlan(const WaveComponents& sea, double tolerance)
                                                : std::numeric_limits<double>::infinity();
   }
 
-  // The interpolation's gain: the mean of w^4 over each kinematic's variance at the mean depth (not the
-  // trough's: the gain is an average over the sea, and the deeper depth is the likelier). The velocity's
-  // variance is the acceleration's over w^2.
+  // The interpolation's gain: the means of w^4 and w^6 over each kinematic's variance at the mean depth,
+  // not under the trough the levels assume: the gain is an average over the sea. The velocity's variance
+  // is the acceleration's over w^2.
   gain_moments_.resize(kept_depths + 1);
   for (std::size_t i = 0; i <= kept_depths; ++i) {
     const double u = static_cast<double>(i) / static_cast<double>(kept_depths);

@@ -222,7 +222,9 @@ class SampledPointKinematics final : public MovingPointKinematics {
     Samples samples = Samples::Zero();
     Cubic cubic = Cubic::Zero();
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< m: where the point was when it was filled
-    bool submerged = false;                   ///< every sample's position is surface_margin under its surface
+    /// Every sample's position is surface_margin under its surface, and no sample is under a trough
+    /// deeper than SamplingPlan::deepest_trough.
+    bool submerged = false;
     bool repredicted = false;                 ///< the future sample was re-predicted in this interval
     double z_finer = 0.0, z_coarser = 0.0;    ///< m: the level holds for z_coarser < z <= z_finer
     double interval = 0.0, rate = 0.0;        ///< s, 1/s: the level's sampling interval and its inverse
@@ -237,7 +239,8 @@ class SampledPointKinematics final : public MovingPointKinematics {
   /// Takes sample `k` of the point at its predicted position at time t.
   void sample(std::size_t slot, Point& point, int k, double t);
   void fill(std::size_t slot, Point& point, int level, double t);
-  /// Refits the point's cubic to its samples and rechecks that they are all under the surface.
+  /// Refits the point's cubic to its samples and rechecks that they are all under the surface and none
+  /// under too deep a trough.
   void refit(Point& point) const;
   [[nodiscard]] bool submerged(const Point& point) const;
   WaterMotion exact(std::size_t slot, const Eigen::Vector3d& position, double t);
