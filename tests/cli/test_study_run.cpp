@@ -170,19 +170,22 @@ TEST_CASE("a study killed at any moment resumes to the tables of an uninterrupte
 TEST_CASE("SIGTERM stops a study cleanly: what finished is on disk, and resume completes it",
           "[cli][study][slow]") {
   ScratchDirectory scratch;
-  // 1200 s runs on one thread: about 0.2 s each here, some 5 s for the 24, so the signal at 0.9 s comes
-  // with runs done and runs left on any machine up to several times faster than this one.
+  // 1200 s runs on one thread: about 0.2 s each here, some 5 s for the 24. The signal comes when the log
+  // reports the first run done (a progress line follows each delivered run's row), not after a fixed
+  // time: on a loaded machine none had finished at 0.9 s. Runs are left on any machine up to several
+  // times faster than this one.
   const auto study = study_copy(scratch.path, "1200.0");
   const auto out = scratch.path / "stopped.h5";
-  const pid_t pid =
-      spawn({"run", study.string(), "--threads", "1", "-o", out.string()}, scratch.path / "log.txt");
-  std::this_thread::sleep_for(std::chrono::milliseconds(900));
+  const auto log = scratch.path / "log.txt";
+  const pid_t pid = spawn({"run", study.string(), "--threads", "1", "-o", out.string()}, log);
+  for (int i = 0; i < 3000 && slurp(log).find("runs done") == std::string::npos; ++i)  // 60 s at most
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ::kill(pid, SIGTERM);
   const int status = wait_status(pid);
   const auto partial = io::ResultsFile::partial_path_for(out);
   REQUIRE(!fs::exists(out));  // it was stopped, not finished
   CHECK(status == 1);         // stopped, not failed: the log says how to continue
-  CHECK_THAT(slurp(scratch.path / "log.txt"), Catch::Contains("--resume"));
+  CHECK_THAT(slurp(log), Catch::Contains("--resume"));
   REQUIRE(fs::exists(partial));
   const auto rows = run_table(partial);  // readable, with the runs that finished
   const auto done =
