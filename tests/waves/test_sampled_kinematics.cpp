@@ -329,7 +329,8 @@ TEST_CASE("Under a trough deeper than the plan allows for the sampler evaluates 
   const double rms = std::sqrt(a2 / 5800.0);
   INFO("deepest trough " << deepest << " m, calls under the deepest allowed " << deep_calls
                          << ", largest error " << worst / rms << " of the RMS");
-  CHECK(deepest < -4.0 * 6.0 / 4.0);  // the case holds a 4 sigma trough
+  const double sigma = 6.0 / 4.0;  // of the elevation: Hs / 4
+  CHECK(deepest < -4.0 * sigma);   // the case holds a 4 sigma trough
   CHECK(deep_calls >= 5);
   CHECK(worst <= 6.0 * tolerance * rms);
 }
