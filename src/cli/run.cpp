@@ -19,6 +19,7 @@
 #include "seacable/study/executor.hpp"
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
+#include "seacable/study/slice.hpp"
 #include "study_summary.hpp"
 
 namespace seacable::cli {
@@ -37,6 +38,7 @@ struct Options {
   bool dry_run = false;
   bool quiet = false;
   int threads = 0;
+  std::optional<study::Slice> slice;  ///< --slice K/N: only the K-th of N blocks of runs (a job array's task)
 };
 
 /// A progress bar on a terminal, a log line every few seconds otherwise.
@@ -106,6 +108,14 @@ int run_study(const Options& o, const Invocation& invocation) {
     std::printf("  estimated cost: %.3g s per run, %.3g core-hours; %.3g min on %d rank(s) x %d thread(s)\n",
                 run_cost, core_seconds / 3600.0, core_seconds / 60.0 / (mpi.size() * threads), mpi.size(),
                 threads);
+    if (o.slice) {
+      const auto first = o.slice->first(plan.runs()), end = o.slice->end(plan.runs());
+      std::printf(
+          "  slice %lld/%lld: runs %lld to %lld (%lld runs, %.3g min on %d rank(s) x %d thread(s))\n",
+          static_cast<long long>(o.slice->index), static_cast<long long>(o.slice->count),
+          static_cast<long long>(first), static_cast<long long>(end - 1), static_cast<long long>(end - first),
+          run_cost * static_cast<double>(end - first) / 60.0 / (mpi.size() * threads), mpi.size(), threads);
+    }
     std::fflush(stdout);
   }
   if (o.dry_run) return exit_ok;
@@ -122,7 +132,7 @@ int run_study(const Options& o, const Invocation& invocation) {
         std::printf("  %s is complete already; nothing to resume\n", o.output.c_str());
         opened = 2;
       } else if (o.resume && std::filesystem::exists(io::ResultsFile::partial_path_for(final_path))) {
-        results.emplace(io::StudyResults::resume(final_path, input, plan));
+        results.emplace(io::StudyResults::resume(final_path, input, plan, o.slice));
         pending = results->pending_runs();
         std::printf("  resuming: %lld of %lld runs on disk, %zu to run\n",
                     static_cast<long long>(results->progress().done()), static_cast<long long>(plan.runs()),
@@ -131,7 +141,7 @@ int run_study(const Options& o, const Invocation& invocation) {
         const io::Provenance provenance{
             input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "", start_time,
             mpi.size(), threads};
-        results.emplace(io::StudyResults::create(final_path, provenance, input, plan));
+        results.emplace(io::StudyResults::create(final_path, provenance, input, plan, o.slice));
         pending = results->pending_runs();
       }
     } catch (const io::ResultsError& e) {
@@ -155,7 +165,9 @@ int run_study(const Options& o, const Invocation& invocation) {
   for (const auto id : pending)
     runs.push_back(plan.run(id));
 
-  Progress progress(lead && results ? results->progress().done() : 0, plan.runs(), o.quiet);
+  const std::int64_t planned =
+      o.slice ? o.slice->end(plan.runs()) - o.slice->first(plan.runs()) : plan.runs();
+  Progress progress(lead && results ? results->progress().done() : 0, planned, o.quiet);
   study::ExecutorOptions options;
   options.threads = threads;
   options.stop_requested = [] { return stop_signal.load(); };
@@ -171,9 +183,19 @@ int run_study(const Options& o, const Invocation& invocation) {
               summary.seconds > 0 ? 100.0 * summary.driver_seconds / summary.seconds : 0.0);
   if (summary.stopped) {
     std::printf("  stopped by a signal: %lld of %lld runs are on disk in %s; continue with --resume\n",
-                static_cast<long long>(results->progress().done()), static_cast<long long>(plan.runs()),
+                static_cast<long long>(results->progress().done()), static_cast<long long>(planned),
                 io::ResultsFile::partial_path_for(o.output).c_str());
     return exit_failure;
+  }
+  if (o.slice) {
+    results->finish_slice();
+    const auto& p = results->progress();
+    std::printf(
+        "  slice %lld/%lld complete: %lld ok, %lld failed, in %s\n"
+        "  when every slice is complete: seacable merge %s SLICE_FILES... -o RESULTS.h5\n",
+        static_cast<long long>(o.slice->index), static_cast<long long>(o.slice->count),
+        static_cast<long long>(p.ok), static_cast<long long>(p.failed), o.output.c_str(), o.file.c_str());
+    return p.ok == 0 && p.failed > 0 ? exit_failure : exit_ok;
   }
   results->finish(input, plan,
                   [&](const study::RunSpec& spec) { return io::rerun_with_series(input, plan, spec); });
@@ -198,10 +220,22 @@ Action add_run(CLI::App& app, const Invocation& invocation) {
   command->add_option("--threads", options->threads, "Worker threads per rank (default: OMP_NUM_THREADS)")
       ->check(CLI::Range(1, 4096));
   command->add_flag("-q,--quiet", options->quiet, "No progress display");
-  return [options, invocation]() -> int {
+  auto slice_text = std::make_shared<std::string>();
+  command->add_option("--slice", *slice_text,
+                      "Run only the K-th of N equal blocks of the plan's runs (a job array's task), into its "
+                      "own file; `seacable merge` joins the N files");
+  return [options, invocation, slice_text]() -> int {
     if (options->output.empty() && !options->dry_run) {
       std::cerr << "seacable run: -o/--output is required (unless --dry-run)\n";
       return int{exit_input_error};
+    }
+    if (!slice_text->empty()) {
+      options->slice = study::parse_slice(*slice_text);
+      if (!options->slice) {
+        std::cerr << "seacable run: --slice: '" << *slice_text
+                  << "' is not K/N with whole numbers 1 <= K <= N (e.g. --slice 2/8)\n";
+        return int{exit_input_error};
+      }
     }
     return run_study(*options, invocation);
   };

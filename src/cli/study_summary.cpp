@@ -94,6 +94,15 @@ void print_study_summary(const std::filesystem::path& results, std::ostream& out
       failed += r.status == static_cast<std::int32_t>(study::RunState::failed);
     }
   }
+  if (s.has_attribute("slice_count")) {  // one job's share of a job array: runs only, no statistics yet
+    const std::int64_t first = s.int_attribute("slice_first"), end = s.int_attribute("slice_end");
+    out << "  slice " << s.int_attribute("slice_index") << "/" << s.int_attribute("slice_count") << ", runs "
+        << first << " to " << end - 1 << ", "
+        << (s.int_attribute("slice_complete") != 0 ? "complete" : "INCOMPLETE (resume with --resume)") << ": "
+        << ok << " ok, " << failed << " failed, " << end - first - ok - failed
+        << " not run; the case statistics come with `seacable merge`\n";
+    return;
+  }
   out << "  " << (complete ? "complete" : "INCOMPLETE (resume with --resume)") << ": " << ok << " ok, "
       << failed << " failed, " << runs - ok - failed << " not run\n";
   if (!complete) return;

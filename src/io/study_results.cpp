@@ -143,7 +143,8 @@ std::string study_digest(const StudyInput& input, const study::Plan& plan) {
 StudyResults::StudyResults(ResultsFile file) : file_(std::move(file)), last_flush_(now_seconds()) {}
 
 StudyResults StudyResults::create(const std::filesystem::path& output, const Provenance& provenance,
-                                  const StudyInput& input, const study::Plan& plan) {
+                                  const StudyInput& input, const study::Plan& plan,
+                                  std::optional<study::Slice> slice) {
   ResultsFile file(output, provenance);
   auto group = file.root().create_group("study");
   const study::Study& s = input.study;
@@ -163,6 +164,13 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
     paths.push_back(f.path);
   group.set_attribute("factors", std::span<const std::string>(paths));
   group.set_attribute("complete", std::int64_t{0});
+  if (slice) {
+    group.set_attribute("slice_index", slice->index);
+    group.set_attribute("slice_count", slice->count);
+    group.set_attribute("slice_first", slice->first(plan.runs()));
+    group.set_attribute("slice_end", slice->end(plan.runs()));
+    group.set_attribute("slice_complete", std::int64_t{0});
+  }
 
   // The design points: numbers in a matrix (NaN where a factor takes a word), and all as text.
   const auto designs = static_cast<std::size_t>(plan.designs());
@@ -205,13 +213,15 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
   file.flush();
   StudyResults results(std::move(file));
   results.progress_.runs = plan.runs();
-  results.pending_.resize(static_cast<std::size_t>(plan.runs()));
-  std::iota(results.pending_.begin(), results.pending_.end(), std::int64_t{0});
+  const std::int64_t first = slice ? slice->first(plan.runs()) : 0;
+  const std::int64_t end = slice ? slice->end(plan.runs()) : plan.runs();
+  results.pending_.resize(static_cast<std::size_t>(end - first));
+  std::iota(results.pending_.begin(), results.pending_.end(), first);
   return results;
 }
 
 StudyResults StudyResults::resume(const std::filesystem::path& output, const StudyInput& input,
-                                  const study::Plan& plan) {
+                                  const study::Plan& plan, std::optional<study::Slice> slice) {
   const auto partial = ResultsFile::partial_path_for(output);
   if (!std::filesystem::exists(partial))
     throw ResultsError("cannot resume: there is no '" + partial.string() +
@@ -223,18 +233,33 @@ StudyResults StudyResults::resume(const std::filesystem::path& output, const Stu
     throw ResultsError("cannot resume '" + partial.string() + "': it was written by another study (digest " +
                        digest + ", this study's is " + study_digest(input, plan) +
                        "); the input changed since. Run without --resume to start afresh");
+  const auto on_disk = group.has_attribute("slice_count")
+                           ? std::optional<study::Slice>(study::Slice{group.int_attribute("slice_index"),
+                                                                      group.int_attribute("slice_count")})
+                           : std::nullopt;
+  const auto text = [](const std::optional<study::Slice>& s) {
+    return s ? "slice " + std::to_string(s->index) + "/" + std::to_string(s->count)
+             : std::string("whole study");
+  };
+  if (on_disk.has_value() != slice.has_value() ||
+      (slice && (slice->index != on_disk->index || slice->count != on_disk->count)))
+    throw ResultsError("cannot resume '" + partial.string() + "': it holds the " + text(on_disk) +
+                       ", not the " + text(slice) + " asked for");
+  const std::int64_t first = slice ? slice->first(plan.runs()) : 0;
+  const std::int64_t end = slice ? slice->end(plan.runs()) : plan.runs();
   StudyResults results(std::move(file));
   results.progress_.runs = plan.runs();
   // One pass over the run table, in blocks: what is done, and what is left.
   const auto table = group.open_row_table("runs", run_row_type());
   const std::uint64_t block = 4096;
-  for (std::uint64_t first = 0; first < table.rows(); first += block) {
-    const auto rows = table.read(first, std::min(block, table.rows() - first));
+  for (std::uint64_t first_row = 0; first_row < table.rows(); first_row += block) {
+    const auto rows = table.read(first_row, std::min(block, table.rows() - first_row));
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto state = static_cast<study::RunState>(rows[i].status);
       if (state == study::RunState::ok) ++results.progress_.ok;
       if (state == study::RunState::failed) ++results.progress_.failed;
-      if (state == study::RunState::pending) results.pending_.push_back(static_cast<std::int64_t>(first + i));
+      const auto id = static_cast<std::int64_t>(first_row + i);
+      if (state == study::RunState::pending && id >= first && id < end) results.pending_.push_back(id);
     }
   }
   return results;
@@ -269,6 +294,15 @@ void StudyResults::flush() {
   write_buffer();
   file_->flush();
   last_flush_ = now_seconds();
+}
+
+void StudyResults::finish_slice() {
+  flush();
+  auto group = file_->root().open_group("study");
+  group.set_attribute("slice_complete", std::int64_t{1});
+  group.set_attribute("runs_ok", progress_.ok);
+  group.set_attribute("runs_failed", progress_.failed);
+  file_->commit();
 }
 
 void StudyResults::finish(const StudyInput& input, const study::Plan& plan,

@@ -245,3 +245,62 @@ TEST_CASE("info summarises a study's results file and exports its case table as 
     ++rows;
   CHECK(rows == 4);
 }
+
+TEST_CASE("slices of a study, merged, give the tables of one uninterrupted run", "[cli][study]") {
+  ScratchDirectory scratch;
+  const auto study = study_copy(scratch.path, "30.0");
+  const auto reference = scratch.path / "whole.h5";
+  REQUIRE(
+      run("run '" + study.string() + "' -q --threads 2 -o '" + reference.string() + "'", scratch).status ==
+      0);
+  // 24 runs in 5 slices: blocks of 4 or 5 runs, which cut cases (of 6 runs) apart.
+  std::string files;
+  for (int k = 1; k <= 5; ++k) {
+    const auto file = scratch.path / ("slice" + std::to_string(k) + ".h5");
+    const auto o = run("run '" + study.string() + "' -q --threads 2 --slice " + std::to_string(k) +
+                           "/5 -o '" + file.string() + "'",
+                       scratch);
+    INFO(o.out << o.err);
+    REQUIRE(o.status == 0);
+    CHECK_THAT(o.out, Catch::Contains("slice " + std::to_string(k) + "/5 complete"));
+    const auto rows = run_table(file);
+    const auto done =
+        std::count_if(rows.begin(), rows.end(), [](const study::RunRow& r) { return r.status != 0; });
+    CHECK(done == 24 * k / 5 - 24 * (k - 1) / 5);  // study::Slice's block: [N (K-1) / 5, N K / 5)
+    files = " '" + file.string() + "'" + files;    // in reverse order: merge takes them in any order
+  }
+  const auto info = run("info '" + (scratch.path / "slice2.h5").string() + "'", scratch);
+  CHECK_THAT(info.out, Catch::Contains("slice 2/5, runs 4 to 8, complete: 5 ok"));
+
+  const auto merged = scratch.path / "merged.h5";
+  const auto o = run("merge '" + study.string() + "'" + files + " -q -o '" + merged.string() + "'", scratch);
+  INFO(o.out << o.err);
+  REQUIRE(o.status == 0);
+  CHECK(same_bytes(run_table(merged), run_table(reference)));
+  for (const auto* metric : {"top_tension_max", "payload_max_displacement"})
+    CHECK(same_bytes(statistics(merged, metric), statistics(reference, metric)));
+  const auto f = io::hdf5::File::open(merged, io::hdf5::File::Access::read_only);
+  CHECK(f.open_group("study").int_attribute("complete") == 1);
+  CHECK(f.open_group("study").open_group("time_series").contains("run_3"));  // kept series, run again
+
+  SECTION("a missing slice, a slice twice or a bad --slice is an input error that writes nothing") {
+    const auto out = scratch.path / "bad.h5";
+    const auto s = "'" + study.string() + "' ";
+    const auto missing = run(
+        "merge " + s + "'" + (scratch.path / "slice1.h5").string() + "' -o '" + out.string() + "'", scratch);
+    CHECK(missing.status == 2);
+    CHECK_THAT(missing.err, Catch::Contains("slice(s) 2, 3, 4, 5 of 5 missing"));
+    const auto twice = run(
+        "merge " + s + files + " '" + (scratch.path / "slice1.h5").string() + "' -o '" + out.string() + "'",
+        scratch);
+    CHECK(twice.status == 2);
+    CHECK_THAT(twice.err, Catch::Contains("are both slice 1/5"));
+    for (const auto* bad : {"0/5", "6/5", "2", "a/b", "1/0"}) {
+      const auto o2 = run("run " + s + "--slice " + bad + " -o '" + out.string() + "'", scratch);
+      CHECK(o2.status == 2);
+      CHECK_THAT(o2.err, Catch::Contains("is not K/N"));
+    }
+    CHECK(!fs::exists(out));
+    CHECK(!fs::exists(io::ResultsFile::partial_path_for(out)));
+  }
+}

@@ -18,6 +18,7 @@
 #include "seacable/io/results_file.hpp"
 #include "seacable/study/plan.hpp"
 #include "seacable/study/run_row.hpp"
+#include "seacable/study/slice.hpp"
 
 namespace seacable::io {
 
@@ -59,13 +60,18 @@ struct StudyProgress {
 class StudyResults {
  public:
   /// Creates `output`.partial with every table at its full size (nothing but raw data changes afterwards,
-  /// so a kill at any moment leaves a readable file). Throws ResultsError.
+  /// so a kill at any moment leaves a readable file). With a slice, only the slice's runs are pending and
+  /// the file records which slice it holds (/study attributes slice_index, slice_count, slice_first,
+  /// slice_end). Throws ResultsError.
   [[nodiscard]] static StudyResults create(const std::filesystem::path& output, const Provenance& provenance,
-                                           const StudyInput& input, const study::Plan& plan);
-  /// Reopens the `output`.partial of an interrupted run of the same study. Throws ResultsError when it is
-  /// missing, unreadable or belongs to another study (another input text).
+                                           const StudyInput& input, const study::Plan& plan,
+                                           std::optional<study::Slice> slice = std::nullopt);
+  /// Reopens the `output`.partial of an interrupted run of the same study (and the same slice). Throws
+  /// ResultsError when it is missing, unreadable, belongs to another study (another input text) or holds
+  /// another slice.
   [[nodiscard]] static StudyResults resume(const std::filesystem::path& output, const StudyInput& input,
-                                           const study::Plan& plan);
+                                           const study::Plan& plan,
+                                           std::optional<study::Slice> slice = std::nullopt);
 
   /// Run ids with no row on disk yet, in order (all of them for a new file).
   [[nodiscard]] const std::vector<std::int64_t>& pending_runs() const noexcept { return pending_; }
@@ -79,6 +85,10 @@ class StudyResults {
   /// commits (renames .partial to the final name).
   void finish(const StudyInput& input, const study::Plan& plan,
               const std::function<cable::RunResult(const study::RunSpec&)>& rerun);
+
+  /// For a slice's file: flushes, marks the slice complete (attribute slice_complete = 1; `complete` stays
+  /// 0, since the study is not) and commits. The case table and statistics are left for `seacable merge`.
+  void finish_slice();
 
   static constexpr double flush_interval = 1.0;  ///< s
 
