@@ -14,28 +14,43 @@
 #SBATCH --time=04:00:00
 #SBATCH --output=%x-%j.log
 #SBATCH --requeue                    # a preempted or failed node requeues the job; --resume continues it
-#SBATCH --signal=B:TERM@300          # SIGTERM to this script 5 minutes before the time limit
+#SBATCH --signal=TERM@300            # SIGTERM to the ranks 5 minutes before the time limit
 set -euo pipefail
 
 study=${1:?usage: sbatch run_study.sbatch STUDY.toml RESULTS.h5}
 results=${2:?usage: sbatch run_study.sbatch STUDY.toml RESULTS.h5}
-seacable=${SEACABLE:-$(dirname "$0")/../build/seacable}
+# Slurm runs a copy of this script from its spool directory, so the program is looked for where the job was
+# submitted from (a clone with its build/), then on PATH; SEACABLE names it explicitly.
+seacable=${SEACABLE:-}
+if [[ -z $seacable ]]; then
+  if [[ -x ${SLURM_SUBMIT_DIR:-.}/build/seacable ]]; then
+    seacable=${SLURM_SUBMIT_DIR:-.}/build/seacable
+  else
+    seacable=$(command -v seacable || true)
+  fi
+fi
+if [[ -z $seacable || ! -x $seacable ]]; then
+  echo "run_study.sbatch: no seacable program: not in ${SLURM_SUBMIT_DIR:-.}/build/, not on PATH" \
+    "(set SEACABLE=/path/to/seacable, or submit from the repository root after building)" >&2
+  exit 2
+fi
 
 # One worker thread per allocated core; the rank's driver thread mostly sleeps and needs no core.
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 export OMP_PROC_BIND=spread OMP_PLACES=cores
 
-# Forward the time-limit signal to the ranks: each stops starting runs, rank 0 flushes and closes the
-# .partial file, and the next submission (or the requeue) continues it with --resume.
-trap 'echo "time limit near: stopping the study cleanly"; kill -TERM "$srun_pid" 2>/dev/null' TERM
-
-# --resume continues from results.h5.partial if an earlier job left one, and starts afresh otherwise.
-srun --cpus-per-task="$SLURM_CPUS_PER_TASK" --kill-on-bad-exit=1 \
+# Slurm sends SIGTERM to the ranks themselves (--signal without B:): each stops starting runs, rank 0 flushes
+# and closes the .partial file, and the next submission (or the requeue) continues it with --resume. srun
+# must not be signalled: it would kill the ranks outright. This shell outlives a TERM of its own (scancel,
+# the limit itself) to wait for the ranks and report.
+trap 'echo "SIGTERM: waiting for the ranks to stop cleanly"' TERM
+srun --cpus-per-task="${SLURM_CPUS_PER_TASK:-1}" --kill-on-bad-exit=1 \
   "$seacable" run "$study" -o "$results" --resume --threads "$OMP_NUM_THREADS" &
 srun_pid=$!
-wait "$srun_pid" || status=$?
-wait "$srun_pid" 2>/dev/null || true
-status=${status:-0}
+while true; do
+  wait "$srun_pid" && status=0 || status=$?
+  kill -0 "$srun_pid" 2> /dev/null || break  # a trap interrupted the wait: srun still runs
+done
 
 if [[ -f "$results" ]]; then
   "$seacable" info "$results"

@@ -76,9 +76,22 @@ add_test(NAME analysis.study_cases
 set_tests_properties(analysis.study_cases PROPERTIES FIXTURES_REQUIRED study_h5 LABELS analysis
                      PASS_REGULAR_EXPRESSION "small: 4 cases x 6 realisations")
 
-# The Slurm template is at least valid bash (a cluster is not at hand to run it).
-add_test(NAME slurm.run_study_syntax COMMAND bash -n "${PROJECT_SOURCE_DIR}/slurm/run_study.sbatch")
-set_tests_properties(slurm.run_study_syntax PROPERTIES LABELS "studies;sanitize")
+# The batch templates are valid bash everywhere, and run under a real one-node Slurm where one can be set up
+# (root, Debian's slurm-wlm: tests/slurm/slurm_cluster.sh installs and starts it, and stops what it started).
+# Elsewhere that test is reported as skipped, with the reason in its output.
+file(GLOB slurm_templates CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/slurm/*.sbatch")
+foreach(template IN LISTS slurm_templates)
+  get_filename_component(name "${template}" NAME_WE)
+  add_test(NAME slurm.syntax.${name} COMMAND bash -n "${template}")
+  set_tests_properties(slurm.syntax.${name} PROPERTIES LABELS "slurm;sanitize")
+endforeach()
+if(NOT SEACABLE_SANITIZE)
+  add_test(NAME slurm.templates_on_a_one_node_cluster
+           COMMAND bash "${PROJECT_SOURCE_DIR}/tests/slurm/slurm_cluster.sh" $<TARGET_FILE:seacable_cli>
+                   "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(slurm.templates_on_a_one_node_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
+                       TIMEOUT 900)
+endif()
 
 # The batch API on several ranks: rows in order and identical on every rank (a program, not Catch2,
 # because it must run under mpirun; Open MPI needs the two variables to run as root, as CI does).
