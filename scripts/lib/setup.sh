@@ -38,14 +38,19 @@ seacable_install_packages() {
 }
 
 # seacable_build DIR [cmake options...]: configures DIR once (again if CMakeLists changed: cmake decides),
-# then builds it.
+# then builds the targets named in SEACABLE_TARGETS (default: all of them).
 seacable_build() {
   local dir=$1
   shift
   if [[ ! -f "$dir/CMakeCache.txt" ]]; then
     cmake -S "$SEACABLE_ROOT" -B "$dir" -G Ninja "$@"
   fi
-  cmake --build "$dir" --parallel "$SEACABLE_JOBS"
+  local targets=()
+  if [[ -n ${SEACABLE_TARGETS:-} ]]; then
+    read -ra targets <<< "$SEACABLE_TARGETS"
+    targets=(--target "${targets[@]}")
+  fi
+  cmake --build "$dir" --parallel "$SEACABLE_JOBS" "${targets[@]}"
 }
 
 seacable_setup() {
