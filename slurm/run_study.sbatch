@@ -21,19 +21,9 @@ study=${1:?usage: sbatch run_study.sbatch STUDY.toml RESULTS.h5}
 results=${2:?usage: sbatch run_study.sbatch STUDY.toml RESULTS.h5}
 # Slurm runs a copy of this script from its spool directory, so the program is looked for where the job was
 # submitted from (a clone with its build/), then on PATH; SEACABLE names it explicitly.
-seacable=${SEACABLE:-}
-if [[ -z $seacable ]]; then
-  if [[ -x ${SLURM_SUBMIT_DIR:-.}/build/seacable ]]; then
-    seacable=${SLURM_SUBMIT_DIR:-.}/build/seacable
-  else
-    seacable=$(command -v seacable || true)
-  fi
-fi
-if [[ -z $seacable || ! -x $seacable ]]; then
-  echo "run_study.sbatch: no seacable program: not in ${SLURM_SUBMIT_DIR:-.}/build/, not on PATH" \
-    "(set SEACABLE=/path/to/seacable, or submit from the repository root after building)" >&2
-  exit 2
-fi
+seacable=${SEACABLE:-${SLURM_SUBMIT_DIR:-.}/build/seacable}
+[[ -x $seacable ]] || seacable=$(command -v seacable) ||
+  { echo "run_study.sbatch: no seacable program in ${SLURM_SUBMIT_DIR:-.}/build/ or on PATH (set SEACABLE=...)" >&2 && exit 2; }
 
 # One worker thread per allocated core; the rank's driver thread mostly sleeps and needs no core.
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}

@@ -29,19 +29,9 @@ if [[ -z ${SLURM_ARRAY_TASK_ID:-} ]]; then
 fi
 # Slurm runs a copy of this script from its spool directory, so the program is looked for where the job was
 # submitted from (a clone with its build/), then on PATH; SEACABLE names it explicitly.
-seacable=${SEACABLE:-}
-if [[ -z $seacable ]]; then
-  if [[ -x ${SLURM_SUBMIT_DIR:-.}/build/seacable ]]; then
-    seacable=${SLURM_SUBMIT_DIR:-.}/build/seacable
-  else
-    seacable=$(command -v seacable || true)
-  fi
-fi
-if [[ -z $seacable || ! -x $seacable ]]; then
-  echo "study_array.sbatch: no seacable program: not in ${SLURM_SUBMIT_DIR:-.}/build/, not on PATH" \
-    "(set SEACABLE=/path/to/seacable, or submit from the repository root after building)" >&2
-  exit 2
-fi
+seacable=${SEACABLE:-${SLURM_SUBMIT_DIR:-.}/build/seacable}
+[[ -x $seacable ]] || seacable=$(command -v seacable) ||
+  { echo "study_array.sbatch: no seacable program in ${SLURM_SUBMIT_DIR:-.}/build/ or on PATH (set SEACABLE=...)" >&2 && exit 2; }
 
 slice=$((SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1))
 slices=$((SLURM_ARRAY_TASK_MAX - SLURM_ARRAY_TASK_MIN + 1))

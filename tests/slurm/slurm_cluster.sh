@@ -21,6 +21,16 @@ skip() {
   exit 77
 }
 
+# Without a program to run, a template stops at once, says where it looked, and exits 2 (checked outside
+# Slurm: it needs none).
+nowhere=$(mktemp -d)
+message=$(cd "$nowhere" && env -i PATH=/usr/bin:/bin SLURM_SUBMIT_DIR="$nowhere" bash "$src/slurm/run_study.sbatch" \
+  s.toml r.h5 2>&1) && status=0 || status=$?
+rmdir "$nowhere"
+[[ $status -eq 2 && $message == *"no seacable program in $nowhere/build/ or on PATH"* ]] ||
+  { echo "FAIL: run_study.sbatch with no program: status $status, '$message'"; exit 1; }
+echo "ok: a template with no program to run says so and exits 2"
+
 # --- Slurm, munge ----------------------------------------------------------------------------------------
 [[ $(id -u) -eq 0 ]] || skip "not root: starting slurmd (which runs jobs as their users) needs root"
 packages=(slurmctld slurmd slurm-client slurm-wlm-basic-plugins munge)
