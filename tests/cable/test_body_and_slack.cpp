@@ -2,11 +2,13 @@
 // A falling body's terminal velocity, and slack and snap under large heave (issue 3, validations 6 and 10).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "cable_test_support.hpp"
 #include "seacable/cable/simulation.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 
+using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace seacable;
 
@@ -78,8 +80,42 @@ TEST_CASE("large heave on a light payload: slack and snap are counted, tension i
   REQUIRE(r.status == cable::RunStatus::ok);
   // The tip's downward acceleration, 2 (2 pi / 4)^2 = 4.9 m/s^2, exceeds what the payload's wet weight can
   // give it against its added mass, W / (M + Ma) = 2.4 m/s^2: the wire must go slack every cycle.
+  // The metrics against the recorded tensions: the step is the output interval, so the record holds every
+  // state the metrics saw. A snap is a sample with every segment taut after one with a slack segment.
+  REQUIRE(r.time_step == m.simulation.output_interval);
+  const auto& tension = r.series.tension;
+  std::vector<double> snaps;
+  double slack_samples = 0.0, samples = 0.0;
+  bool was_slack = false;
+  for (Eigen::Index i = 0; i < tension.rows(); ++i) {
+    const double t = r.series.time[static_cast<std::size_t>(i)];
+    const bool slack = tension.row(i).minCoeff() <= 0.0;
+    if (t > m.simulation.ramp) {
+      samples += 1.0, slack_samples += slack ? 1.0 : 0.0;
+      if (was_slack && !slack) snaps.push_back(t);
+    }
+    was_slack = slack;
+  }
+  INFO("snaps after the ramp at " << Catch::Detail::stringify(snaps) << "; slack share "
+                                  << r.metrics.slack_time_fraction);
+  CHECK(r.metrics.snap_count == static_cast<std::int64_t>(snaps.size()));
+  CHECK_THAT(r.metrics.slack_time_fraction, WithinAbs(slack_samples / samples, 1.0 / samples));
+  // Slack every cycle: the payload, thrown up by each snap, falls back slower than the wire, and the
+  // wire re-tensions once or twice more before the tip rises again (measured: 20 snaps in 9 bursts, slack
+  // share 0.91). The first snap of each burst (more than half a period after the one before) comes once
+  // per forced cycle: 32 s / 4 s = 8 cycles after the ramp, 8 or 9 bursts as the window's ends fall.
+  std::vector<double> bursts;
+  for (std::size_t i = 0; i < snaps.size(); ++i)
+    if (i == 0 || snaps[i] - snaps[i - 1] > 2.0) bursts.push_back(snaps[i]);
+  REQUIRE(bursts.size() >= 3);
+  CHECK(bursts.size() >= 8);
+  CHECK(bursts.size() <= 9);
+  // ... locked to the forcing: the mean interval between bursts after the first (whose cycle began in
+  // the ramp) is the period. The burst times scatter by +-0.1 s (measured), so the mean of 7 intervals by
+  // at most 0.2 s / 7 = 0.7 %.
+  const double interval = (bursts.back() - bursts[1]) / static_cast<double>(bursts.size() - 2);
+  CHECK_THAT(interval, WithinRel(4.0, 0.01));
   CHECK(r.metrics.slack_time_fraction > 0.05);
-  CHECK(r.metrics.snap_count >= 5);
   CHECK(r.metrics.min_tension == 0.0);
   CHECK(r.metrics.peak_snap_load > 2.0 * r.static_top_tension);
   CHECK(r.series.tension.minCoeff() >= 0.0);

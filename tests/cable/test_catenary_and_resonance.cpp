@@ -16,8 +16,17 @@ using namespace seacable;
 
 namespace {
 
-constexpr double catenary_tolerance = 5e-3;   // issue 3, validation 2: within 0.5 % with 50 segments
-constexpr double resonance_tolerance = 0.02;  // issue 3, validation 3: within 2 %
+// Issue 3 asked for 0.5 % (validation 2, 50 segments) and 2 % (validation 3): the specification. What the
+// tests measure is far less, and the tolerances below sit at that plus a stated margin.
+constexpr double catenary_specification = 5e-3, resonance_specification = 0.02;
+// The 50-segment chain's own error against the continuous catenary, deterministic (statics, no time step):
+// measured -4.3e-4 (top tension), -7.3e-4 (horizontal tension), +3.9e-4 (touchdown); 1.5 times each.
+constexpr double top_tension_tolerance = 6.5e-4, horizontal_tolerance = 1.1e-3, touchdown_tolerance = 6e-4;
+// The trapezoidal rule (rho_inf = 1) at 200 steps per period lengthens the period by (w dt)^2 / 12 =
+// 8e-5; the 50-segment chain and the higher modes in the released shape add as much again. Measured:
+// -1.1e-4 (500 m) and +1.0e-4 (2000 m); 3 times that.
+constexpr double resonance_tolerance = 3e-4;
+static_assert(horizontal_tolerance < catenary_specification && resonance_tolerance < resonance_specification);
 
 }  // namespace
 
@@ -60,9 +69,10 @@ TEST_CASE("grounded chain: top and horizontal tension and touchdown match the el
     reaction += 1e7 * l0 * std::max(0.0, -100.0 - x(2, i));
   const double touchdown = (reaction / w + 0.5 * l0) * (1.0 + horizontal / 1e9);
   INFO("statics in " << statics.iterations << " iterations");
-  CHECK_THAT(system.end_tension(0, true, statics.tension), WithinRel(exact.top_tension, catenary_tolerance));
-  CHECK_THAT(horizontal, WithinRel(exact.horizontal_tension, catenary_tolerance));
-  CHECK_THAT(touchdown, WithinRel(exact.touchdown_x, catenary_tolerance));
+  CHECK_THAT(system.end_tension(0, true, statics.tension),
+             WithinRel(exact.top_tension, top_tension_tolerance));
+  CHECK_THAT(horizontal, WithinRel(exact.horizontal_tension, horizontal_tolerance));
+  CHECK_THAT(touchdown, WithinRel(exact.touchdown_x, touchdown_tolerance));
 }
 
 TEST_CASE("first axial resonance of a payload on a long cable", "[cable][dynamics]") {

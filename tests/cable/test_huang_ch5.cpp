@@ -3,6 +3,7 @@
 // 20 segments suffice at 0.314 rad/s, at least 40 are needed at 1.256 rad/s.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "seacable/cable/simulation.hpp"
@@ -68,8 +69,26 @@ TEST_CASE("Huang Ch.5 with 0.5 m/s current: the unit drifts downstream and rises
                  << " m, z = " << b.series.payload_position(0, 2)
                  << " m (still water: z = " << a.series.payload_position(0, 2) << " m)");
     // The thesis (Fig 5.6): a new mean offset along the current, and the mean vertical position a little
-    // higher.
+    // higher. The offset against a drag balance: below height s above the unit the line carries the
+    // unit's drag F and the normal drag f s of the cable (horizontally), and the unit's and the cable's
+    // wet weights W + w s (vertically), so with small angles dx/ds = (F + f s) / (W + w s) and
+    //   x = (f / w) L + (F - f W / w) / w ln(1 + w L / W).
+    // Left out: cos^2 of the angle in the normal drag (less drift) and the drag's vertical part, which
+    // lifts the line (more drift), each of order the angle squared (at most 0.062 rad at the top: 0.4 %)
+    // and cancelling to first order; the stretch, T / EA = +0.2 %; the tangential drag and the lumping.
+    // Measured: +0.11 % (20 segments) and +0.10 % (40); the tolerance, 0.5 %, is the stretch plus one
+    // uncancelled angle term, 5 times the measured.
     CHECK(b.series.payload_position(0, 0) > 1.0);
+    const double rho = 1025.0, g = 9.80665, u = 0.5, length = 300.0;
+    const double unit_drag = 0.5 * rho * 1.5 * 0.5 * u * u;     // N: C_D 1.5 on 0.5 m^2
+    const double cable_drag = 0.5 * rho * 1.2 * 0.047 * u * u;  // N/m: C_N 1.2 on d 0.047 m
+    const double unit_weight = (3000.0 - rho * 0.354) * g;      // N
+    const double cable_weight = (5.4 - rho * std::numbers::pi / 4.0 * 0.047 * 0.047) * g;  // N/m
+    const double drift = cable_drag / cable_weight * length +
+                         (unit_drag - cable_drag * unit_weight / cable_weight) / cable_weight *
+                             std::log(1.0 + cable_weight * length / unit_weight);
+    INFO("drag balance: " << drift << " m");
+    CHECK_THAT(b.series.payload_position(0, 0), Catch::Matchers::WithinRel(drift, 5e-3));
     CHECK(b.series.payload_position(0, 2) > a.series.payload_position(0, 2));
     CHECK(b.series.payload_position(0, 2) - a.series.payload_position(0, 2) < 1.0);
   }

@@ -2,10 +2,13 @@
 // Winch payout with node insertion at the winch end (issue 3, validation 7).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 
 #include "cable_test_support.hpp"
+#include "seacable/cable/integrator.hpp"
 #include "seacable/cable/payout.hpp"
 #include "seacable/cable/simulation.hpp"
+#include "seacable/cable/statics.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 
 using Catch::Matchers::WithinAbs;
@@ -58,6 +61,55 @@ TEST_CASE("payout schedule: length is the integral of the speed, held at the fin
   CHECK(s.length(1000.0) == 500.0);
   CHECK(s.speed(1000.0) == 0.0);
   CHECK(s.speed(20.0) == 1.0);
+}
+
+TEST_CASE("paying out through node insertions: the lumped node masses sum to m L(t)", "[cable][payout]") {
+  // The masses the integrator uses (Loads::mass) summed over the free nodes, not the recorded length:
+  // a node inserted with a segment that carries no mass would keep L(t) and lose m l. Without added mass
+  // (Ca = 0), each free node holds its body's mass and half of each adjacent segment's m l; the crane tip
+  // (prescribed) holds the other half of the top segment. The segments below it keep the nominal 5 m, so
+  // the top one is L(t) - (N - 1) 5 m with N segments, and the free nodes must hold m (L - l_top / 2)
+  // besides the unit: exact but for rounding in a sum of some 20 terms (1e-15).
+  model::Model m = lowering(10);
+  m.line_types[0].ca_normal = 0.0;
+  m.line_types[0].ca_tangential = 0.0;
+  m.lines[0].payout = model::Payout{.speed_history = {{0.0, 0.0}, {2.0, 2.0}}, .final_length = 80.0};
+  const waves::StillWater water;
+  cable::CableSystem system(cable::discretise(m), m.environment, water);
+  const auto schedule = std::make_shared<cable::PayoutSchedule>(*m.lines[0].payout, 50.0);
+  system.add_winch(0, schedule);
+  const auto statics = cable::solve_statics(system);
+  cable::MotionState s{0.0, statics.x, Eigen::Matrix3Xd::Zero(3, system.free_count()),
+                       Eigen::Matrix3Xd::Zero(3, system.free_count())};
+  auto integrator = std::make_unique<cable::GeneralisedAlpha>(system, 0.8);
+  cable::Loads loads = system.make_loads();
+  const double unit = 5000.0 + 6000.0;  // the unit's mass and added mass in x
+  const double l0 = 5.0, mass_per_length = 7.2;
+  double worst = 0.0;
+  int insertions = 0;
+  for (int k = 0; k < 400; ++k) {  // 20 s: 50 m to 80 m at up to 2 m/s
+    integrator->step(system, s, 0.05, loads);
+    if (cable::regrid_winch_end(system.mutable_discretisation(), 0, l0, system.node_positions(),
+                                system.node_velocities(), s)) {
+      ++insertions;
+      system.rebuild();
+      loads = system.make_loads();
+      integrator = std::make_unique<cable::GeneralisedAlpha>(system, 0.8);
+    }
+    system.evaluate(s.t, s.x, s.v, false, loads);
+    double free_nodes = -unit;
+    for (const auto& node_mass : loads.mass)
+      free_nodes += node_mass(0, 0);
+    const double length = schedule->length(s.t);
+    const double top_segment = length - (system.free_count() - 1) * l0;
+    worst = std::max(worst,
+                     std::abs(free_nodes + 0.5 * mass_per_length * top_segment - mass_per_length * length) /
+                         (mass_per_length * length));
+  }
+  INFO(insertions << " insertions, largest relative departure " << worst);
+  CHECK(insertions == 6);  // 50 m of 10 segments to 80 m of 16
+  CHECK(system.free_count() == 16);
+  CHECK(worst < 1e-12);
 }
 
 TEST_CASE("paying out 50 m to 500 m: mass follows the length, no tension spike at insertions",

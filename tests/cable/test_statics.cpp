@@ -11,8 +11,12 @@ using namespace seacable;
 
 namespace {
 
-// Issue 3, validation 1: within 0.1 %.
-constexpr double vertical_line_tolerance = 1e-3;
+// Issue 3, validation 1, asked for 0.1 % (the specification). The lumped line is exact here for any N, so
+// what is left is the Newton iteration's and the arithmetic's: measured 3e-14 (top tension) and 1.4e-14
+// (elongation) for 1, 10 and 50 segments. The regression tolerance, 1e-11, is 300 times that.
+constexpr double vertical_line_specification = 1e-3;
+constexpr double vertical_line_tolerance = 1e-11;
+static_assert(vertical_line_tolerance < vertical_line_specification);
 
 model::Model vertical_lift(std::int64_t segments) {
   model::Model m;
@@ -54,7 +58,7 @@ TEST_CASE("vertical line with payload: top tension = wet weight, elongation = in
   // The line's weight is lumped at nodes: the top segment's tension is that of its middle,
   // W_p + w L (1 - 1 / (2 N)); the end tension adds the half segment hanging on the top node.
   const double top_segment = result.tension[result.tension.size() - 1];
-  CHECK_THAT(top_segment, WithinRel(payload + w * L * (1.0 - 0.5 / segments), 1e-9));
+  CHECK_THAT(top_segment, WithinRel(payload + w * L * (1.0 - 0.5 / segments), vertical_line_tolerance));
   CHECK_THAT(system.end_tension(0, true, result.tension),
              WithinRel(payload + w * L, vertical_line_tolerance));
   // Continuum elongation (W_p L + w L^2 / 2) / EA; lumping gives exactly that for any N (each segment's

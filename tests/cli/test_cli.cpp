@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "../io/hdf5_test_support.hpp"
 #include "cli_test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -63,7 +64,24 @@ TEST_CASE("info -o writes a complete results file under its final name only", "[
       "info '" + std::string(SEACABLE_SOURCE_DIR) + "/studies/quickstart.toml' -o '" + result.string() + "'",
       scratch);
   CHECK(o.status == 0);
-  CHECK(fs::exists(result));
+  REQUIRE(fs::exists(result));
   CHECK_FALSE(fs::exists(scratch.path / "quick.h5.partial"));
   CHECK_THAT(o.out, Catch::Contains("results: ") && Catch::Contains("explicit time step limit"));
+  // Opened with the HDF5 C API, against docs/results-format.md ("What seacable info FILE -o NAME.h5
+  // writes") and the study file: quickstart.toml has one line, "lift_wire", of 25 segments.
+  using namespace seacable_test;
+  const Id file = open_file(result);
+  CHECK(read_string_attribute(file, "format") == "seacable-results");
+  CHECK(read_int64_attribute(file, "format_version") == 1);
+  CHECK(has_attribute(file, "end_time_utc"));  // written at commit only
+  const Id model(H5Gopen2(file, "model", H5P_DEFAULT), H5Gclose);
+  CHECK(read_double_attribute(model, "explicit_step_limit") > 0.0);
+  const Id lines = open_dataset(file, "/model/lines");
+  CHECK(dims_of(lines) == std::vector<hsize_t>{1});
+  // One field read by name from the compound table.
+  const Id segments_type(H5Tcreate(H5T_COMPOUND, sizeof(std::int64_t)), H5Tclose);
+  H5Tinsert(segments_type, "segments", 0, H5T_NATIVE_INT64);
+  std::int64_t segments = 0;
+  REQUIRE(H5Dread(lines, segments_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &segments) >= 0);
+  CHECK(segments == 25);
 }

@@ -114,6 +114,24 @@ TEST_CASE("summarise: non-finite values are skipped and counted out", "[study][s
   CHECK(std::isnan(one.std));  // n - 1 = 0: no spread estimate
 }
 
+TEST_CASE("summarise: the standard deviation is exact where one pass over the sums fails",
+          "[study][statistics]") {
+  // {1e9+1, 1e9+2, 1e9+3}: exact in doubles, mean 1e9+2, deviations -1, 0, 1, so the sample std is 1. The
+  // one-pass form (sum x^2 - n mean^2) / (n - 1) subtracts two numbers near 3e18, where doubles are 512
+  // apart: their difference is 0 or a multiple of 512, never the exact 2. Two passes sum the deviations'
+  // squares, exactly 2.
+  const auto s = summarise(std::vector<double>{1e9 + 1, 1e9 + 2, 1e9 + 3}, std::vector<double>{50});
+  CHECK(s.mean == 1e9 + 2);
+  CHECK_THAT(s.std, Catch::Matchers::WithinRel(1.0, 1e-12));
+  // Tension-like: 1.2e6 + 1, ..., 1.2e6 + 10 N (all exact in doubles), std sqrt(82.5 / 9). One pass errs
+  // here by the sums' spacing, 2e-3 on 82.5, about 1e-5 of the std.
+  std::vector<double> x;
+  for (int i = 1; i <= 10; ++i)
+    x.push_back(1.2e6 + i);
+  CHECK_THAT(summarise(x, std::vector<double>{50}).std,
+             Catch::Matchers::WithinRel(std::sqrt(55.0 / 6.0), 1e-12));
+}
+
 TEST_CASE("summarise: mean, std and median of a normal tension sample within their standard errors",
           "[study][statistics]") {
   constexpr double mean = 1.2e6, sigma = 3.0e4;  // N: a tension-like scale, where one-pass sums lose digits

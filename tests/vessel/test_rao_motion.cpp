@@ -173,6 +173,10 @@ TEST_CASE("crane-tip heave: the response spectrum is |RAO|^2 S band by band", "[
   }
 }
 
+// The crane tip's acceleration tolerance (docs/waves-and-vessel.md), pinned: the check below uses this
+// value, so that a change of vessel::crane_tip_tolerance fails here instead of loosening it silently.
+constexpr double pinned_crane_tip_tolerance = 1e-5;
+
 TEST_CASE("the automatic sample interval keeps the crane tip's acceleration within its tolerance",
           "[vessel]") {
   // The generic vessel in spread JONSWAP seas of short, middle and long period, its crane tip and a
@@ -180,6 +184,7 @@ TEST_CASE("the automatic sample interval keeps the crane tip's acceleration with
   // interpolation errs by crane_tip_tolerance RMS in acceleration by the leading term of its remainder,
   // the finite rotations left out) against the exact motion at times incommensurate with it. Measured
   // (printed with -s): 0.3 to 0.8 of the tolerance.
+  REQUIRE(crane_tip_tolerance == pinned_crane_tip_tolerance);
   const auto rao =
       read_rao_csv(std::string(SEACABLE_SOURCE_DIR) + "/studies/data/generic_ocv_rao.csv",
                    model::RaoPhase::lead, model::RaoHeading::towards, model::RaoRotationUnit::degrees);
@@ -212,7 +217,7 @@ TEST_CASE("the automatic sample interval keeps the crane tip's acceleration with
       const double error = std::sqrt(e2 / a2);
       INFO("Tp " << tp << " s, tip (" << tip.transpose() << "): interval " << h << " s, relative RMS error "
                  << error);
-      CHECK(error <= crane_tip_tolerance);
+      CHECK(error <= pinned_crane_tip_tolerance);
       if (tp >= 9.0) CHECK(h >= 0.25);  // 2.5 times fewer samples than 0.1 s
     }
   }

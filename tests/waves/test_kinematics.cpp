@@ -29,8 +29,12 @@ TEST_CASE("wave numbers satisfy the dispersion relation and its limits", "[waves
     }
   }
   CHECK(wave_number(1.0, std::numeric_limits<double>::infinity(), g) == 1.0 / g);
-  CHECK_THAT(wave_number(0.01, 10.0, g),
-             WithinRel(0.01 / std::sqrt(g * 10.0), 1e-4));  // shallow: k = w / sqrt(g h)
+  // Shallow water: with k0 = w / sqrt(g h) and x0 = k0 h, expanding tanh gives
+  // k = k0 (1 + x0^2 / 6 + 11 x0^4 / 360 + ...). Here x0 = 0.0101: the x0^2 term is 1.7e-5 (what the
+  // plain limit k0 leaves) and the next one 3.2e-10 (measured: 3.175e-10, as the series says), so the
+  // two-term form must hold to 1e-9.
+  const double k0 = 0.01 / std::sqrt(g * 10.0), x0 = k0 * 10.0;
+  CHECK_THAT(wave_number(0.01, 10.0, g), WithinRel(k0 * (1.0 + x0 * x0 / 6.0), 1e-9));
 }
 
 TEST_CASE("velocities decay with depth as the cosh and sinh ratios", "[waves][kinematics]") {

@@ -70,6 +70,16 @@ PathError along(const Seas& seas, Path path, double dt, double duration) {
 
 }  // namespace
 
+// The plan's shares of the kinematics tolerance (docs/waves-and-vessel.md), pinned here: the checks below
+// use these, so that a change in the code's constants fails this test instead of moving its tolerances.
+constexpr double interpolation_share = 0.85, truncation_share = 0.4, anchoring_share = 0.3;
+
+TEST_CASE("The sampling plan divides the tolerance in the documented shares", "[waves][sampling]") {
+  CHECK(SamplingPlan::interpolation_share == interpolation_share);
+  CHECK(SamplingPlan::truncation_share == truncation_share);
+  CHECK(SamplingPlan::anchoring_share == anchoring_share);
+}
+
 TEST_CASE("The sampling plan meets its tolerance at the surface and at every level's limit",
           "[waves][sampling]") {
   for (const double depth : {40.0, 100.0, std::numeric_limits<double>::infinity()}) {
@@ -80,7 +90,7 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
       // D_0 is solved in closed form from the error model: it must reproduce the interpolation's share of
       // the tolerance exactly.
       const double budget = plan.interpolation_tolerance();
-      CHECK(budget == SamplingPlan::interpolation_share * tolerance);
+      CHECK(budget == interpolation_share * tolerance);
       CHECK_THAT(plan.relative_error(plan.interval(0), 0.0), WithinRel(budget, 1e-12));
       CHECK(plan.level_limit(0) == std::numeric_limits<double>::infinity());  // level 0 holds everywhere
       CHECK(plan.level_at(0.0) == 0);
@@ -115,7 +125,7 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
     const AiryWaves field(c);
     for (const double tolerance : {1e-3, 1e-2}) {
       const SamplingPlan plan(c, tolerance);
-      const double allowed = SamplingPlan::truncation_share * tolerance;
+      const double allowed = truncation_share * tolerance;
       INFO("depth " << depth << " tolerance " << tolerance);
       CHECK(plan.truncation_at(0.0).components == c.components.size());
       CHECK(plan.truncation_at(1.0).components == c.components.size());
@@ -158,8 +168,7 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
                      << std::sqrt(e2 / a2) << ", elevation RMS error " << std::sqrt(eta_e2 / 3001.0)
                      << " m, anchorings " << tracker.anchor_count());
         CHECK(tracker.anchor_count() <= 2);  // the anchor holds within its radius
-        CHECK(std::sqrt(e2 / a2) <=
-              std::hypot(SamplingPlan::truncation_share, SamplingPlan::anchoring_share) * tolerance);
+        CHECK(std::sqrt(e2 / a2) <= std::hypot(truncation_share, anchoring_share) * tolerance);
       }
     }
   }
@@ -236,7 +245,7 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the corrected La
     INFO("tolerance " << tolerance << " interval " << d << ": measured " << r.error_rms / r.rms
                       << ", predicted " << expected);
     CHECK(r.interpolated > 0.99);
-    CHECK(expected < 0.02 * seas.plan->interpolation_tolerance());
+    CHECK(expected < 0.02 * interpolation_share * tolerance);
     CHECK_THAT(r.error_rms / r.rms, WithinRel(expected, 0.15));
   }
 }

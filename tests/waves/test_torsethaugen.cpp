@@ -57,11 +57,14 @@ TEST_CASE("Torsethaugen: 4 sqrt(m0) departs from Hs exactly as the published nor
   // 1 / 0.30635 = 3.2643) leaves 0.13 % of m0 out.
   CHECK_THAT(normalised_peak_area(1.0), WithinRel(3.26 * std::tgamma(0.75) / 4.0, 1e-10));
   // The fit A_g = (1 + 1.1 (ln g)^1.19) / g over-normalises the enhanced peak: by 3.2 % of m0 at g = 2,
-  // 3.1 % at 3.3, 1.3 % at 5 (quadrature); most, 3.56 %, near g = 2.5. That, not the code, is why
-  // 4 sqrt(m0) exceeds Hs: by up to sqrt(1.0356) - 1 = 1.8 % (1.55 % at Hs 11 m, Tp 13 s).
-  CHECK_THAT(normalised_peak_area(2.0), WithinRel(1.03217, 1e-5));
-  CHECK_THAT(normalised_peak_area(3.3), WithinRel(1.03061, 1e-5));
-  CHECK_THAT(normalised_peak_area(5.0), WithinRel(1.01257, 1e-5));
+  // 3.1 % at 3.3, 1.3 % at 5; most, 3.56 %, near g = 2.5. That, not the code, is why 4 sqrt(m0) exceeds
+  // Hs: by up to sqrt(1.0356) - 1 = 1.8 % (1.55 % at Hs 11 m, Tp 13 s). The reference areas are an
+  // independent evaluation of the same integral: mpmath 1.2 tanh-sinh quadrature at 30 digits over
+  // [0, 0.5, 0.9, 1] and [1, 1.1, 1.5, 2, inf]; the Gauss-Kronrod sums above agree with them to 1e-13
+  // (measured), checked to 1e-12.
+  CHECK_THAT(normalised_peak_area(2.0), WithinRel(1.03217271074684, 1e-12));
+  CHECK_THAT(normalised_peak_area(3.3), WithinRel(1.03060719469777, 1e-12));
+  CHECK_THAT(normalised_peak_area(5.0), WithinRel(1.01257432721681, 1e-12));
   for (const auto& [hs, tp] : {std::pair{4.0, 8.0}, std::pair{6.0, 10.0}, std::pair{4.0, 15.0},
                                std::pair{2.0, 18.0}, std::pair{11.0, 13.0}, std::pair{1.0, 4.0}}) {
     const Torsethaugen s(hs, tp);
