@@ -17,8 +17,13 @@ using namespace seacable;
 
 namespace {
 
-constexpr double mass_tolerance = 1e-3;   // issue 3, validation 7: suspended mass = m L(t) within 0.1 %
-constexpr double spike_tolerance = 0.01;  // ... and no tension spike above 1 % of the local mean
+// Issue 3, validation 7: suspended mass = m L(t) within 0.1 % (the node masses themselves are summed in
+// the test below, to 1e-12) ...
+// ... here the unstretched length the segments add up to against L(t): bookkeeping, exact but for
+// rounding (measured 2.2e-16), so 1e-12.
+constexpr double length_tolerance = 1e-12;
+// ... and no tension spike above 1 % of the local mean: the specification (measured 0.87 %).
+constexpr double spike_tolerance = 0.01;
 
 /// A 5 t unit lowered from 50 m to 500 m of wire at 1 m/s (the winch speeding up and slowing down over 5 s)
 /// from a still crane tip.
@@ -112,7 +117,7 @@ TEST_CASE("paying out through node insertions: the lumped node masses sum to m L
   CHECK(worst < 1e-12);
 }
 
-TEST_CASE("paying out 50 m to 500 m: mass follows the length, no tension spike at insertions",
+TEST_CASE("paying out 50 m to 500 m: segments add up to L(t), no tension spike at insertions",
           "[cable][payout][slow]") {
   const waves::StillWater water;
   const auto coarse = cable::simulate(lowering(10), water);
@@ -122,10 +127,10 @@ TEST_CASE("paying out 50 m to 500 m: mass follows the length, no tension spike a
   const cable::PayoutSchedule schedule(*lowering(10).lines[0].payout, 50.0);
   REQUIRE_THAT(schedule.length(460.0), WithinRel(500.0, 1e-12));
   const auto& s = coarse.series;
-  double worst_mass = 0.0, worst_spike = 0.0;
+  double worst_length = 0.0, worst_spike = 0.0;
   for (std::size_t k = 0; k < s.time.size(); ++k) {
-    // The line's mass is m times the sum of its segments' unstretched lengths (recorded as line_length).
-    worst_mass = std::max(worst_mass, std::abs(s.line_length[k] / schedule.length(s.time[k]) - 1.0));
+    // The sum of the segments' unstretched lengths (recorded as line_length).
+    worst_length = std::max(worst_length, std::abs(s.line_length[k] / schedule.length(s.time[k]) - 1.0));
     if (k < 20 || k + 20 >= s.time.size()) continue;
     // Local mean over +-2 s; the coarse run against the fine one.
     double mean = 0.0;
@@ -133,9 +138,9 @@ TEST_CASE("paying out 50 m to 500 m: mass follows the length, no tension spike a
       mean += fine.series.top_tension[j] / 41.0;
     worst_spike = std::max(worst_spike, std::abs(s.top_tension[k] - fine.series.top_tension[k]) / mean);
   }
-  INFO("largest mass error " << worst_mass << ", largest departure from the finer run " << worst_spike
-                             << ", top tension at the end " << s.top_tension.back() << " N");
-  CHECK(worst_mass < mass_tolerance);
+  INFO("largest length error " << worst_length << ", largest departure from the finer run " << worst_spike
+                               << ", top tension at the end " << s.top_tension.back() << " N");
+  CHECK(worst_length < length_tolerance);
   CHECK(worst_spike < spike_tolerance);
   // The winch stopped at the final length; the unit hangs in equilibrium again (490 m of wet wire below
   // the surface, 10 m in air).

@@ -90,17 +90,21 @@ TEST_CASE("Sobol points fill the square more evenly than chance", "[study][plan]
   s.factors = {uniform(0.0, 1.0), uniform(0.0, 1.0)};
   const auto points = study::design_points(s);
   REQUIRE(points.size() == 64);
-  // A (0, m, 2)-net in base 2: each of the 8 x 8 cells of side 1/8 holds one of the first 64 points
-  // (Sobol's construction; Dick & Pillichshammer, Digital Nets and Sequences, 2010, ch. 4). Boost's first
-  // point may be the origin's neighbour rather than the origin; either way the cells are equally filled.
+  // A (0, m, 2)-net in base 2: each of the 8 x 8 cells of side 1/8 holds one of points 0..63 of the
+  // sequence (Sobol's construction; Dick & Pillichshammer, Digital Nets and Sequences, 2010, ch. 4).
+  // Boost's engine skips point 0, the origin, and so gives points 1..64: exactly, the origin's cell is
+  // empty, the cell of point 64 (x = 1/128, the van der Corput point of 64) holds two, and the other 62
+  // hold one each. Measured so; the check is exact.
   std::vector<int> cells(64, 0);
   for (const auto& p : points) {
     const auto i = static_cast<std::size_t>(std::floor(std::get<double>(p[0]) * 8));
     const auto j = static_cast<std::size_t>(std::floor(std::get<double>(p[1]) * 8));
     cells[i * 8 + j]++;
   }
-  CHECK(*std::max_element(cells.begin(), cells.end()) <= 2);
-  CHECK(std::count(cells.begin(), cells.end(), 0) <= 4);
+  CHECK(cells[0] == 0);
+  CHECK(std::count(cells.begin(), cells.end(), 0) == 1);
+  CHECK(std::count(cells.begin(), cells.end(), 2) == 1);
+  CHECK(std::count(cells.begin(), cells.end(), 1) == 62);
 }
 
 TEST_CASE("sampled normal and lognormal factors have the stated mean and spread", "[study][plan]") {

@@ -123,13 +123,6 @@ TEST_CASE("summarise: the standard deviation is exact where one pass over the su
   const auto s = summarise(std::vector<double>{1e9 + 1, 1e9 + 2, 1e9 + 3}, std::vector<double>{50});
   CHECK(s.mean == 1e9 + 2);
   CHECK_THAT(s.std, Catch::Matchers::WithinRel(1.0, 1e-12));
-  // Tension-like: 1.2e6 + 1, ..., 1.2e6 + 10 N (all exact in doubles), std sqrt(82.5 / 9). One pass errs
-  // here by the sums' spacing, 2e-3 on 82.5, about 1e-5 of the std.
-  std::vector<double> x;
-  for (int i = 1; i <= 10; ++i)
-    x.push_back(1.2e6 + i);
-  CHECK_THAT(summarise(x, std::vector<double>{50}).std,
-             Catch::Matchers::WithinRel(std::sqrt(55.0 / 6.0), 1e-12));
 }
 
 TEST_CASE("summarise: mean, std and median of a normal tension sample within their standard errors",

@@ -228,10 +228,12 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the corrected La
   // The sampler takes the remainder's mean gain and phase out, which for one harmonic leaves the O((w D)^7)
   // rest and what folding the correction into the cubic leaves of it: 1.9 % of the uncorrected error at
   // w D = 0.43 (tolerance 1e-3), 1.1 % at 0.24 (1e-4).
-  // Measured over 500 s (62 periods) at steps incommensurate with D it must come out within 15 % of that
-  // rest computed from the same formula (corrected_harmonic_error): the samples' single precision (6e-8 of
-  // the amplitude) is the only other error, and adds in quadrature (measured: 1.58229e-5 against
-  // 1.58231e-5 at 1e-3, 9.537e-7 against 9.526e-7 at 1e-4).
+  // Measured over 500 s (62 periods) at steps incommensurate with D it must come out as that rest computed
+  // from the same formula (corrected_harmonic_error): the samples' single precision (at most 6e-8 of the
+  // amplitude) is the only other error, and adds in quadrature, by at most (6e-8)^2 / (2 e^2) relative:
+  // 2.0e-3 at 1e-4 (e = 9.5e-7), 7e-6 at 1e-3. Measured: 1.58229e-5 against 1.58231e-5 at 1e-3 (-1.3e-5),
+  // 9.53674e-7 against 9.52601e-7 at 1e-4 (+1.13e-3, a floor of 4.5e-8). The tolerance, 3e-3, is that
+  // bound and the 1e-5 seen at 1e-3, with a margin of 1.5.
   // Without stretching, so that the kinematics at the fixed point are one harmonic: Wheeler's moves the
   // point's stretched depth with the elevation, which adds harmonics at 2w of about k a / 2 = 2 % whose
   // errors, 16 times larger per unit and not taken out at this w, would dominate the rest.
@@ -246,7 +248,7 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the corrected La
                       << ", predicted " << expected);
     CHECK(r.interpolated > 0.99);
     CHECK(expected < 0.02 * interpolation_share * tolerance);
-    CHECK_THAT(r.error_rms / r.rms, WithinRel(expected, 0.15));
+    CHECK_THAT(r.error_rms / r.rms, WithinRel(expected, 3e-3));
   }
 }
 

@@ -177,10 +177,16 @@ TEST_CASE("thesis regulator case: the identified second-order model of the simul
   // b is not matched. Here it comes from quadratic drag (the unit's C_D A = 1 m^2, the cable's C_T), so
   // it grows with the response: b = 0.003-0.011 s for 0.05-0.2 m of boom-tip heave, zeta 0.06-0.2 %.
   // Huang's 0.19 s (zeta 3.5 %) would need a response near slack; his boom-tip record (Fig 6.10) and the
-  // source of his damping are not in the seed. We check that the fitted damping is light and positive.
+  // source of his damping are not in the seed. We check that the fitted damping is light and positive,
+  // and, as a regression floor and ceiling, within a factor 2 of the measured 0.219 %: quadratic drag's
+  // equivalent linear damping is proportional to the drag coefficient and to the response amplitude, so a
+  // drag or a response off by 2 crosses it.
   const double zeta = ab[1] / (2.0 * std::sqrt(ab[0]));
   CHECK(zeta > 0.0);
   CHECK(zeta < 0.05);
+  constexpr double measured_zeta = 0.00219;
+  CHECK(zeta > 0.5 * measured_zeta);
+  CHECK(zeta < 2.0 * measured_zeta);
 }
 
 TEST_CASE("thesis regulator case: LQR cuts the unit's heave by an order of magnitude, delay costs effort",
@@ -193,8 +199,12 @@ TEST_CASE("thesis regulator case: LQR cuts the unit's heave by an order of magni
   INFO("heave std " << lqr.metrics.payload_heave_std << " m, reduction x"
                     << lqr.metrics.heave_reduction_factor << ", winch speed rms "
                     << lqr.metrics.winch_speed_rms << " m/s");
-  // Issue 6: at least an order of magnitude (Huang, Figs 6.14-6.16: "a large reduction"). Measured: x790.
+  // Issue 6: at least an order of magnitude (Huang, Figs 6.14-6.16: "a large reduction"), the
+  // specification. Measured: x789. The regression floors below are half the measured factor where the
+  // compensation is near perfect (0.2 mm of heave left, where the step and the output sampling matter) and
+  // 0.8 of it where the control loop (a delay, a feedback gain) sets what is left.
   CHECK(lqr.metrics.heave_reduction_factor >= 10.0);
+  CHECK(lqr.metrics.heave_reduction_factor >= 0.5 * 789.0);
 
   // Huang (Figs 6.17-6.19): with a delay the response can still be kept small, but it takes more energy.
   // Measured with 0.2 s: x43, and 7 % more winch speed (rms).
@@ -204,6 +214,7 @@ TEST_CASE("thesis regulator case: LQR cuts the unit's heave by an order of magni
                                       << delayed.metrics.heave_reduction_factor << ", winch speed rms "
                                       << delayed.metrics.winch_speed_rms << " m/s");
   CHECK(delayed.metrics.heave_reduction_factor >= 10.0);
+  CHECK(delayed.metrics.heave_reduction_factor >= 0.8 * 42.9);
   CHECK(delayed.metrics.winch_speed_rms > lqr.metrics.winch_speed_rms);
 
   // Feedback alone, as Huang chose it: the fitted model hides the cable's second axial mode (4.5 rad/s
@@ -213,6 +224,7 @@ TEST_CASE("thesis regulator case: LQR cuts the unit's heave by an order of magni
   const auto feedback = run(m, boom_tip_heave);
   INFO("feedback only: reduction x" << feedback.metrics.heave_reduction_factor);
   CHECK(feedback.metrics.heave_reduction_factor >= 5.0);
+  CHECK(feedback.metrics.heave_reduction_factor >= 0.8 * 7.54);  // measured x7.54
 }
 
 TEST_CASE("PID with crane-tip feed-forward compensates the heave", "[winch][slow]") {
@@ -223,5 +235,7 @@ TEST_CASE("PID with crane-tip feed-forward compensates the heave", "[winch][slow
       {.law = model::ControlLaw::pid, .kp = 1.0, .kd = 2.0, .feed_forward = 1.0, .bandwidth = 2.0});
   const auto r = run(m, boom_tip_heave);
   INFO("reduction x" << r.metrics.heave_reduction_factor);
+  // Issue 6's floor, and half the measured x954 (near-perfect compensation, as for the LQR above).
   CHECK(r.metrics.heave_reduction_factor >= 5.0);
+  CHECK(r.metrics.heave_reduction_factor >= 0.5 * 954.0);
 }
