@@ -47,8 +47,13 @@ Eigen::Vector3d node(int kind, double t, double bottom) {
   }
 }
 
+/// The kept factors' drift bound, pinned (docs/waves-and-vessel.md): a term is two kept factors and a
+/// temporal phasor, each at most 64 updates from exact, each update within 2e-16 (truncation) + 4 eps;
+/// 2.1e-13. The tolerance below uses this value, so that a change of the code's constant fails here.
+constexpr double pinned_drift_bound = 3.0 * 64.0 * (2e-16 + 4.0 * eps) + 4.0 * eps;
+
 /// The bound of |tracked - stateless| relative to the sum of the terms' magnitudes: the kept factors'
-/// drift (AiryPointTracker::drift_bound), the phase rounded in a different order (each within 3 ulp of
+/// drift (pinned_drift_bound), the phase rounded in a different order (each within 3 ulp of
 /// max |psi|, as in test_kinematics_sum.cpp), and, through Wheeler stretching, the elevation's error
 /// (that relative error times sum a) shifting z' and so each term by k_max dz' relative.
 double tracker_tolerance(const WaveComponents& sea, const Eigen::Vector3d& p, double t) {
@@ -58,7 +63,7 @@ double tracker_tolerance(const WaveComponents& sea, const Eigen::Vector3d& p, do
     k_max = std::max(k_max, c.k);
     sum_a += c.amplitude;
   }
-  const double relative = AiryPointTracker::drift_bound + 6.0 * eps * psi;
+  const double relative = pinned_drift_bound + 6.0 * eps * psi;
   return relative * (1.0 + k_max * sum_a);
 }
 
@@ -129,6 +134,10 @@ double follow(const WaveComponents& sea, double duration, double reset_time, int
 }
 
 }  // namespace
+
+TEST_CASE("the tracker's drift bound is the documented one", "[waves][tracker]") {
+  CHECK(AiryPointTracker::drift_bound == pinned_drift_bound);
+}
 
 TEST_CASE("kinematics tracked at moving points equal the stateless sums", "[waves][kinematics]") {
   // 40 m: every component feels the seabed; 100 m: the long ones; deep water: none. Nodes across the mean
