@@ -114,6 +114,17 @@ TEST_CASE("summarise: non-finite values are skipped and counted out", "[study][s
   CHECK(std::isnan(one.std));  // n - 1 = 0: no spread estimate
 }
 
+TEST_CASE("summarise: the standard deviation is exact where one pass over the sums fails",
+          "[study][statistics]") {
+  // {1e9+1, 1e9+2, 1e9+3}: exact in doubles, mean 1e9+2, deviations -1, 0, 1, so the sample std is 1. The
+  // one-pass form (sum x^2 - n mean^2) / (n - 1) subtracts two numbers near 3e18, where doubles are 512
+  // apart: their difference is 0 or a multiple of 512, never the exact 2. Two passes sum the deviations'
+  // squares, exactly 2.
+  const auto s = summarise(std::vector<double>{1e9 + 1, 1e9 + 2, 1e9 + 3}, std::vector<double>{50});
+  CHECK(s.mean == 1e9 + 2);
+  CHECK_THAT(s.std, Catch::Matchers::WithinRel(1.0, 1e-12));
+}
+
 TEST_CASE("summarise: mean, std and median of a normal tension sample within their standard errors",
           "[study][statistics]") {
   constexpr double mean = 1.2e6, sigma = 3.0e4;  // N: a tension-like scale, where one-pass sums lose digits

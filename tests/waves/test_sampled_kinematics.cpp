@@ -70,6 +70,16 @@ PathError along(const Seas& seas, Path path, double dt, double duration) {
 
 }  // namespace
 
+// The plan's shares of the kinematics tolerance (docs/waves-and-vessel.md), pinned here: the checks below
+// use these, so that a change in the code's constants fails this test instead of moving its tolerances.
+constexpr double interpolation_share = 0.85, truncation_share = 0.4, anchoring_share = 0.3;
+
+TEST_CASE("The sampling plan divides the tolerance in the documented shares", "[waves][sampling]") {
+  CHECK(SamplingPlan::interpolation_share == interpolation_share);
+  CHECK(SamplingPlan::truncation_share == truncation_share);
+  CHECK(SamplingPlan::anchoring_share == anchoring_share);
+}
+
 TEST_CASE("The sampling plan meets its tolerance at the surface and at every level's limit",
           "[waves][sampling]") {
   for (const double depth : {40.0, 100.0, std::numeric_limits<double>::infinity()}) {
@@ -80,7 +90,7 @@ TEST_CASE("The sampling plan meets its tolerance at the surface and at every lev
       // D_0 is solved in closed form from the error model: it must reproduce the interpolation's share of
       // the tolerance exactly.
       const double budget = plan.interpolation_tolerance();
-      CHECK(budget == SamplingPlan::interpolation_share * tolerance);
+      CHECK(budget == interpolation_share * tolerance);
       CHECK_THAT(plan.relative_error(plan.interval(0), 0.0), WithinRel(budget, 1e-12));
       CHECK(plan.level_limit(0) == std::numeric_limits<double>::infinity());  // level 0 holds everywhere
       CHECK(plan.level_at(0.0) == 0);
@@ -115,7 +125,7 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
     const AiryWaves field(c);
     for (const double tolerance : {1e-3, 1e-2}) {
       const SamplingPlan plan(c, tolerance);
-      const double allowed = SamplingPlan::truncation_share * tolerance;
+      const double allowed = truncation_share * tolerance;
       INFO("depth " << depth << " tolerance " << tolerance);
       CHECK(plan.truncation_at(0.0).components == c.components.size());
       CHECK(plan.truncation_at(1.0).components == c.components.size());
@@ -158,8 +168,7 @@ TEST_CASE("Samples leave out only short waves that hold less than their share of
                      << std::sqrt(e2 / a2) << ", elevation RMS error " << std::sqrt(eta_e2 / 3001.0)
                      << " m, anchorings " << tracker.anchor_count());
         CHECK(tracker.anchor_count() <= 2);  // the anchor holds within its radius
-        CHECK(std::sqrt(e2 / a2) <=
-              std::hypot(SamplingPlan::truncation_share, SamplingPlan::anchoring_share) * tolerance);
+        CHECK(std::sqrt(e2 / a2) <= std::hypot(truncation_share, anchoring_share) * tolerance);
       }
     }
   }
@@ -219,10 +228,12 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the corrected La
   // The sampler takes the remainder's mean gain and phase out, which for one harmonic leaves the O((w D)^7)
   // rest and what folding the correction into the cubic leaves of it: 1.9 % of the uncorrected error at
   // w D = 0.43 (tolerance 1e-3), 1.1 % at 0.24 (1e-4).
-  // Measured over 500 s (62 periods) at steps incommensurate with D it must come out within 15 % of that
-  // rest computed from the same formula (corrected_harmonic_error): the samples' single precision (6e-8 of
-  // the amplitude) is the only other error, and adds in quadrature (measured: 1.58229e-5 against
-  // 1.58231e-5 at 1e-3, 9.537e-7 against 9.526e-7 at 1e-4).
+  // Measured over 500 s (62 periods) at steps incommensurate with D it must come out as that rest computed
+  // from the same formula (corrected_harmonic_error): the samples' single precision (at most 6e-8 of the
+  // amplitude) is the only other error, and adds in quadrature, by at most (6e-8)^2 / (2 e^2) relative:
+  // 2.0e-3 at 1e-4 (e = 9.5e-7), 7e-6 at 1e-3. Measured: 1.58229e-5 against 1.58231e-5 at 1e-3 (-1.3e-5),
+  // 9.53674e-7 against 9.52601e-7 at 1e-4 (+1.13e-3, a floor of 4.5e-8). The tolerance, 3e-3, is that
+  // bound and the 1e-5 seen at 1e-3, with a margin of 1.5.
   // Without stretching, so that the kinematics at the fixed point are one harmonic: Wheeler's moves the
   // point's stretched depth with the elevation, which adds harmonics at 2w of about k a / 2 = 2 % whose
   // errors, 16 times larger per unit and not taken out at this w, would dominate the rest.
@@ -236,8 +247,8 @@ TEST_CASE("A regular wave interpolated at a fixed point errs as the corrected La
     INFO("tolerance " << tolerance << " interval " << d << ": measured " << r.error_rms / r.rms
                       << ", predicted " << expected);
     CHECK(r.interpolated > 0.99);
-    CHECK(expected < 0.02 * seas.plan->interpolation_tolerance());
-    CHECK_THAT(r.error_rms / r.rms, WithinRel(expected, 0.15));
+    CHECK(expected < 0.02 * interpolation_share * tolerance);
+    CHECK_THAT(r.error_rms / r.rms, WithinRel(expected, 3e-3));
   }
 }
 
