@@ -18,6 +18,14 @@ option(SEACABLE_WERROR "Treat warnings as errors" ON)
 option(SEACABLE_BUILD_TESTS "Build the Catch2 test suite" ${SEACABLE_TOP_LEVEL})
 option(SEACABLE_BUILD_BENCH "Build the benchmark programs" ${SEACABLE_TOP_LEVEL})
 option(SEACABLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Unity builds compile the library's and the program's sources in batches, parsing Eigen, toml++ and CLI11
+# and instantiating the shared templates once per batch instead of once per file (the three input schemas:
+# 31 s in one batch against 47 s apart): scripts/test turns it on to keep a clean build within CI's budget;
+# incremental work is quicker without it (one edit recompiles a whole batch). The tests are not batched
+# (tests/CMakeLists.txt says why) but share a precompiled header.
+option(SEACABLE_UNITY_BUILD "Compile the library and the program in batches (faster clean builds)" OFF)
+set(CMAKE_UNITY_BUILD ${SEACABLE_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(SeacableDependencies)

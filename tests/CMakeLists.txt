@@ -5,6 +5,14 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# Test files are never batched into unity builds: they keep small helpers of the same names (g, run,
+# spread_sea) in anonymous namespaces, and GCC's inlining across a batch raises -Wmaybe-uninitialized false
+# positives inside Eigen. What a batch would save, parsing Catch2 and Eigen once, a precompiled header
+# shared by every test executable saves instead (a test file: 1.8 s instead of 2.9-4.0 s).
+set(CMAKE_UNITY_BUILD OFF)
+set(SEACABLE_TEST_PCH <catch2/catch.hpp> <Eigen/Dense> <algorithm> <cmath> <filesystem> <string> <vector>)
+set(SEACABLE_TEST_PCH_OWNER "")
+
 add_library(seacable_test_main OBJECT test_main.cpp)
 target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2)
 
@@ -26,6 +34,13 @@ foreach(module IN ITEMS model io waves vessel cable winch study cli)
     SEACABLE_MPIEXEC="$<$<BOOL:${SEACABLE_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(${target} seacable_cli)
   seacable_target_options(${target})
+  # Every test executable has the same flags and definitions, so one precompiled header serves them all.
+  if(SEACABLE_TEST_PCH_OWNER)
+    target_precompile_headers(${target} REUSE_FROM ${SEACABLE_TEST_PCH_OWNER})
+  else()
+    target_precompile_headers(${target} PRIVATE ${SEACABLE_TEST_PCH})
+    set(SEACABLE_TEST_PCH_OWNER ${target})
+  endif()
   if(SEACABLE_SANITIZE)
     catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "sanitize.${module}."
                          PROPERTIES LABELS sanitize)

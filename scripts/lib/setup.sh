@@ -53,7 +53,9 @@ seacable_build() {
   cmake --build "$dir" --parallel "$SEACABLE_JOBS" "${targets[@]}"
 }
 
+# seacable_setup: the packages, then the Release build in build/ (configured with the extra cmake options in
+# the array SEACABLE_CONFIGURE, if any, when build/ is first configured).
 seacable_setup() {
   seacable_install_packages
-  seacable_build "$SEACABLE_BUILD" -DCMAKE_BUILD_TYPE=Release
+  seacable_build "$SEACABLE_BUILD" -DCMAKE_BUILD_TYPE=Release ${SEACABLE_CONFIGURE[@]+"${SEACABLE_CONFIGURE[@]}"}
 }

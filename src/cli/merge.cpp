@@ -15,14 +15,14 @@
 namespace seacable::cli {
 namespace {
 
-struct Options {
+struct MergeOptions {
   std::string study;
   std::vector<std::string> slices;
   std::string output;
   bool quiet = false;
 };
 
-int merge(const Options& o, const Invocation& invocation) {
+int merge(const MergeOptions& o, const Invocation& invocation) {
   io::StudyInput input;
   try {
     input = io::load_study(o.study);
@@ -61,7 +61,7 @@ Action add_merge(CLI::App& app, const Invocation& invocation) {
   auto* command = app.add_subcommand(
       "merge",
       "Join the files of a study's slices (run --slice K/N) into the results file of the whole study");
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<MergeOptions>();
   command->add_option("study", options->study, "The study file the slices ran (TOML)")->required();
   command->add_option("slices", options->slices, "The slice files (.h5), one per slice 1..N, in any order")
       ->required();

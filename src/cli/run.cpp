@@ -31,7 +31,7 @@ extern "C" void on_stop_signal(int) {
   stop_signal.store(true);
 }
 
-struct Options {
+struct RunOptions {
   std::string file;
   std::string output;
   bool resume = false;
@@ -82,7 +82,7 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_log_{};
 };
 
-int run_study(const Options& o, const Invocation& invocation) {
+int run_study(const RunOptions& o, const Invocation& invocation) {
   int argc = invocation.argc;
   char** argv = invocation.argv;
   const study::MpiSession mpi(argc, argv);
@@ -210,7 +210,7 @@ int run_study(const Options& o, const Invocation& invocation) {
 Action add_run(CLI::App& app, const Invocation& invocation) {
   auto* command = app.add_subcommand(
       "run", "Run a study: every design variant, sea state and realisation, on all ranks and threads");
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<RunOptions>();
   command->add_option("study", options->file, "Study file (TOML): a model with a [study] table")->required();
   command->add_option("-o,--output", options->output, "Results file (.h5)");
   command->add_flag("--resume", options->resume,

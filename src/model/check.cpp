@@ -6,33 +6,30 @@
 #include <cstdio>
 #include <map>
 
+#include "number_text.hpp"
 #include "seacable/model/sea_check.hpp"
 #include "seacable/model/spelling.hpp"
 
 namespace seacable::model {
 namespace {
 
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x + 0.0);  // + 0.0 turns -0 into 0
-  return buffer;
-}
+using detail::number_text;
 
 std::string vector_text(const Eigen::Vector3d& v) {
-  return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+  return "[" + number_text(v.x()) + ", " + number_text(v.y()) + ", " + number_text(v.z()) + "]";
 }
 
 std::string list_text(const std::vector<double>& v) {
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i)
-    out += (i ? ", " : "") + number(v[i]);
+    out += (i ? ", " : "") + number_text(v[i]);
   return out + "]";
 }
 
 std::string pairs_text(const std::vector<StrainTension>& v) {
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i)
-    out += (i ? ", [" : "[") + number(v[i][0]) + ", " + number(v[i][1]) + "]";
+    out += (i ? ", [" : "[") + number_text(v[i][0]) + ", " + number_text(v[i][1]) + "]";
   return out + "]";
 }
 
@@ -109,7 +106,7 @@ class Checker {
         add(key("ea"), "", "an axial stiffness: ea (N) or a tension_strain table");
       if (tabulated) tension_strain_table(t, key("tension_strain"));
       if (t.axial_damping_ratio && t.axial_damping > 0.0)
-        add(key("axial_damping_ratio"), number(*t.axial_damping_ratio),
+        add(key("axial_damping_ratio"), number_text(*t.axial_damping_ratio),
             "either axial_damping or axial_damping_ratio, not both");
     }
   }
@@ -121,11 +118,12 @@ class Checker {
       return;
     }
     if (table[0][0] != 0.0 || table[0][1] != 0.0)
-      add(key + "[0]", "[" + number(table[0][0]) + ", " + number(table[0][1]) + "]",
+      add(key + "[0]", "[" + number_text(table[0][0]) + ", " + number_text(table[0][1]) + "]",
           "the curve to start at [0, 0] (no tension without strain)");
     for (std::size_t j = 1; j < table.size(); ++j) {
       if (!(table[j][0] > table[j - 1][0]) || !(table[j][1] > table[j - 1][1]))
-        add(key + "[" + std::to_string(j) + "]", "[" + number(table[j][0]) + ", " + number(table[j][1]) + "]",
+        add(key + "[" + std::to_string(j) + "]",
+            "[" + number_text(table[j][0]) + ", " + number_text(table[j][1]) + "]",
             "strain and tension both greater than at the point before (a stiffness > 0)");
     }
   }
@@ -139,12 +137,12 @@ class Checker {
       // A body resting exactly on the seabed (an anchor) is allowed; a tolerance absorbs rounding.
       if (p.position.z() < bed - 1e-9 * std::max(1.0, env.water_depth))
         add(key("position"), vector_text(p.position),
-            "z >= " + number(bed) + " m: the seabed is there under (" + number(p.position.x()) + ", " +
-                number(p.position.y()) + ")");
+            "z >= " + number_text(bed) + " m: the seabed is there under (" + number_text(p.position.x()) +
+                ", " + number_text(p.position.y()) + ")");
       if (p.kind == PointKind::free && !(p.mass > 0.0))
-        add(key("mass"), p.mass == 0.0 ? "" : number(p.mass), "a mass > 0 kg for a free body");
+        add(key("mass"), p.mass == 0.0 ? "" : number_text(p.mass), "a mass > 0 kg for a free body");
       if (p.kind != PointKind::free && (p.mass != 0.0 || p.volume != 0.0))
-        add(key(p.mass != 0.0 ? "mass" : "volume"), number(p.mass != 0.0 ? p.mass : p.volume),
+        add(key(p.mass != 0.0 ? "mass" : "volume"), number_text(p.mass != 0.0 ? p.mass : p.volume),
             "no body properties on a fixed or prescribed point (only kind = \"free\" points move by their "
             "loads)");
       if (p.motion && p.kind != PointKind::prescribed)
@@ -182,9 +180,9 @@ class Checker {
       const double span = (b->position - a->position).norm();
       const double strain = type->breaking_strain();
       if (strain > 0.0 && span > l.length * (1.0 + strain))
-        add(key("length"), number(l.length),
-            ">= " + number(span / (1.0 + strain)) + " m: the end points are " + number(span) +
-                " m apart and the line breaks at strain " + number(strain));
+        add(key("length"), number_text(l.length),
+            ">= " + number_text(span / (1.0 + strain)) + " m: the end points are " + number_text(span) +
+                " m apart and the line breaks at strain " + number_text(strain));
     }
   }
 
@@ -197,8 +195,8 @@ class Checker {
               "].payout is");
     for (std::size_t j = 1; j < p.speed_history.size(); ++j)
       if (!(p.speed_history[j][0] > p.speed_history[j - 1][0]))
-        add(key("payout.speed_history") + "[" + std::to_string(j) + "]", number(p.speed_history[j][0]),
-            "a time later than the point before (" + number(p.speed_history[j - 1][0]) + " s)");
+        add(key("payout.speed_history") + "[" + std::to_string(j) + "]", number_text(p.speed_history[j][0]),
+            "a time later than the point before (" + number_text(p.speed_history[j - 1][0]) + " s)");
     for (const auto& b : model_.buoys)
       if (b.line == l.name)
         add(key("payout"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
@@ -222,7 +220,7 @@ class Checker {
         !(w.controller->model_a > 0.0 && w.controller->model_b >= 0.0))
       add(key("winch.controller.law"), "\"lqr\"", "model_a and model_b for law = \"lqr\"");
     if (w.control == WinchControl::length && !(std::abs(w.speed) > 0.0))
-      add(key("winch.speed"), number(w.speed), "a non-zero approach speed for control = \"length\"");
+      add(key("winch.speed"), number_text(w.speed), "a non-zero approach speed for control = \"length\"");
     for (const auto& b : model_.buoys)
       if (b.line == l.name)
         add(key("winch"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
@@ -251,8 +249,8 @@ class Checker {
       const Buoy& b = model_.buoys[i];
       reference(indexed("buoys", i, "line"), b.line, model_.lines, "lines");
       if (const Line* l = model_.find_line(b.line); l != nullptr && !(b.arc_length < l->length))
-        add(indexed("buoys", i, "arc_length"), number(b.arc_length),
-            "< " + number(l->length) + " m, the length of line " + quoted(l->name));
+        add(indexed("buoys", i, "arc_length"), number_text(b.arc_length),
+            "< " + number_text(l->length) + " m, the length of line " + quoted(l->name));
     }
   }
 
@@ -265,8 +263,8 @@ class Checker {
           "as many speeds as depths (" + std::to_string(c.depths.size()) + ")");
     for (std::size_t j = 1; j < c.depths.size(); ++j)
       if (!(c.depths[j] > c.depths[j - 1]))
-        add("current.depths[" + std::to_string(j) + "]", number(c.depths[j]),
-            "a depth greater than the one before (" + number(c.depths[j - 1]) + " m)");
+        add("current.depths[" + std::to_string(j) + "]", number_text(c.depths[j]),
+            "a depth greater than the one before (" + number_text(c.depths[j - 1]) + " m)");
   }
 
   void sea_and_vessel() {
@@ -292,16 +290,17 @@ class Checker {
     const SimulationSettings& s = model_.simulation;
     if (!(s.duration > 0.0)) return;  // the schema has reported it
     if (s.time_step && *s.time_step > s.duration)
-      add("simulation.time_step", number(*s.time_step),
-          "a time step <= simulation.duration (" + number(s.duration) + " s)");
+      add("simulation.time_step", number_text(*s.time_step),
+          "a time step <= simulation.duration (" + number_text(s.duration) + " s)");
     if (s.statistics_start && *s.statistics_start >= s.duration)
-      add("simulation.statistics_start", number(*s.statistics_start),
-          "a time < simulation.duration (" + number(s.duration) + " s), so that some record is left");
+      add("simulation.statistics_start", number_text(*s.statistics_start),
+          "a time < simulation.duration (" + number_text(s.duration) + " s), so that some record is left");
     if (s.ramp > s.duration)
-      add("simulation.ramp", number(s.ramp), "a ramp <= simulation.duration (" + number(s.duration) + " s)");
+      add("simulation.ramp", number_text(s.ramp),
+          "a ramp <= simulation.duration (" + number_text(s.duration) + " s)");
     if (s.output_interval > s.duration)
-      add("simulation.output_interval", number(s.output_interval),
-          "an interval <= simulation.duration (" + number(s.duration) + " s)");
+      add("simulation.output_interval", number_text(s.output_interval),
+          "an interval <= simulation.duration (" + number_text(s.duration) + " s)");
   }
 
   const Model& model_;

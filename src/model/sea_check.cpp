@@ -5,14 +5,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "number_text.hpp"
+
 namespace seacable::model {
 namespace {
 
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x + 0.0);
-  return buffer;
-}
+using detail::number_text;
 
 }  // namespace
 
@@ -31,7 +29,7 @@ std::vector<Finding> check(const Sea& sea, const std::string& prefix) {
         out.push_back({sk("table"), "", "at least 2 [omega, S] points for kind = \"table\""});
       for (std::size_t i = 1; i < s.table.size(); ++i)
         if (!(s.table[i][0] > s.table[i - 1][0]))
-          out.push_back({sk("table[" + std::to_string(i) + "]"), number(s.table[i][0]),
+          out.push_back({sk("table[" + std::to_string(i) + "]"), number_text(s.table[i][0]),
                          "omega greater than at the point before"});
       if (!std::isnan(s.hs) || periods > 0 || s.gamma)
         out.push_back({sk("kind"), "\"table\"", "no hs, tp, tz, t1 or gamma with a tabulated spectrum"});
@@ -44,17 +42,17 @@ std::vector<Finding> check(const Sea& sea, const std::string& prefix) {
       else if (periods != 1)
         out.push_back({sk("tp"), "", "exactly one of tp, tz and t1"});
       if (s.gamma && s.kind != SpectrumKind::jonswap)
-        out.push_back({sk("gamma"), number(*s.gamma), "gamma only with kind = \"jonswap\""});
+        out.push_back({sk("gamma"), number_text(*s.gamma), "gamma only with kind = \"jonswap\""});
     }
   }
   if (sea.kinematics_tolerance > 0.0 && sea.kinematics_tolerance < Sea::min_kinematics_tolerance)
-    out.push_back({key("kinematics_tolerance"), number(sea.kinematics_tolerance),
-                   "0 (every call exact) or at least " + number(Sea::min_kinematics_tolerance) +
+    out.push_back({key("kinematics_tolerance"), number_text(sea.kinematics_tolerance),
+                   "0 (every call exact) or at least " + number_text(Sea::min_kinematics_tolerance) +
                        " (the samples are kept in single precision)"});
   const WaveRealisation& r = sea.realisation;
   if (r.omega_min && r.omega_max && !(*r.omega_max > *r.omega_min))
-    out.push_back({key("realisation.omega_max"), number(*r.omega_max),
-                   "omega_max > omega_min (" + number(*r.omega_min) + " rad/s)"});
+    out.push_back({key("realisation.omega_max"), number_text(*r.omega_max),
+                   "omega_max > omega_min (" + number_text(*r.omega_min) + " rad/s)"});
   return out;
 }
 

@@ -172,6 +172,8 @@ sbatch --wait --quiet --nodes=1 --ntasks=1 --ntasks-per-node=1 --cpus-per-task=1
 check "the time-limit signal stopped the study cleanly, leaving its .partial" \
   grep -q "stopped by a signal" "$D/log/limit.log"
 check "the stopped job left no final file" test ! -e limit.h5
+info_partial() { "$exe" info limit.h5.partial | grep -q "INCOMPLETE (resume with --resume)"; }
+check "seacable info reads the .partial the stopped job left" info_partial
 sbatch --wait --quiet --nodes=1 --ntasks=1 --ntasks-per-node=1 --cpus-per-task=2 --time=10 \
   --output="$D/log/resume.log" \
   "$src/slurm/run_study.sbatch" long.toml limit.h5 || true
