@@ -7,11 +7,9 @@ function(seacable_target_options target)
   # AVX2/AVX-512 builds of the wave kernels could, so results would differ from machine to machine.
   target_compile_options(${target} PRIVATE -ffp-contract=off)
   # GCC 12 reports false -Wrestrict overlaps inside std::string concatenation at -O2/-O3
-  # (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105651), and, once std::string comes from a precompiled
-  # header (the tests'), false -Wstringop-overflow bounds in its char_traits copies of a small literal
-  # (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105329); both stay on for other compilers.
+  # (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105651); the warning stays on for other compilers.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-restrict -Wno-stringop-overflow)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
   if(SEACABLE_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer

@@ -34,6 +34,12 @@ foreach(module IN ITEMS model io waves vessel cable winch study cli)
     SEACABLE_MPIEXEC="$<$<BOOL:${SEACABLE_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(${target} seacable_cli)
   seacable_target_options(${target})
+  # GCC 12 raises false -Warray-bounds and -Wstringop-overflow bounds inside std::string's char_traits
+  # copies of a short literal (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105329) once std::string comes
+  # from the precompiled header: off for GCC 12's tests only, on for the library and other compilers.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow)
+  endif()
   # Every test executable has the same flags and definitions, so one precompiled header serves them all.
   if(SEACABLE_TEST_PCH_OWNER)
     target_precompile_headers(${target} REUSE_FROM ${SEACABLE_TEST_PCH_OWNER})
