@@ -7,21 +7,14 @@
 #include <map>
 #include <stdexcept>
 
+#include "seacable/cable/line_properties.hpp"
+
 namespace seacable::cable {
 namespace {
 
 /// The axial stiffness at small strain: EA, or the first slope of a tabulated curve.
 double initial_stiffness(const model::LineType& type) {
   return type.tension_strain.size() >= 2 ? type.tension_strain[1][1] / type.tension_strain[1][0] : type.ea;
-}
-
-double damping_coefficient(const model::LineType& type, double segment_length) {
-  // A ratio of critical is the segment's: c = zeta l0 sqrt(EA m), as MoorDyn defines it (BA < 0 input),
-  // so that every segment's axial mode is damped alike whatever the discretisation.
-  if (type.axial_damping_ratio)
-    return *type.axial_damping_ratio * segment_length *
-           std::sqrt(initial_stiffness(type) * type.mass_per_length);
-  return type.axial_damping;
 }
 
 }  // namespace
@@ -109,7 +102,7 @@ Discretisation discretise(const model::Model& model) {
         seg.unstretched_length = l0;
         seg.ea = initial_stiffness(type);
         seg.curve = type.tension_strain.size() >= 2 ? &type.tension_strain : nullptr;
-        seg.damping = damping_coefficient(type, l0);
+        seg.damping = axial_damping_coefficient(type, l0);
         seg.mass_per_length = type.mass_per_length;
         seg.diameter = type.diameter;
         seg.cd_normal = type.cd_normal;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "seacable/cable/integrator.hpp"
 #include "seacable/cable/line_properties.hpp"
@@ -14,6 +15,7 @@
 #include "seacable/winch/drum.hpp"
 #include "seacable/winch/heave_controller.hpp"
 #include "seacable/winch/passive_compensator.hpp"
+#include "step_splitter.hpp"
 
 namespace seacable::cable {
 namespace {
@@ -34,22 +36,6 @@ int payload_node(const Discretisation& d) {
 double fit_step(double dt, double output_interval) {
   const double per_output = std::ceil(output_interval / dt - 1e-9);
   return output_interval / per_output;
-}
-
-/// Advances by dt, splitting the step in halves (recursively, down to dt / 2^max_depth) where the
-/// integrator fails: Newton can stall at the kink of tension-only segments going slack or snapping taut,
-/// and a shorter step resolves the event instead of stopping the run.
-void advance(Integrator& integrator, CableSystem& system, MotionState& state, double dt, Loads& loads,
-             int depth, std::int64_t& substeps) {
-  constexpr int max_depth = 8;
-  try {
-    integrator.step(system, state, dt, loads);
-  } catch (const DivergenceError&) {
-    if (depth >= max_depth) throw;
-    ++substeps;
-    advance(integrator, system, state, 0.5 * dt, loads, depth + 1, substeps);
-    advance(integrator, system, state, 0.5 * dt, loads, depth + 1, substeps);
-  }
 }
 
 /// A drum winch at end B of a line, and the length it sets in the cable model.
@@ -209,9 +195,10 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
 
   try {
     result.statics = solve_statics(system);
-  } catch (const DivergenceError& e) {
+  } catch (const std::runtime_error& e) {  // no convergence, or a tangent the solver cannot factorise
     result.status = RunStatus::diverged;
-    result.message = std::string(e.what());
+    result.message = "statics: " + std::string(e.what());
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   }
   result.static_top_tension = system.end_tension(0, true, result.statics.tension);
@@ -255,9 +242,13 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   const Eigen::Index max_nodes = static_cast<Eigen::Index>(d.nodes.size()) +
                                  (max_segments - static_cast<Eigen::Index>(d.segments.size()));
   if (options.record_series) {
-    series.tension.setConstant(samples, max_segments, std::numeric_limits<double>::quiet_NaN());
-    series.node_positions.setConstant(samples, 3 * max_nodes, std::numeric_limits<double>::quiet_NaN());
+    // Allocated, not filled: each sample writes its whole row (NaN past the segments and nodes that exist),
+    // so the series' memory is touched once, by the recording (a NaN fill first cost as much again).
+    series.tension.resize(samples, max_segments);
+    series.node_positions.resize(samples, 3 * max_nodes);
     if (payload >= 0) series.payload_position.resize(samples, 3);
+    for (auto* v : {&series.time, &series.top_tension, &series.line_length})
+      v->reserve(static_cast<std::size_t>(samples));
   }
   Eigen::Index sample = 0;
   auto record = [&](double t) {
@@ -281,9 +272,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     for (const auto& list : d.line_segments)
       for (const int si : list)
         if (column < series.tension.cols()) series.tension(sample, column++) = loads.tension[si];
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    series.tension.row(sample).tail(series.tension.cols() - column).setConstant(none);
     const auto& p = system.node_positions();
     const Eigen::Index values = std::min<Eigen::Index>(p.size(), series.node_positions.cols());
     series.node_positions.row(sample).head(values) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), values);
+    series.node_positions.row(sample).tail(series.node_positions.cols() - values).setConstant(none);
     double length = 0.0;
     for (const int si : d.line_segments[static_cast<std::size_t>(length_line)])
       length += d.segments[static_cast<std::size_t>(si)].unstretched_length;
@@ -295,6 +289,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   // Sample 0 is the static state.
   system.evaluate(0.0, state.x, state.v, false, loads);
   store(0.0, record(0.0));
+  StepSplitter splitter;
   try {
     for (std::int64_t k = 1; k <= steps; ++k) {
       if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
@@ -302,7 +297,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
         result.message = "cancelled at t = " + std::to_string(state.t) + " s";
         break;
       }
-      advance(*integrator, system, state, dt, loads, 0, result.substeps);
+      splitter.advance(*integrator, system, state, dt, loads);
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);
       const bool counted = state.t >= settings.metrics_start();
@@ -372,7 +367,11 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   } catch (const DivergenceError& e) {
     result.status = RunStatus::diverged;
     result.message = std::string(e.what()) + " at t = " + std::to_string(e.time()) + " s";
+  } catch (const std::runtime_error& e) {  // the block solve could not factorise the Newton matrix
+    result.status = RunStatus::diverged;
+    result.message = std::string(e.what()) + " at t = " + std::to_string(state.t) + " s";
   }
+  result.substeps = splitter.splits();
   if (options.record_series && sample < samples) {
     series.tension.conservativeResize(sample, Eigen::NoChange);
     series.node_positions.conservativeResize(sample, Eigen::NoChange);

@@ -6,6 +6,9 @@
 
 namespace seacable::cable {
 
+// Damping (axial, drag, seabed) enters through F(x, v) at the velocity of the start of the step: its
+// stable step is 2 (sqrt(1 + zeta^2) - zeta) / omega_max, not 2 / omega_max (derivation at
+// damped_explicit_step_limit, line_properties.cpp).
 void SymplecticEuler::step(CableSystem& system, MotionState& state, double dt, Loads& loads) {
   system.evaluate(state.t, state.x, state.v, false, loads);
   for (int f = 0; f < system.free_count(); ++f) {
@@ -15,7 +18,9 @@ void SymplecticEuler::step(CableSystem& system, MotionState& state, double dt, L
   state.v += dt * state.a;
   state.x += dt * state.v;
   state.t += dt;
-  if (!state.x.allFinite())
+  // The first sign of an unstable step (an axial mode beyond the step's limit doubling in sign-flips) is
+  // an overflow: what it overwrote is restored by the caller (StepSplitter) before a retry.
+  if (!state.x.allFinite() || !state.v.allFinite())
     throw DivergenceError("explicit step diverged (time step too long?)", state.t, 0.0);
 }
 

@@ -26,7 +26,8 @@ struct LineRow {
   double length;
   std::int64_t segments;
   double wet_weight_per_length, wet_weight, segment_length, axial_stiffness, segment_stiffness;
-  double axial_wave_speed, highest_axial_frequency, explicit_step_limit, breaking_strain;
+  double axial_wave_speed, highest_axial_frequency, highest_mode_damping_ratio, explicit_step_limit;
+  double breaking_strain;
 };
 
 io::hdf5::CompoundType<LineRow> line_row_type() {
@@ -42,6 +43,7 @@ io::hdf5::CompoundType<LineRow> line_row_type() {
       .add("segment_stiffness", &LineRow::segment_stiffness, "N/m")
       .add("axial_wave_speed", &LineRow::axial_wave_speed, "m/s")
       .add("highest_axial_frequency", &LineRow::highest_axial_frequency, "rad/s")
+      .add("highest_mode_damping_ratio", &LineRow::highest_mode_damping_ratio, "1")
       .add("explicit_step_limit", &LineRow::explicit_step_limit, "s")
       .add("breaking_strain", &LineRow::breaking_strain, "-");
 }
@@ -58,14 +60,15 @@ std::vector<LineRow> describe_lines(const model::Model& m) {
     const auto p = cable::line_properties(m, line);
     rows.push_back({line.name.c_str(), line.line_type.c_str(), line.length, line.segments,
                     p.wet_weight_per_length, p.wet_weight, p.segment_length, p.axial_stiffness,
-                    p.segment_stiffness, p.axial_wave_speed, p.highest_axial_frequency, p.explicit_step_limit,
-                    p.breaking_strain});
+                    p.segment_stiffness, p.axial_wave_speed, p.highest_axial_frequency,
+                    p.highest_mode_damping_ratio, p.explicit_step_limit, p.breaking_strain});
     std::cout << "  line " << line.name << ": " << format("%.6g", line.length) << " m of " << line.line_type
               << " in " << line.segments << " segments of " << format("%.3g", p.segment_length)
               << " m; wet weight " << format("%.4g", p.wet_weight_per_length) << " N/m ("
               << format("%.4g", p.wet_weight / 1e3) << " kN); axial wave speed "
               << format("%.4g", p.axial_wave_speed) << " m/s; explicit step limit "
-              << format("%.3g", p.explicit_step_limit * 1e3) << " ms; breaks at strain "
+              << format("%.3g", p.explicit_step_limit * 1e3) << " ms (damping ratio "
+              << format("%.3g", p.highest_mode_damping_ratio) << " at the top axial mode); breaks at strain "
               << format("%.3g", p.breaking_strain) << "\n";
   }
   return rows;

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 
@@ -73,13 +74,23 @@ Action add_simulate(CLI::App& app, const Invocation& invocation) {
         options->output, {input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "",
                           start, 1, omp_get_max_threads()});
     std::cout << options->file << ": " << input.model.title << "\n";
-    const cable::RunResult run =
-        study::run_model(m, std::filesystem::path(input.path).parent_path(), key, true);
+    cable::RunResult run;
+    try {
+      run = study::run_model(m, std::filesystem::path(input.path).parent_path(), key, true);
+    } catch (const std::exception& e) {
+      // simulate() records a run that diverges itself, with its series; anything else that stops the run
+      // (the sea or the vessel motion cannot be built) is recorded the same way, so the file always says
+      // why, as `seacable run` does for its failed rows.
+      run.status = cable::RunStatus::diverged;
+      run.message = e.what();
+    }
     print_summary(run);
     auto group = results.root().create_group("run");
     io::write_run(group, input.model, run);
     results.commit();  // a failed run is recorded, with its status and message, never lost
     std::cout << "results: " << std::filesystem::absolute(options->output).string() << "\n";
+    // A failed run is written like any other (status and message in /run) and exits 1 (exit_failure):
+    // scripts see the failure without opening the file, and the file says why.
     return int{run.status == cable::RunStatus::ok ? exit_ok : exit_failure};
   };
 }

@@ -8,10 +8,9 @@
 namespace seacable::io {
 namespace {
 
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-void write_matrix(hdf5::Group& g, const char* name, const Eigen::MatrixXd& m, const char* units) {
-  const RowMajor rows = m;
+/// Writes straight from the matrix's memory: it is row-major, as the file is (a column-major matrix passed
+/// here is converted once, which only the small statics table does).
+void write_matrix(hdf5::Group& g, const char* name, const cable::SeriesMatrix& rows, const char* units) {
   auto d = g.write_dataset(name, std::span<const double>(rows.data(), static_cast<std::size_t>(rows.size())),
                            {static_cast<std::size_t>(rows.rows()), static_cast<std::size_t>(rows.cols())});
   d.set_attribute("units", units);
@@ -52,7 +51,9 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {
-  group.set_attribute("status", run.status == cable::RunStatus::ok ? "ok" : "diverged");
+  group.set_attribute("status", run.status == cable::RunStatus::ok          ? "ok"
+                                : run.status == cable::RunStatus::cancelled ? "cancelled"
+                                                                            : "diverged");
   group.set_attribute("message", run.message);
   group.set_attribute("integrator", run.integrator);
   group.set_attribute("time_step", run.time_step);

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "cli_test_support.hpp"
+#include "seacable/io/hdf5/file.hpp"
+#include "seacable/io/hdf5/group.hpp"
 
 namespace fs = std::filesystem;
 using namespace cli_test;
@@ -66,4 +68,38 @@ TEST_CASE("info -o writes a complete results file under its final name only", "[
   CHECK(fs::exists(result));
   CHECK_FALSE(fs::exists(scratch.path / "quick.h5.partial"));
   CHECK_THAT(o.out, Catch::Contains("results: ") && Catch::Contains("explicit time step limit"));
+}
+
+TEST_CASE("simulate writes a run that fails, with its status, message and series up to the failure",
+          "[cli]") {
+  // The small lift with an explicit step 5 times its stable limit (3 m segments, axial wave 1477 m/s:
+  // 2.0 ms): input validation accepts any step shorter than the run, and the run diverges within its first
+  // second. Halving the failing step cannot save it (the state is already blowing up), so the run fails.
+  ScratchDirectory scratch;
+  std::string text = slurp(fs::path(SEACABLE_TEST_DATA) / "good" / "minimal_lift.toml");
+  const std::string duration = "duration = 100.0";
+  text.replace(text.find(duration), duration.size(),
+               "duration = 5.0\ntime_step = 0.01\nintegrator = \"explicit\"\noutput_interval = 0.01");
+  const auto input = scratch.path / "unstable.toml";
+  std::ofstream(input) << text;
+  const auto output = scratch.path / "unstable.h5";
+  const auto o = run("simulate '" + input.string() + "' -o '" + output.string() + "'", scratch);
+  INFO(o.out << o.err);
+  CHECK(o.status == 1);  // the run failed (exit_failure), its input was valid
+  CHECK(o.out.find("run FAILED") != std::string::npos);
+  REQUIRE(fs::exists(output));  // under its final name: the file is complete
+  CHECK_FALSE(fs::exists(fs::path(output.string() + ".partial")));
+  const auto f = seacable::io::hdf5::File::open(output, seacable::io::hdf5::File::Access::read_only);
+  const auto group = f.open_group("run");
+  CHECK(group.string_attribute("status") == "diverged");
+  const std::string message = group.string_attribute("message");
+  CHECK(message.find("explicit step diverged") != std::string::npos);
+  CHECK(message.find(" at t = ") != std::string::npos);
+  // The failing step was retried at dt / 2, dt / 4, ... dt / 256 first: 8 splits at least.
+  CHECK(group.int_attribute("split_steps") >= 8);
+  // The series stops at the failure: sample 0 (statics) and some steps, fewer than the 501 of a full run.
+  const auto samples = group.open_group("time_series").open_dataset("time").dims();
+  REQUIRE(samples.size() == 1);
+  CHECK(samples[0] >= 1);
+  CHECK(samples[0] < 501);
 }

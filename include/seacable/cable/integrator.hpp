@@ -39,8 +39,10 @@ class Integrator {
   [[nodiscard]] virtual const char* name() const noexcept = 0;
 };
 
-/// Semi-implicit (symplectic) Euler: v += dt M^-1 F(x, v); x += dt v. One force evaluation per step,
-/// stable below the chain's 2 / omega_max, energy bounded (no drift) in conservative systems.
+/// Semi-implicit (symplectic) Euler: v += dt M^-1 F(x, v); x += dt v, the damping at the old velocity. One
+/// force evaluation per step, stable below 2 (sqrt(1 + zeta^2) - zeta) / omega_max with zeta the damping
+/// ratio at the chain's highest frequency omega_max (2 / omega_max undamped); energy bounded (no drift)
+/// in conservative systems.
 class SymplecticEuler final : public Integrator {
  public:
   void step(CableSystem& system, MotionState& state, double dt, Loads& loads) override;

@@ -17,14 +17,18 @@
 
 namespace seacable::cable {
 
-/// Recorded samples at the output interval; matrices are row-major in spirit: one row per sample.
+/// One row per sample, stored row-major: a sample is recorded as one contiguous row, and the matrix is
+/// written to the results file as it is, without a transposing copy.
+using SeriesMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Recorded samples at the output interval.
 struct TimeSeries {
-  std::vector<double> time;          ///< s
-  std::vector<double> top_tension;   ///< N: end B of the first line
-  Eigen::MatrixXd tension;           ///< N: samples x segments
-  Eigen::MatrixXd node_positions;    ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
-  Eigen::MatrixXd payload_position;  ///< m: samples x 3 (empty when there is no payload)
-  std::vector<double> line_length;   ///< m: unstretched length of the first line with a winch (or line 0)
+  std::vector<double> time;         ///< s
+  std::vector<double> top_tension;  ///< N: end B of the first line
+  SeriesMatrix tension;             ///< N: samples x segments
+  SeriesMatrix node_positions;      ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
+  SeriesMatrix payload_position;    ///< m: samples x 3 (empty when there is no payload)
+  std::vector<double> line_length;  ///< m: unstretched length of the first line with a winch (or line 0)
   // With a winch the node and segment counts change: `tension` and `node_positions` then have columns for
   // the most there will be, in line order from end A, NaN where a segment or node does not exist yet.
 };
