@@ -241,9 +241,17 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   }
   const Eigen::Index max_nodes = static_cast<Eigen::Index>(d.nodes.size()) +
                                  (max_segments - static_cast<Eigen::Index>(d.segments.size()));
-  if (options.record_series) {
-    // Allocated, not filled: each sample writes its whole row (NaN past the segments and nodes that exist),
-    // so the series' memory is touched once, by the recording (a NaN fill first cost as much again).
+  SeriesSink* const sink = options.series_sink;
+  const bool recording = options.record_series || sink != nullptr;
+  Eigen::RowVectorXd tension_row, position_row;  // the sample being stored, reused
+  if (recording) {
+    tension_row.resize(max_segments);
+    position_row.resize(3 * max_nodes);
+  }
+  if (sink != nullptr) {
+    sink->begin(static_cast<std::size_t>(max_segments), static_cast<std::size_t>(3 * max_nodes),
+                payload >= 0);
+  } else if (options.record_series) {
     series.tension.resize(samples, max_segments);
     series.node_positions.resize(samples, 3 * max_nodes);
     if (payload >= 0) series.payload_position.resize(samples, 3);
@@ -264,25 +272,38 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     return top;
   };
   auto store = [&](double t, double top) {
-    if (!options.record_series || sample >= samples) return;
-    series.time.push_back(t);
-    series.top_tension.push_back(top);
-    // Segments and nodes in line order (the order of the model's lines, each from end A to end B).
+    if (!recording || sample >= samples) return;
+    // Segments and nodes in line order (the order of the model's lines, each from end A to end B), NaN past
+    // those that exist.
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
     Eigen::Index column = 0;
     for (const auto& list : d.line_segments)
       for (const int si : list)
-        if (column < series.tension.cols()) series.tension(sample, column++) = loads.tension[si];
-    constexpr double none = std::numeric_limits<double>::quiet_NaN();
-    series.tension.row(sample).tail(series.tension.cols() - column).setConstant(none);
+        if (column < tension_row.size()) tension_row[column++] = loads.tension[si];
+    tension_row.tail(tension_row.size() - column).setConstant(none);
     const auto& p = system.node_positions();
-    const Eigen::Index values = std::min<Eigen::Index>(p.size(), series.node_positions.cols());
-    series.node_positions.row(sample).head(values) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), values);
-    series.node_positions.row(sample).tail(series.node_positions.cols() - values).setConstant(none);
+    const Eigen::Index values = std::min<Eigen::Index>(p.size(), position_row.size());
+    position_row.head(values) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), values);
+    position_row.tail(position_row.size() - values).setConstant(none);
     double length = 0.0;
     for (const int si : d.line_segments[static_cast<std::size_t>(length_line)])
       length += d.segments[static_cast<std::size_t>(si)].unstretched_length;
-    series.line_length.push_back(length);
-    if (payload >= 0) series.payload_position.row(sample) = p.col(payload).transpose();
+    const Eigen::Vector3d payload_xyz =
+        payload >= 0 ? Eigen::Vector3d(p.col(payload)) : Eigen::Vector3d::Zero();
+    if (sink != nullptr) {
+      const auto span_of = [](const auto& v) {
+        return std::span<const double>(v.data(), static_cast<std::size_t>(v.size()));
+      };
+      sink->sample({t, top, length, span_of(tension_row), span_of(position_row),
+                    payload >= 0 ? span_of(payload_xyz) : std::span<const double>()});
+    } else {
+      series.time.push_back(t);
+      series.top_tension.push_back(top);
+      series.line_length.push_back(length);
+      series.tension.row(sample) = tension_row;
+      series.node_positions.row(sample) = position_row;
+      if (payload >= 0) series.payload_position.row(sample) = payload_xyz.transpose();
+    }
     ++sample;
   };
 
@@ -372,7 +393,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     result.message = std::string(e.what()) + " at t = " + std::to_string(state.t) + " s";
   }
   result.substeps = splitter.splits();
-  if (options.record_series && sample < samples) {
+  if (sink == nullptr && options.record_series && sample < samples) {
     series.tension.conservativeResize(sample, Eigen::NoChange);
     series.node_positions.conservativeResize(sample, Eigen::NoChange);
     if (payload >= 0) series.payload_position.conservativeResize(sample, Eigen::NoChange);
@@ -394,6 +415,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   if (settings.heave_reference && compensated && result.status == RunStatus::ok) {
     SimulateOptions reference_options = options;
     reference_options.record_series = false;
+    reference_options.series_sink = nullptr;
     const RunResult reference = simulate(without_compensation(model), water, reference_options);
     if (reference.status == RunStatus::ok && result.metrics.payload_heave_std > 0.0)
       result.metrics.heave_reduction_factor =

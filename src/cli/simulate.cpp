@@ -13,6 +13,7 @@
 #include "seacable/io/load_model.hpp"
 #include "seacable/io/results_file.hpp"
 #include "seacable/io/run_output.hpp"
+#include "seacable/io/series_writer.hpp"
 #include "seacable/study/run_case.hpp"
 #include "seacable/waves/sea_from_model.hpp"
 
@@ -74,9 +75,12 @@ Action add_simulate(CLI::App& app, const Invocation& invocation) {
         options->output, {input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "",
                           start, 1, omp_get_max_threads()});
     std::cout << options->file << ": " << input.model.title << "\n";
+    auto group = results.root().create_group("run");
+    // The series go to the file as they are recorded (bounded memory), the rest of the run after it.
+    io::SeriesWriter series(group, m.simulation.output_interval);
     cable::RunResult run;
     try {
-      run = study::run_model(m, std::filesystem::path(input.path).parent_path(), key, true);
+      run = study::run_model(m, std::filesystem::path(input.path).parent_path(), key, &series);
     } catch (const std::exception& e) {
       // simulate() records a run that diverges itself, with its series; anything else that stops the run
       // (the sea or the vessel motion cannot be built) is recorded the same way, so the file always says
@@ -85,7 +89,7 @@ Action add_simulate(CLI::App& app, const Invocation& invocation) {
       run.message = e.what();
     }
     print_summary(run);
-    auto group = results.root().create_group("run");
+    series.finish();
     io::write_run(group, input.model, run);
     results.commit();  // a failed run is recorded, with its status and message, never lost
     std::cout << "results: " << std::filesystem::absolute(options->output).string() << "\n";

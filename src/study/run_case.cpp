@@ -14,9 +14,11 @@
 
 namespace seacable::study {
 
-cable::RunResult run_model(const model::Model& m, const std::filesystem::path& base_directory,
-                           const waves::RealisationKey& key, bool record_series,
-                           const std::atomic<bool>* cancel) {
+namespace {
+
+cable::RunResult run_with(const model::Model& m, const std::filesystem::path& base_directory,
+                          const waves::RealisationKey& key, bool record_series, cable::SeriesSink* sink,
+                          const std::atomic<bool>* cancel) {
   const waves::CurrentField current(m.environment.current, m.environment.water_depth);
   std::shared_ptr<const waves::WaterKinematics> water =
       std::make_shared<waves::CurrentField>(m.environment.current, m.environment.water_depth);
@@ -28,6 +30,7 @@ cable::RunResult run_model(const model::Model& m, const std::filesystem::path& b
   cable::SimulateOptions options;
   options.steady_water = &current;
   options.record_series = record_series;
+  options.series_sink = sink;
   options.cancel = cancel;
   if (m.vessel) {
     const auto* point = m.find_point(m.vessel->point);
@@ -36,6 +39,19 @@ cable::RunResult run_model(const model::Model& m, const std::filesystem::path& b
         vessel::make_vessel_motion(*m.vessel, base_directory, sea, point->position, m.simulation.duration));
   }
   return cable::simulate(m, *water, options);
+}
+
+}  // namespace
+
+cable::RunResult run_model(const model::Model& m, const std::filesystem::path& base_directory,
+                           const waves::RealisationKey& key, bool record_series,
+                           const std::atomic<bool>* cancel) {
+  return run_with(m, base_directory, key, record_series, nullptr, cancel);
+}
+
+cable::RunResult run_model(const model::Model& m, const std::filesystem::path& base_directory,
+                           const waves::RealisationKey& key, cable::SeriesSink* series) {
+  return run_with(m, base_directory, key, false, series, nullptr);
 }
 
 waves::RealisationKey run_key(const model::Model& model, std::int64_t study_seed, const RunSpec& run) {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,27 @@ struct TimeSeries {
   // the most there will be, in line order from end A, NaN where a segment or node does not exist yet.
 };
 
+/// One recorded sample, as a SeriesSink receives it; the views are valid during the call only.
+struct SeriesSample {
+  double time = 0;                           ///< s
+  double top_tension = 0;                    ///< N
+  double line_length = 0;                    ///< m
+  std::span<const double> tension;           ///< N: one per segment column (NaN where none exists yet)
+  std::span<const double> node_positions;    ///< m: x y z per node column
+  std::span<const double> payload_position;  ///< m: x y z, empty without a payload
+};
+
+/// Takes a run's samples as they are recorded, instead of TimeSeries holding them all: a writer streams
+/// them to a file in bounded memory (a 600 s run at 0.05 s holds 20 MB of series otherwise, whose first
+/// touch alone cost more than writing them).
+class SeriesSink {
+ public:
+  virtual ~SeriesSink() = default;
+  /// Called once, before the first sample: the columns every sample will have.
+  virtual void begin(std::size_t segment_columns, std::size_t node_columns, bool payload) = 0;
+  virtual void sample(const SeriesSample& sample) = 0;
+};
+
 /// cancelled: stopped from outside (a study shutting down on SIGTERM); its results are not kept.
 enum class RunStatus { ok, diverged, cancelled };
 
@@ -54,6 +76,8 @@ struct RunResult {
 struct SimulateOptions {
   double explicit_safety = 0.8;  ///< fraction of the stable explicit step used when it is automatic
   bool record_series = true;
+  /// Where the samples go when not null: then `series` stays empty whatever record_series says.
+  SeriesSink* series_sink = nullptr;
   /// The steady part of the water (the current) when `water` also has waves: statics sees only it, and
   /// the waves are ramped in with the excitation. Null: `water` is steady.
   const waves::WaterKinematics* steady_water = nullptr;

@@ -21,6 +21,10 @@ namespace seacable::study {
                                          const std::filesystem::path& base_directory,
                                          const waves::RealisationKey& key, bool record_series,
                                          const std::atomic<bool>* cancel = nullptr);
+/// The same, with the time series streamed to `series` as they are recorded (none kept in the result).
+[[nodiscard]] cable::RunResult run_model(const model::Model& model,
+                                         const std::filesystem::path& base_directory,
+                                         const waves::RealisationKey& key, cable::SeriesSink* series);
 
 /// The realisation key of a run: study seed, sea state, realisation, and the design only when the model
 /// asks for decorrelated designs.
