@@ -12,10 +12,10 @@
 #include "seacable/cable/integrator.hpp"
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/cable/payout.hpp"
+#include "seacable/cable/step_splitter.hpp"
 #include "seacable/winch/drum.hpp"
 #include "seacable/winch/heave_controller.hpp"
 #include "seacable/winch/passive_compensator.hpp"
-#include "step_splitter.hpp"
 
 namespace seacable::cable {
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Step halving on failure.
-#include "step_splitter.hpp"
+#include "seacable/cable/step_splitter.hpp"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Advancing by one step, halving it where the integrator fails (private to src/cable).
+// Advancing by one step, halving it where the integrator fails.
 #pragma once
 
 #include <cstdint>
