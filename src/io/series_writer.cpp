@@ -8,8 +8,9 @@
 namespace seacable::io {
 namespace {
 
-/// About 256 KiB of doubles a chunk: large enough that HDF5 writes each block of rows in one call, small
-/// enough that the buffers stay in cache (a 600 s run at 0.05 s has 12 001 rows of 153 node columns).
+/// About 256 KiB of doubles a chunk: each block of rows is one write straight to the file (direct
+/// streams), and the buffers stay small enough that first-touching them costs little (a 600 s run at
+/// 0.05 s has 12 001 rows of 153 node columns).
 constexpr std::size_t chunk_bytes = 256 * 1024;
 
 }  // namespace
@@ -20,7 +21,8 @@ SeriesWriter::SeriesWriter(hdf5::Group& run_group, double output_interval)
 SeriesWriter::Stream SeriesWriter::make_stream(const char* name, std::size_t columns, const char* units) {
   const std::size_t chunk_rows =
       std::max<std::size_t>(1, chunk_bytes / (sizeof(double) * std::max<std::size_t>(1, columns)));
-  auto dataset = group_->create_matrix_stream(name, columns, {.chunk_rows = chunk_rows, .deflate_level = 0});
+  auto dataset = group_->create_matrix_stream(name, columns,
+                                              {.chunk_rows = chunk_rows, .deflate_level = 0, .direct = true});
   dataset.set_attribute("units", units);
   Stream s{std::move(dataset), {}, chunk_rows};
   s.rows.reserve(chunk_rows * columns);

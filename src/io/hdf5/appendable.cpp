@@ -50,9 +50,18 @@ Handle create_extendible_dataset(const Object& parent, std::string_view name, hi
     check(H5Pset_deflate(plist.id(), static_cast<unsigned>(options.deflate_level)), "set compression of",
           where);
   }
+  const Handle access = own(H5Pcreate(H5P_DATASET_ACCESS), HandleKind::property_list,
+                            "create dataset access properties for", where);
+  if (options.direct && options.deflate_level == 0) {
+    // HDF5 writes a chunk directly (no cache buffer to fill and copy into) only when the chunk is larger
+    // than the cache and no fill value is due: a zero-byte cache for this handle and no fill make it so.
+    check(H5Pset_fill_time(plist.id(), H5D_FILL_TIME_NEVER), "set the fill time of", where);
+    check(H5Pset_chunk_cache(access.id(), H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT),
+          "set the chunk cache of", where);
+  }
   const std::string dataset_name(name);
   return own(H5Dcreate2(parent.handle().id(), dataset_name.c_str(), file_type, space.id(), H5P_DEFAULT,
-                        plist.id(), H5P_DEFAULT),
+                        plist.id(), access.id()),
              HandleKind::dataset, "create dataset", where);
 }
 

@@ -18,6 +18,11 @@ struct StreamOptions {
   /// zlib (deflate) level: 0 = no compression, 1 (fastest) to 9 (smallest). When > 0 the byte-shuffle filter
   /// runs first, which makes doubles compress far better. Default: 0.
   int deflate_level = 0;
+  /// Writes appended rows straight to the file, bypassing HDF5's chunk cache and never writing fill values
+  /// (appended rows are always written, and no row past them can be read). For streams appended a whole
+  /// chunk of rows at a time, this spares HDF5's fill and copy of every chunk (measured: a quarter of the
+  /// cost of writing a run's series). Ignored with compression, whose filter needs the whole chunk.
+  bool direct = false;
 };
 
 /// A dataset whose first dimension is unlimited. Rows are appended at the end; nothing is rewritten.
