@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -259,6 +260,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       v->reserve(static_cast<std::size_t>(samples));
   }
   Eigen::Index sample = 0;
+  std::exception_ptr sink_error;
   auto record = [&](double t) {
     const double top = system.end_tension(0, true, loads.tension);
     double disp = 0, vel = 0, acc = 0;
@@ -294,8 +296,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       const auto span_of = [](const auto& v) {
         return std::span<const double>(v.data(), static_cast<std::size_t>(v.size()));
       };
-      sink->sample({t, top, length, span_of(tension_row), span_of(position_row),
-                    payload >= 0 ? span_of(payload_xyz) : std::span<const double>()});
+      try {
+        sink->sample({t, top, length, span_of(tension_row), span_of(position_row),
+                      payload >= 0 ? span_of(payload_xyz) : std::span<const double>()});
+      } catch (...) {  // the writer failed (a full disk): rethrown after the loop, not taken for a divergence
+        sink_error = std::current_exception();
+      }
     } else {
       series.time.push_back(t);
       series.top_tension.push_back(top);
@@ -383,6 +389,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       }
       const double top = record(state.t);
       if (k % per_output == 0) store(state.t, top);
+      if (sink_error) break;
       ++result.steps;
     }
   } catch (const DivergenceError& e) {
@@ -392,6 +399,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     result.status = RunStatus::diverged;
     result.message = std::string(e.what()) + " at t = " + std::to_string(state.t) + " s";
   }
+  if (sink_error) std::rethrow_exception(sink_error);
   result.substeps = splitter.splits();
   if (sink == nullptr && options.record_series && sample < samples) {
     series.tension.conservativeResize(sample, Eigen::NoChange);

@@ -91,8 +91,10 @@ struct SimulateOptions {
 /// excitation period, no longer than the output interval, and dividing it.
 [[nodiscard]] double automatic_implicit_step(const model::Model& model);
 
-/// Runs the model's simulation in the given water. Never throws for a run that diverges: the result then
-/// has status diverged and a message, with the metrics up to that time.
+/// Runs the model's simulation in the given water. Never throws for a run that fails (statics or a step
+/// that does not converge even when halved, a Newton matrix the solver cannot factorise, an overflow): the
+/// result then has status diverged and a message, with the metrics and series up to that time. What a
+/// SeriesSink throws is rethrown.
 [[nodiscard]] RunResult simulate(const model::Model& model, const waves::WaterKinematics& water,
                                  const SimulateOptions& options = {});
 

@@ -16,7 +16,8 @@ namespace seacable::study {
 
 /// Realises the model's sea for `key` (none: still water and current), moves the vessel's point by its
 /// RAOs or motion file (relative names from `base_directory`), and simulates. A run that diverges comes
-/// back with its status; other failures (an unreadable motion file, a statics solver that throws) throw.
+/// back with its status (statics and solver failures included); other failures (an unreadable motion file)
+/// throw.
 [[nodiscard]] cable::RunResult run_model(const model::Model& model,
                                          const std::filesystem::path& base_directory,
                                          const waves::RealisationKey& key, bool record_series,
