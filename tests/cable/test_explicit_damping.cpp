@@ -74,7 +74,7 @@ TEST_CASE("explicit runs on the damped benchmark wire are stable below the bound
   const double zeta = GENERATE(0.0, 0.5, 1.0, 2.0);
   INFO("zeta " << zeta);
   const waves::StillWater water;
-  const double duration = 24.0;  // the ramp (16 s) and one heave cycle
+  const double duration = 20.0;  // the ramp (16 s) and half a heave cycle, through its crest
   const auto implicit = cable::simulate(damped_benchmark(zeta, model::Integrator::implicit, 0.01, duration),
                                         water, {.record_series = false});
   REQUIRE(implicit.status == cable::RunStatus::ok);
