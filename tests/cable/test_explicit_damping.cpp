@@ -69,8 +69,8 @@ TEST_CASE("explicit runs on the damped benchmark wire are stable below the bound
   // (fixed-fixed chain, N = 50), so there it grows by at least 1.11 a step (the step matrix at 1.05 h_c,
   // zeta = 2, the slowest case). Undamped it overflows (status diverged); damped, the growing alternating
   // mode slackens the low-tension segments near the anchor (313 N, a strain of 2e-5) and saturates there
-  // (measured over 24 s: slack all the time, top tension max 22-26 % high at every zeta > 0), so instability shows as
-  // a line that is slack where the converged run never is.
+  // (measured over 24 s: slack all the time, top tension max 22-26 % high at every zeta > 0), so instability
+  // shows as a line that is slack where the converged run never is.
   const double zeta = GENERATE(0.0, 0.5, 1.0, 2.0);
   INFO("zeta " << zeta);
   const waves::StillWater water;
