@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "seacable/cable/integrator.hpp"
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/cable/payout.hpp"
+#include "seacable/cable/step_splitter.hpp"
 #include "seacable/winch/drum.hpp"
 #include "seacable/winch/heave_controller.hpp"
 #include "seacable/winch/passive_compensator.hpp"
@@ -34,22 +37,6 @@ int payload_node(const Discretisation& d) {
 double fit_step(double dt, double output_interval) {
   const double per_output = std::ceil(output_interval / dt - 1e-9);
   return output_interval / per_output;
-}
-
-/// Advances by dt, splitting the step in halves (recursively, down to dt / 2^max_depth) where the
-/// integrator fails: Newton can stall at the kink of tension-only segments going slack or snapping taut,
-/// and a shorter step resolves the event instead of stopping the run.
-void advance(Integrator& integrator, CableSystem& system, MotionState& state, double dt, Loads& loads,
-             int depth, std::int64_t& substeps) {
-  constexpr int max_depth = 8;
-  try {
-    integrator.step(system, state, dt, loads);
-  } catch (const DivergenceError&) {
-    if (depth >= max_depth) throw;
-    ++substeps;
-    advance(integrator, system, state, 0.5 * dt, loads, depth + 1, substeps);
-    advance(integrator, system, state, 0.5 * dt, loads, depth + 1, substeps);
-  }
 }
 
 /// A drum winch at end B of a line, and the length it sets in the cable model.
@@ -209,9 +196,10 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
 
   try {
     result.statics = solve_statics(system);
-  } catch (const DivergenceError& e) {
+  } catch (const std::runtime_error& e) {  // no convergence, or a tangent the solver cannot factorise
     result.status = RunStatus::diverged;
-    result.message = std::string(e.what());
+    result.message = "statics: " + std::string(e.what());
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   }
   result.static_top_tension = system.end_tension(0, true, result.statics.tension);
@@ -254,12 +242,25 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   }
   const Eigen::Index max_nodes = static_cast<Eigen::Index>(d.nodes.size()) +
                                  (max_segments - static_cast<Eigen::Index>(d.segments.size()));
-  if (options.record_series) {
-    series.tension.setConstant(samples, max_segments, std::numeric_limits<double>::quiet_NaN());
-    series.node_positions.setConstant(samples, 3 * max_nodes, std::numeric_limits<double>::quiet_NaN());
+  SeriesSink* const sink = options.series_sink;
+  const bool recording = options.record_series || sink != nullptr;
+  Eigen::RowVectorXd tension_row, position_row;  // the sample being stored, reused
+  if (recording) {
+    tension_row.resize(max_segments);
+    position_row.resize(3 * max_nodes);
+  }
+  if (sink != nullptr) {
+    sink->begin(static_cast<std::size_t>(max_segments), static_cast<std::size_t>(3 * max_nodes),
+                payload >= 0);
+  } else if (options.record_series) {
+    series.tension.resize(samples, max_segments);
+    series.node_positions.resize(samples, 3 * max_nodes);
     if (payload >= 0) series.payload_position.resize(samples, 3);
+    for (auto* v : {&series.time, &series.top_tension, &series.line_length})
+      v->reserve(static_cast<std::size_t>(samples));
   }
   Eigen::Index sample = 0;
+  std::exception_ptr sink_error;
   auto record = [&](double t) {
     const double top = system.end_tension(0, true, loads.tension);
     double disp = 0, vel = 0, acc = 0;
@@ -273,28 +274,49 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     return top;
   };
   auto store = [&](double t, double top) {
-    if (!options.record_series || sample >= samples) return;
-    series.time.push_back(t);
-    series.top_tension.push_back(top);
-    // Segments and nodes in line order (the order of the model's lines, each from end A to end B).
+    if (!recording || sample >= samples) return;
+    // Segments and nodes in line order (the order of the model's lines, each from end A to end B), NaN past
+    // those that exist.
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
     Eigen::Index column = 0;
     for (const auto& list : d.line_segments)
       for (const int si : list)
-        if (column < series.tension.cols()) series.tension(sample, column++) = loads.tension[si];
+        if (column < tension_row.size()) tension_row[column++] = loads.tension[si];
+    tension_row.tail(tension_row.size() - column).setConstant(none);
     const auto& p = system.node_positions();
-    const Eigen::Index values = std::min<Eigen::Index>(p.size(), series.node_positions.cols());
-    series.node_positions.row(sample).head(values) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), values);
+    const Eigen::Index values = std::min<Eigen::Index>(p.size(), position_row.size());
+    position_row.head(values) = Eigen::Map<const Eigen::RowVectorXd>(p.data(), values);
+    position_row.tail(position_row.size() - values).setConstant(none);
     double length = 0.0;
     for (const int si : d.line_segments[static_cast<std::size_t>(length_line)])
       length += d.segments[static_cast<std::size_t>(si)].unstretched_length;
-    series.line_length.push_back(length);
-    if (payload >= 0) series.payload_position.row(sample) = p.col(payload).transpose();
+    const Eigen::Vector3d payload_xyz =
+        payload >= 0 ? Eigen::Vector3d(p.col(payload)) : Eigen::Vector3d::Zero();
+    if (sink != nullptr) {
+      const auto span_of = [](const auto& v) {
+        return std::span<const double>(v.data(), static_cast<std::size_t>(v.size()));
+      };
+      try {
+        sink->sample({t, top, length, span_of(tension_row), span_of(position_row),
+                      payload >= 0 ? span_of(payload_xyz) : std::span<const double>()});
+      } catch (...) {  // the writer failed (a full disk): rethrown after the loop, not taken for a divergence
+        sink_error = std::current_exception();
+      }
+    } else {
+      series.time.push_back(t);
+      series.top_tension.push_back(top);
+      series.line_length.push_back(length);
+      series.tension.row(sample) = tension_row;
+      series.node_positions.row(sample) = position_row;
+      if (payload >= 0) series.payload_position.row(sample) = payload_xyz.transpose();
+    }
     ++sample;
   };
 
   // Sample 0 is the static state.
   system.evaluate(0.0, state.x, state.v, false, loads);
   store(0.0, record(0.0));
+  StepSplitter splitter;
   try {
     for (std::int64_t k = 1; k <= steps; ++k) {
       if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
@@ -302,7 +324,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
         result.message = "cancelled at t = " + std::to_string(state.t) + " s";
         break;
       }
-      advance(*integrator, system, state, dt, loads, 0, result.substeps);
+      splitter.advance(*integrator, system, state, dt, loads);
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);
       const bool counted = state.t >= settings.metrics_start();
@@ -367,13 +389,19 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       }
       const double top = record(state.t);
       if (k % per_output == 0) store(state.t, top);
+      if (sink_error) break;
       ++result.steps;
     }
   } catch (const DivergenceError& e) {
     result.status = RunStatus::diverged;
     result.message = std::string(e.what()) + " at t = " + std::to_string(e.time()) + " s";
+  } catch (const std::runtime_error& e) {  // the block solve could not factorise the Newton matrix
+    result.status = RunStatus::diverged;
+    result.message = std::string(e.what()) + " at t = " + std::to_string(state.t) + " s";
   }
-  if (options.record_series && sample < samples) {
+  if (sink_error) std::rethrow_exception(sink_error);
+  result.substeps = splitter.splits();
+  if (sink == nullptr && options.record_series && sample < samples) {
     series.tension.conservativeResize(sample, Eigen::NoChange);
     series.node_positions.conservativeResize(sample, Eigen::NoChange);
     if (payload >= 0) series.payload_position.conservativeResize(sample, Eigen::NoChange);
@@ -395,6 +423,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   if (settings.heave_reference && compensated && result.status == RunStatus::ok) {
     SimulateOptions reference_options = options;
     reference_options.record_series = false;
+    reference_options.series_sink = nullptr;
     const RunResult reference = simulate(without_compensation(model), water, reference_options);
     if (reference.status == RunStatus::ok && result.metrics.payload_heave_std > 0.0)
       result.metrics.heave_reduction_factor =

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,16 +18,41 @@
 
 namespace seacable::cable {
 
-/// Recorded samples at the output interval; matrices are row-major in spirit: one row per sample.
+/// One row per sample, stored row-major: a sample is recorded as one contiguous row, and the matrix is
+/// written to the results file as it is, without a transposing copy.
+using SeriesMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// Recorded samples at the output interval.
 struct TimeSeries {
-  std::vector<double> time;          ///< s
-  std::vector<double> top_tension;   ///< N: end B of the first line
-  Eigen::MatrixXd tension;           ///< N: samples x segments
-  Eigen::MatrixXd node_positions;    ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
-  Eigen::MatrixXd payload_position;  ///< m: samples x 3 (empty when there is no payload)
-  std::vector<double> line_length;   ///< m: unstretched length of the first line with a winch (or line 0)
+  std::vector<double> time;         ///< s
+  std::vector<double> top_tension;  ///< N: end B of the first line
+  SeriesMatrix tension;             ///< N: samples x segments
+  SeriesMatrix node_positions;      ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
+  SeriesMatrix payload_position;    ///< m: samples x 3 (empty when there is no payload)
+  std::vector<double> line_length;  ///< m: unstretched length of the first line with a winch (or line 0)
   // With a winch the node and segment counts change: `tension` and `node_positions` then have columns for
   // the most there will be, in line order from end A, NaN where a segment or node does not exist yet.
+};
+
+/// One recorded sample, as a SeriesSink receives it; the views are valid during the call only.
+struct SeriesSample {
+  double time = 0;                           ///< s
+  double top_tension = 0;                    ///< N
+  double line_length = 0;                    ///< m
+  std::span<const double> tension;           ///< N: one per segment column (NaN where none exists yet)
+  std::span<const double> node_positions;    ///< m: x y z per node column
+  std::span<const double> payload_position;  ///< m: x y z, empty without a payload
+};
+
+/// Takes a run's samples as they are recorded, instead of TimeSeries holding them all: a writer streams
+/// them to a file in bounded memory (a 600 s run at 0.05 s holds 20 MB of series otherwise, whose first
+/// touch alone cost more than writing them).
+class SeriesSink {
+ public:
+  virtual ~SeriesSink() = default;
+  /// Called once, before the first sample: the columns every sample will have.
+  virtual void begin(std::size_t segment_columns, std::size_t node_columns, bool payload) = 0;
+  virtual void sample(const SeriesSample& sample) = 0;
 };
 
 /// cancelled: stopped from outside (a study shutting down on SIGTERM); its results are not kept.
@@ -50,6 +76,8 @@ struct RunResult {
 struct SimulateOptions {
   double explicit_safety = 0.8;  ///< fraction of the stable explicit step used when it is automatic
   bool record_series = true;
+  /// Where the samples go when not null: then `series` stays empty whatever record_series says.
+  SeriesSink* series_sink = nullptr;
   /// The steady part of the water (the current) when `water` also has waves: statics sees only it, and
   /// the waves are ramped in with the excitation. Null: `water` is steady.
   const waves::WaterKinematics* steady_water = nullptr;
@@ -63,8 +91,10 @@ struct SimulateOptions {
 /// excitation period, no longer than the output interval, and dividing it.
 [[nodiscard]] double automatic_implicit_step(const model::Model& model);
 
-/// Runs the model's simulation in the given water. Never throws for a run that diverges: the result then
-/// has status diverged and a message, with the metrics up to that time.
+/// Runs the model's simulation in the given water. Never throws for a run that fails (statics or a step
+/// that does not converge even when halved, a Newton matrix the solver cannot factorise, an overflow): the
+/// result then has status diverged and a message, with the metrics and series up to that time. What a
+/// SeriesSink throws is rethrown.
 [[nodiscard]] RunResult simulate(const model::Model& model, const waves::WaterKinematics& water,
                                  const SimulateOptions& options = {});
 
