@@ -3,7 +3,11 @@
 #include "seacable/cable/bending.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "seacable/cable/cable_system.hpp"
 
 namespace seacable::cable {
 namespace {
@@ -18,6 +22,7 @@ struct Hinge {
 /// Calls f(hinge) for every hinge of every line (the nodes that bending_energy documents).
 template <class F>
 void for_each_hinge(const Discretisation& d, F&& f) {
+  std::size_t index = 0;
   for (const auto& line : d.line_segments) {
     for (std::size_t k = 1; k < line.size(); ++k) {
       const int sa = line[k - 1], sb = line[k];
@@ -27,7 +32,7 @@ void for_each_hinge(const Discretisation& d, F&& f) {
       const double la = a.unstretched_length, lb = b.unstretched_length;
       const double lbar = 0.5 * (la + lb);
       const double ei = (a.ei * la + b.ei * lb) / (la + lb);
-      f(Hinge{a.a, a.b, b.b, sa, sb, ei / lbar});
+      f(Hinge{a.a, a.b, b.b, sa, sb, ei / lbar}, index++);
     }
   }
 }
@@ -46,7 +51,7 @@ void add_coupling(BlockSystem& k, int edge, int fp, int fq, const Matrix3& h_pq)
 
 double bending_energy(const Discretisation& d, const Eigen::Matrix3Xd& positions) {
   double e = 0.0;
-  for_each_hinge(d, [&](const Hinge& h) {
+  for_each_hinge(d, [&](const Hinge& h, std::size_t) {
     const Eigen::Vector3d t1 = (positions.col(h.node) - positions.col(h.prev)).normalized();
     const Eigen::Vector3d t2 = (positions.col(h.next) - positions.col(h.node)).normalized();
     // 1 - cos theta = |t2 - t1|^2 / 2 for unit vectors, without the cancellation of 1 - t1.t2 at small
@@ -56,10 +61,31 @@ double bending_energy(const Discretisation& d, const Eigen::Matrix3Xd& positions
   return e;
 }
 
-void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions,
-                 const std::vector<int>& segment_edge, bool tangent, Loads& out) {
+void add_hinge_edges(const Discretisation& d, std::vector<std::pair<int, int>>& edges,
+                     BendingPattern& pattern) {
+  std::map<std::pair<int, int>, int> known;
+  for (std::size_t e = 0; e < edges.size(); ++e)
+    known.emplace(edges[e], static_cast<int>(e));
+  pattern.hinge_edge.clear();
+  for_each_hinge(d, [&](const Hinge& h, std::size_t) {
+    const int fp = d.nodes[static_cast<std::size_t>(h.prev)].free_index;
+    const int fq = d.nodes[static_cast<std::size_t>(h.next)].free_index;
+    if (fp < 0 || fq < 0) {  // i-1 or i+1 constrained: the coupling is not in the free system at all
+      pattern.hinge_edge.push_back(-1);
+      return;
+    }
+    const std::pair<int, int> edge{std::min(fp, fq), std::max(fp, fq)};
+    const auto [it, added] = known.emplace(edge, static_cast<int>(edges.size()));
+    if (added) edges.push_back(edge);
+    pattern.hinge_edge.push_back(it->second);
+  });
+}
+
+void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions, const BendingPattern& pattern,
+                 bool tangent, Loads& out) {
   const Matrix3 identity = Matrix3::Identity();
-  for_each_hinge(d, [&](const Hinge& h) {
+  const std::vector<int>& segment_edge = pattern.segment_edge;
+  for_each_hinge(d, [&](const Hinge& h, std::size_t hinge) {
     // E = c (1 - t1.t2), t = e / |e| for the segment vectors e1 = x_i - x_{i-1}, e2 = x_{i+1} - x_i;
     // dt1/de1 = P1 / l1 with P = I - t t^T and l the current lengths, so
     //   dE/de1 = -(c / l1) P1 t2,  dE/de2 = -(c / l2) P2 t1,
@@ -101,23 +127,11 @@ void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions,
     add_coupling(k, segment_edge[static_cast<std::size_t>(h.segment_a)], fp, fi, a12 - a11);
     add_coupling(k, segment_edge[static_cast<std::size_t>(h.segment_b)], fi, fq, a12 - a22);
 
-    // H_pq = -A12 = b P1 P2 (b = c / (l1 l2)) joins i-1 and i+1 and has no place in the block-tridiagonal
-    // pattern. Dropping it would leave the matrix indefinite: on a straight line the exact bending stiffness
-    // of a transverse mode of wavenumber q is (EI / l^3)(2 - 2 cos ql)^2, O(q^4) by cancellation, and without
-    // H_pq it is (EI / l^3)(6 - 8 cos ql) < 0 for smooth modes, which a slack bending region would hand to
-    // the block solver. Instead B = H_pq is bounded on the diagonal: [[|B^T|, B], [B^T, |B|]] >= 0 with
-    // |B| = (B^T B)^(1/2), so |B^T| at i-1 and |B| at i+1 in its place give a matrix >= the exact Hessian,
-    // positive definite wherever that is, and Newton a contraction near the solution. On a straight line
-    // this is (EI / l^3)(8 - 8 cos ql), the least tridiagonal bound that leaves translations free.
-    // The singular values of P1 P2 are 1 along n = t1 x t2, |cos theta| in the bending plane and 0 along t2:
-    //   |B^T| = b (|cos theta| P1 + n n^T / (1 + |cos theta|)), |B| the same with P2,
-    // smooth through theta = 0 (the binormal n / |n| has no limit there, but n n^T / (1 + |cos theta|) has).
-    if (fp < 0 || fq < 0) return;  // i-1 or i+1 constrained: H_pq is not in the free system at all
-    const double b = c / (l1 * l2), ac = std::abs(cos_theta);
-    const Eigen::Vector3d n = t1.cross(t2);
-    const Matrix3 binormal = (n * n.transpose()) / (1.0 + ac);
-    k.diagonal[static_cast<std::size_t>(fp)] += b * (ac * p1 + binormal);
-    k.diagonal[static_cast<std::size_t>(fq)] += b * (ac * p2 + binormal);
+    // H_pq = -A12 joins i-1 and i+1: the second-neighbour edge of the pattern. Without it the tangent is
+    // not the Hessian, and no tridiagonal substitute is both exact and definite: on a straight line the
+    // bending stiffness of a transverse mode of wavenumber q is (EI / l^3)(2 - 2 cos ql)^2, O(q^4) only by
+    // the cancellation that H_pq takes part in.
+    add_coupling(k, pattern.hinge_edge[hinge], fp, fq, -a12);
   });
 }
 

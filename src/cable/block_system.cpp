@@ -1,11 +1,35 @@
 // SPDX-License-Identifier: MIT
-// Block-tridiagonal and sparse solution of node-block systems.
+// Banded block LDL^T on chains and sparse LDL^T elsewhere, for node-block systems.
 #include "seacable/cable/block_system.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace seacable::cable {
+namespace {
+
+/// A pivot is singular when its determinant is below this fraction of its scale cubed: far below the
+/// conditioning of any Newton matrix a physical system gives, far above round-off on a singular one.
+constexpr double singular_pivot = 64.0 * std::numeric_limits<double>::epsilon();
+
+/// The number of negative eigenvalues of a symmetric 3x3 pivot, or -1 if it is singular; its inverse.
+int pivot_inertia(Matrix3& pivot, Matrix3& inverse) {
+  pivot = 0.5 * (pivot + pivot.transpose());  // symmetric in exact arithmetic; keep it so
+  const double scale = pivot.cwiseAbs().maxCoeff();
+  const double det = pivot.determinant();
+  if (!std::isfinite(det) || !(std::abs(det) > singular_pivot * scale * scale * scale)) return -1;
+  inverse = pivot.inverse();
+  // Sylvester's criterion decides the common case, positive definite, from the leading minors.
+  const double m1 = pivot(0, 0), m2 = pivot(0, 0) * pivot(1, 1) - pivot(0, 1) * pivot(0, 1);
+  if (m1 > 0.0 && m2 > 0.0 && det > 0.0) return 0;
+  const Eigen::Vector3d lambda = Eigen::SelfAdjointEigenSolver<Matrix3>().computeDirect(pivot).eigenvalues();
+  return static_cast<int>((lambda.array() < 0.0).count());
+}
+
+}  // namespace
 
 void BlockSystem::resize(int nodes, std::vector<std::pair<int, int>> edge_list) {
   diagonal.assign(static_cast<std::size_t>(nodes), Matrix3::Zero());
@@ -21,18 +45,23 @@ void BlockSystem::set_zero() {
 }
 
 BlockSolver::BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges)
-    : n_(nodes), chain_(true), edge_of_row_(static_cast<std::size_t>(nodes), -1) {
+    : n_(nodes),
+      chain_(true),
+      edge_next_(static_cast<std::size_t>(nodes), -1),
+      edge_skip_(static_cast<std::size_t>(nodes), -1) {
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const auto [i, j] = edges[e];
-    if (j != i + 1 || edge_of_row_[static_cast<std::size_t>(i)] != -1) {
+    auto& slot = j == i + 1 ? edge_next_ : edge_skip_;
+    if ((j != i + 1 && j != i + 2) || slot[static_cast<std::size_t>(i)] != -1) {
       chain_ = false;
       break;
     }
-    edge_of_row_[static_cast<std::size_t>(i)] = static_cast<int>(e);
+    slot[static_cast<std::size_t>(i)] = static_cast<int>(e);
+    banded_ = banded_ || j == i + 2;
   }
   if (chain_) {
-    inverse_pivot_.resize(static_cast<std::size_t>(nodes));
-    forward_.resize(3, nodes);
+    for (auto* m : {&lower_1_, &lower_2_, &inverse_pivot_})
+      m->assign(static_cast<std::size_t>(nodes), Matrix3::Zero());
     return;
   }
   // Sparse pattern: full symmetric storage of every block, analysed once.
@@ -52,48 +81,57 @@ BlockSolver::BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edge
   sparse_.setFromTriplets(pattern.begin(), pattern.end());
   ldlt_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
   ldlt_->analyzePattern(sparse_);
+  solution_.resize(3 * nodes);
+}
+
+Inertia BlockSolver::factorize(const BlockSystem& a) {
+  return chain_ ? factorize_chain(a) : factorize_sparse(a);
 }
 
 void BlockSolver::solve(const BlockSystem& a, Eigen::Matrix3Xd& rhs) {
-  if (chain_)
-    solve_chain(a, rhs);
-  else
-    solve_sparse(a, rhs);
+  if (factorize(a).singular) throw std::runtime_error("Newton matrix is singular");
+  solve(rhs);
 }
 
-void BlockSolver::solve_chain(const BlockSystem& a, Eigen::Matrix3Xd& rhs) {
-  // Block LDL^T elimination down the chain: S_0 = D_0, S_i = D_i - B^T S_{i-1}^{-1} B, with B the coupling
-  // of nodes i-1 and i; then back substitution. 3x3 inverses are explicit (cofactors): cheap and exact
-  // enough for the well-conditioned, diagonally dominant pivots of mass-dominated Newton matrices.
+Inertia BlockSolver::factorize_chain(const BlockSystem& a) {
+  // A = L D L^T with unit lower block-banded L. Row i of A = L D L^T gives, with A_{i,j} = C^T for the
+  // coupling C stored at (j, i), j < i:
+  //   L_{i,i-2} = A_{i,i-2} D_{i-2}^-1,
+  //   L_{i,i-1} = (A_{i,i-1} - A_{i,i-2} L_{i-1,i-2}^T) D_{i-1}^-1,
+  //   D_i = A_ii - L_{i,i-1} D_{i-1} L_{i,i-1}^T - L_{i,i-2} A_{i,i-2}^T.
+  // The pivots D_i need only be nonsingular; the count of their negative eigenvalues is A's (Sylvester).
+  Inertia inertia;
   for (int i = 0; i < n_; ++i) {
-    Matrix3 s = a.diagonal[static_cast<std::size_t>(i)];
-    Eigen::Vector3d y = rhs.col(i);
-    if (i > 0) {
-      const int e = edge_of_row_[static_cast<std::size_t>(i - 1)];
-      if (e >= 0) {
-        const Matrix3& b = a.coupling[static_cast<std::size_t>(e)];
-        const Matrix3 w = b.transpose() * inverse_pivot_[static_cast<std::size_t>(i - 1)];
-        s.noalias() -= w * b;
-        y.noalias() -= w * forward_.col(i - 1);
+    const auto u = static_cast<std::size_t>(i);
+    Matrix3 pivot = a.diagonal[u];
+    const int e2 = i >= 2 ? edge_skip_[u - 2] : -1;
+    const int e1 = i >= 1 ? edge_next_[u - 1] : -1;
+    if (e2 >= 0) {
+      const Matrix3 c2 = a.coupling[static_cast<std::size_t>(e2)].transpose();  // A_{i,i-2}
+      lower_2_[u].noalias() = c2 * inverse_pivot_[u - 2];
+      pivot.noalias() -= lower_2_[u] * c2.transpose();
+      Matrix3 g1 = e1 >= 0 ? Matrix3(a.coupling[static_cast<std::size_t>(e1)].transpose()) : Matrix3::Zero();
+      g1.noalias() -= c2 * lower_1_[u - 1].transpose();  // A_{i,i-2} L_{i-1,i-2}^T
+      lower_1_[u].noalias() = g1 * inverse_pivot_[u - 1];
+      pivot.noalias() -= lower_1_[u] * g1.transpose();
+    } else {
+      lower_2_[u].setZero();
+      if (e1 >= 0) {
+        const Matrix3 g1 = a.coupling[static_cast<std::size_t>(e1)].transpose();  // A_{i,i-1}
+        lower_1_[u].noalias() = g1 * inverse_pivot_[u - 1];
+        pivot.noalias() -= lower_1_[u] * g1.transpose();
+      } else {
+        lower_1_[u].setZero();
       }
     }
-    bool invertible = false;
-    double det = 0.0;
-    s.computeInverseAndDetWithCheck(inverse_pivot_[static_cast<std::size_t>(i)], det, invertible);
-    if (!invertible || !(det > 0.0)) throw std::runtime_error("Newton matrix is not positive definite");
-    forward_.col(i) = y;
+    const int negative = pivot_inertia(pivot, inverse_pivot_[u]);
+    if (negative < 0) return {true, 0};
+    inertia.negative += negative;
   }
-  for (int i = n_ - 1; i >= 0; --i) {
-    Eigen::Vector3d y = forward_.col(i);
-    if (i + 1 < n_) {
-      const int e = edge_of_row_[static_cast<std::size_t>(i)];
-      if (e >= 0) y.noalias() -= a.coupling[static_cast<std::size_t>(e)] * rhs.col(i + 1);
-    }
-    rhs.col(i) = inverse_pivot_[static_cast<std::size_t>(i)] * y;
-  }
+  return inertia;
 }
 
-void BlockSolver::solve_sparse(const BlockSystem& a, Eigen::Matrix3Xd& rhs) {
+Inertia BlockSolver::factorize_sparse(const BlockSystem& a) {
   // Refill the values in place: the pattern (and its ordering) is fixed.
   sparse_.coeffs().setZero();
   auto add = [&](int r, int c, const Matrix3& m) {
@@ -108,10 +146,34 @@ void BlockSolver::solve_sparse(const BlockSystem& a, Eigen::Matrix3Xd& rhs) {
     add(a.edges[e].second, a.edges[e].first, a.coupling[e].transpose());
   }
   ldlt_->factorize(sparse_);
-  if (ldlt_->info() != Eigen::Success) throw std::runtime_error("Newton matrix factorisation failed");
-  Eigen::Map<Eigen::VectorXd> b(rhs.data(), 3 * n_);
-  const Eigen::VectorXd x = ldlt_->solve(b);
-  b = x;
+  if (ldlt_->info() != Eigen::Success) return {true, 0};
+  // SimplicialLDLT does not pivot: D holds the pivots, which are A's inertia; a vanishing one is singular.
+  const Eigen::VectorXd& d = ldlt_->vectorD();
+  const double scale = d.cwiseAbs().maxCoeff();
+  if (!d.allFinite() || !((d.cwiseAbs().array() > singular_pivot * scale).all())) return {true, 0};
+  return {false, static_cast<int>((d.array() < 0.0).count())};
+}
+
+void BlockSolver::solve(Eigen::Matrix3Xd& rhs) {
+  if (!chain_) {
+    Eigen::Map<Eigen::VectorXd> b(rhs.data(), 3 * n_);
+    solution_ = ldlt_->solve(b);
+    b = solution_;
+    return;
+  }
+  // L w = b, D z = w, L^T x = z, in place.
+  for (int i = 1; i < n_; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    rhs.col(i).noalias() -= lower_1_[u] * rhs.col(i - 1);
+    if (banded_ && i >= 2) rhs.col(i).noalias() -= lower_2_[u] * rhs.col(i - 2);
+  }
+  for (int i = n_ - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    Eigen::Vector3d z = inverse_pivot_[u] * rhs.col(i);
+    if (i + 1 < n_) z.noalias() -= lower_1_[u + 1].transpose() * rhs.col(i + 1);
+    if (banded_ && i + 2 < n_) z.noalias() -= lower_2_[u + 2].transpose() * rhs.col(i + 2);
+    rhs.col(i) = z;
+  }
 }
 
 }  // namespace seacable::cable

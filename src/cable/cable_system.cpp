@@ -42,14 +42,16 @@ CableSystem::CableSystem(Discretisation discretisation, const model::Environment
 void CableSystem::rebuild() {
   const auto& d = discretisation_;
   edges_.clear();
-  segment_edge_.assign(d.segments.size(), -1);
+  auto& segment_edge = pattern_.segment_edge;
+  segment_edge.assign(d.segments.size(), -1);
   for (std::size_t s = 0; s < d.segments.size(); ++s) {
     const int fa = d.nodes[static_cast<std::size_t>(d.segments[s].a)].free_index;
     const int fb = d.nodes[static_cast<std::size_t>(d.segments[s].b)].free_index;
     if (fa < 0 || fb < 0) continue;
-    segment_edge_[s] = static_cast<int>(edges_.size());
+    segment_edge[s] = static_cast<int>(edges_.size());
     edges_.emplace_back(std::min(fa, fb), std::max(fa, fb));
   }
+  add_hinge_edges(d, edges_, pattern_);
   adjacent_segment_.assign(d.nodes.size(), -1);
   for (std::size_t si = d.segments.size(); si-- > 0;) {
     adjacent_segment_[static_cast<std::size_t>(d.segments[si].a)] = static_cast<int>(si);
@@ -225,12 +227,12 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
         out.damping.diagonal[static_cast<std::size_t>(f)] += c_seg;
       }
     }
-    if (tangent && segment_edge_[si] >= 0) {
-      out.stiffness.coupling[static_cast<std::size_t>(segment_edge_[si])] -= k_seg;
-      out.damping.coupling[static_cast<std::size_t>(segment_edge_[si])] -= c_seg;
+    if (tangent && pattern_.segment_edge[si] >= 0) {
+      out.stiffness.coupling[static_cast<std::size_t>(pattern_.segment_edge[si])] -= k_seg;
+      out.damping.coupling[static_cast<std::size_t>(pattern_.segment_edge[si])] -= c_seg;
     }
   }
-  add_bending(d, position_, segment_edge_, tangent, out);
+  add_bending(d, position_, pattern_, tangent, out);
   add_node_loads(tangent, out);
 }
 

@@ -43,7 +43,11 @@ void GeneralisedAlpha::step(CableSystem& system, MotionState& s, double dt, Load
     }
     for (std::size_t e = 0; e < jacobian_.coupling.size(); ++e)
       jacobian_.coupling[e] = cc * loads.damping.coupling[e] + ck * loads.stiffness.coupling[e];
-    solver_.solve(jacobian_, residual_);  // residual_ now holds the correction of a_{n+1}
+    // The Newton matrix need not be positive definite (a compressed beam's geometric stiffness can outweigh
+    // its mass term), only nonsingular; a singular one fails the step, which the run loop then splits.
+    if (solver_.factorize(jacobian_).singular)
+      throw DivergenceError("implicit step: singular Newton matrix", s.t, correction);
+    solver_.solve(residual_);  // residual_ now holds the correction of a_{n+1}
     a_next_ += residual_;
     // Converged when the position correction it implies is below tolerance (metres).
     correction = beta_ * dt * dt * residual_.cwiseAbs().maxCoeff();

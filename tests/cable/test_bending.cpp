@@ -56,10 +56,10 @@ void number_free_nodes(Discretisation& d) {
   }
 }
 
-/// The block pattern as CableSystem builds it: one edge per segment with two free ends.
+/// The block pattern as CableSystem builds it: one edge per segment with two free ends, then the hinges'.
 struct Pattern {
   std::vector<std::pair<int, int>> edges;
-  std::vector<int> segment_edge;
+  cable::BendingPattern bending;
 };
 
 Pattern pattern_of(const Discretisation& d) {
@@ -67,9 +67,10 @@ Pattern pattern_of(const Discretisation& d) {
   for (const cable::Segment& s : d.segments) {
     const int fa = d.nodes[static_cast<std::size_t>(s.a)].free_index;
     const int fb = d.nodes[static_cast<std::size_t>(s.b)].free_index;
-    p.segment_edge.push_back(fa < 0 || fb < 0 ? -1 : static_cast<int>(p.edges.size()));
+    p.bending.segment_edge.push_back(fa < 0 || fb < 0 ? -1 : static_cast<int>(p.edges.size()));
     if (fa >= 0 && fb >= 0) p.edges.emplace_back(std::min(fa, fb), std::max(fa, fb));
   }
+  cable::add_hinge_edges(d, p.edges, p.bending);
   return p;
 }
 
@@ -85,7 +86,7 @@ cable::Loads bend(const Discretisation& d, const Eigen::Matrix3Xd& x, bool tange
   cable::Loads loads;
   loads.force = Eigen::Matrix3Xd::Zero(3, d.free_count());
   loads.stiffness.resize(d.free_count(), p.edges);
-  cable::add_bending(d, x, p.segment_edge, tangent, loads);
+  cable::add_bending(d, x, p.bending, tangent, loads);
   return loads;
 }
 
@@ -226,60 +227,36 @@ TEST_CASE("bending: kappa = 2 sin(theta / 2) / l is exact on a circular arc", "[
              WithinRel((segments - 1) * ei * chord / (2.0 * radius * radius), roundoff_tolerance));
 }
 
-TEST_CASE("bending: the tangent is the exact Hessian on the block pattern, bounded where it is not",
-          "[cable][bending]") {
+TEST_CASE("bending: the tangent is the exact Hessian, second-neighbour blocks included", "[cable][bending]") {
   Eigen::Matrix3Xd x;
   const Discretisation d = bent_system(x);
   const cable::Loads loads = bend(d, x, true);
   const Eigen::MatrixXd exact = fd_stiffness(d, x);
   const double scale = exact.cwiseAbs().maxCoeff();
   const cable::BlockSystem& k = loads.stiffness;
-
-  // The couplings on the pattern are those of the exact Hessian.
-  std::vector<std::vector<bool>> in_pattern(k.diagonal.size(), std::vector<bool>(k.diagonal.size(), false));
-  for (std::size_t e = 0; e < k.edges.size(); ++e) {
-    const auto [i, j] = k.edges[e];
-    in_pattern[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = true;
-    INFO("edge " << i << "-" << j);
-    CHECK((k.coupling[e] - exact.block<3, 3>(3 * i, 3 * j)).cwiseAbs().maxCoeff() < fd_tolerance * scale);
-  }
-  // Every block off the pattern (the (i-1, i+1) couplings) moves to the diagonal as |B^T| and |B|, from its
-  // singular value decomposition B = U S V^T: |B^T| = U S U^T at the row node, |B| = V S V^T at the column.
-  std::vector<Matrix3> expected_diagonal(k.diagonal.size());
-  for (std::size_t i = 0; i < k.diagonal.size(); ++i)
-    expected_diagonal[i] =
-        exact.block<3, 3>(3 * static_cast<Eigen::Index>(i), 3 * static_cast<Eigen::Index>(i));
-  int off_pattern = 0;
-  for (std::size_t i = 0; i < k.diagonal.size(); ++i)
-    for (std::size_t j = i + 1; j < k.diagonal.size(); ++j) {
-      const Matrix3 b = exact.block<3, 3>(3 * static_cast<Eigen::Index>(i), 3 * static_cast<Eigen::Index>(j));
-      if (in_pattern[i][j] || b.cwiseAbs().maxCoeff() < fd_tolerance * scale) continue;
-      ++off_pattern;
-      const Eigen::JacobiSVD<Matrix3> svd(b, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      expected_diagonal[i] += svd.matrixU() * svd.singularValues().asDiagonal() * svd.matrixU().transpose();
-      expected_diagonal[j] += svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
-    }
+  // Every block, on the pattern or off it (where the exact Hessian must then vanish), is the exact one.
+  CHECK((dense(k) - exact).cwiseAbs().maxCoeff() < fd_tolerance * scale);
   // Hinges (node numbers): 1, 2, 5 on line 0 (3 and 4 touch its wire segment), 7, 8, 9 on line 1. Hinge 1
-  // borders the anchor and hinge 9 the prescribed end, so the pairs (1, 3), (4, 6), (6, 8), (7, 9) remain.
-  CHECK(off_pattern == 4);
-  for (std::size_t i = 0; i < k.diagonal.size(); ++i) {
-    INFO("free node " << i);
-    CHECK((k.diagonal[i] - expected_diagonal[i]).cwiseAbs().maxCoeff() < fd_tolerance * scale);
+  // borders the anchor and hinge 9 the prescribed end, so the (i-1, i+1) edges are (1, 3), (4, 6), (6, 8),
+  // (7, 9) in node numbers: four beyond the 10 segment edges, each carrying a nonzero block.
+  REQUIRE(k.edges.size() == 14);
+  for (std::size_t e = 10; e < k.edges.size(); ++e) {
+    INFO("edge " << k.edges[e].first << "-" << k.edges[e].second);
+    CHECK(k.edges[e].second - k.edges[e].first == 2);
+    CHECK(k.coupling[e].cwiseAbs().maxCoeff() > 1e-3 * scale);
   }
-  // Hence the tangent bounds the exact Hessian from above.
-  const Eigen::MatrixXd excess = dense(k) - exact;
-  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (excess + excess.transpose()))
-                            .eigenvalues()
-                            .minCoeff();
-  CHECK(lowest > -fd_tolerance * scale);
 }
 
 TEST_CASE("bending: the tangent of a straight line without tension is positive definite",
           "[cable][bending]") {
-  // Without the bound, dropping the (i-1, i+1) blocks would leave (EI / l^3)(6 - 8 cos k l) < 0 for smooth
-  // transverse modes: the block solver could not factor a slack bending region.
+  // The exact Hessian of a straight pinned-pinned chain has the transverse stiffness (EI / l^3)
+  // (2 - 2 cos k l)^2 > 0 for every mode; dropping the (i-1, i+1) blocks would leave (EI / l^3)
+  // (6 - 8 cos k l) < 0 for smooth ones. The smallest is that of mode 1, k l = pi / N: hinge energies
+  // (EI / (2 l)) |t2 - t1|^2 = (EI / (2 l^3)) (y_{i+1} - 2 y_i + y_{i-1})^2 make K = (EI / l^3) S^2 with S
+  // the Dirichlet second difference, whose eigenvalues are 2 - 2 cos(n pi / N).
   const int segments = 40;
-  Discretisation d = straight_line(segments, 10.0, 1e4);
+  const double length = 10.0, ei = 1e4, l = length / segments;
+  Discretisation d = straight_line(segments, length, ei);
   number_free_nodes(d);
   const Eigen::MatrixXd k = dense(bend(d, initial_positions(d), true).stiffness);
   // Only the transverse coordinates have bending stiffness; the axial ones are zero here.
@@ -290,7 +267,8 @@ TEST_CASE("bending: the tangent of a straight line without tension is positive d
   const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(transverse, Eigen::EigenvaluesOnly)
                             .eigenvalues()
                             .minCoeff();
-  CHECK(lowest > 0.0);
+  const double s1 = 2.0 - 2.0 * std::cos(std::numbers::pi / segments);
+  CHECK_THAT(lowest, WithinRel(ei / (l * l * l) * s1 * s1, roundoff_tolerance * 1e3));
 }
 
 TEST_CASE("bending: simply supported beam under a midspan load, delta = F L^3 / (48 EI)",
@@ -357,7 +335,7 @@ TEST_CASE("bending: pinned-pinned frequencies of a tensioned beam, omega = k sqr
       all.col(bending.free_nodes[static_cast<std::size_t>(f)]) = x.col(f);
     cable::Loads b;
     b.force = Eigen::Matrix3Xd::Zero(3, bending.free_count());
-    cable::add_bending(bending, all, p.segment_edge, false, b);
+    cable::add_bending(bending, all, p.bending, false, b);
     return Eigen::VectorXd((loads.force + b.force).row(1).transpose());
   };
   const int n = system.free_count();

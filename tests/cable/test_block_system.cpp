@@ -11,10 +11,10 @@ using namespace seacable;
 
 namespace {
 
-/// A random symmetric positive definite block system on n nodes with the given edges (mass-dominated, as
-/// the Newton matrices are), and its dense form.
+/// A random symmetric block system on n nodes with the given edges, and its dense form: positive definite
+/// and mass-dominated as the Newton matrices are with `shift` 12, indefinite with a smaller one.
 std::pair<cable::BlockSystem, Eigen::MatrixXd> random_system(int n, std::vector<std::pair<int, int>> edges,
-                                                             unsigned seed) {
+                                                             unsigned seed, double shift = 12.0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   cable::BlockSystem a;
@@ -32,7 +32,7 @@ std::pair<cable::BlockSystem, Eigen::MatrixXd> random_system(int n, std::vector<
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         m(r, c) = u(rng);
-    a.diagonal[static_cast<std::size_t>(i)] = m * m.transpose() + 12.0 * Eigen::Matrix3d::Identity();
+    a.diagonal[static_cast<std::size_t>(i)] = m * m.transpose() + shift * Eigen::Matrix3d::Identity();
     dense.block<3, 3>(3 * i, 3 * i) = a.diagonal[static_cast<std::size_t>(i)];
   }
   return {a, dense};
@@ -59,4 +59,58 @@ TEST_CASE("block solvers agree with a dense solve on chains and branched systems
     // Both are direct solves of a well-conditioned system (cond ~ 10): agreement to round-off.
     CHECK((Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n) - exact).norm() < 1e-12 * exact.norm());
   }
+}
+
+TEST_CASE("block solvers: second neighbours (bending) and indefinite matrices, with their inertia",
+          "[cable][solver]") {
+  // A chain with the (i, i+2) edges that bending adds: block-pentadiagonal, still solved as a chain; the
+  // same edges with a branch go to the sparse LDL^T. Shift 12 is positive definite; shift -1 leaves a
+  // matrix with both signs (as a compressed beam's tangent), which both must factorise, reporting the
+  // number of negative eigenvalues that a dense eigen-decomposition finds.
+  const int n = 24;
+  std::vector<std::pair<int, int>> band;
+  for (int i = 0; i + 1 < n; ++i) {
+    band.emplace_back(i, i + 1);
+    if (i + 2 < n && i % 5 != 3) band.emplace_back(i, i + 2);  // some rows without one, as at a wire segment
+  }
+  auto branched = band;
+  branched.emplace_back(2, 20);
+  const double shift = GENERATE(12.0, -1.0);
+  for (const auto& edges : {band, branched}) {
+    const auto [a, dense] = random_system(n, edges, 11, shift);
+    cable::BlockSolver solver(n, edges);
+    CHECK(solver.is_chain() == (edges.size() == band.size()));
+    const cable::Inertia inertia = solver.factorize(a);
+    REQUIRE_FALSE(inertia.singular);
+    const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+    INFO("shift " << shift << ", chain " << solver.is_chain() << ", smallest |eigenvalue| "
+                  << lambda.cwiseAbs().minCoeff());
+    CHECK(inertia.negative == (lambda.array() < 0.0).count());
+    CHECK(inertia.positive_definite() == (shift > 0.0));
+    Eigen::Matrix3Xd rhs = Eigen::Matrix3Xd::Random(3, n);
+    const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n);
+    const Eigen::VectorXd exact = dense.partialPivLu().solve(b);
+    solver.solve(rhs);
+    // Direct solves without pivoting between nodes: round-off grows with the condition number and the
+    // pivots' growth, so the tolerance is relative to cond(A) (cond ~ 10 positive, ~1e2-1e3 indefinite).
+    const double cond = lambda.cwiseAbs().maxCoeff() / lambda.cwiseAbs().minCoeff();
+    CHECK((Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n) - exact).norm() <
+          1e-13 * cond * exact.norm());
+  }
+}
+
+TEST_CASE("block solvers: a singular matrix is reported, not solved", "[cable][solver]") {
+  const int n = 6;
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i + 1 < n; ++i)
+    edges.emplace_back(i, i + 1);
+  cable::BlockSystem a;
+  a.resize(n, edges);
+  for (auto& d : a.diagonal)
+    d = Eigen::Matrix3d::Identity();
+  a.diagonal[3](2, 2) = 0.0;  // a node with no stiffness nor mass along z
+  cable::BlockSolver solver(n, edges);
+  CHECK(solver.factorize(a).singular);
+  Eigen::Matrix3Xd rhs = Eigen::Matrix3Xd::Ones(3, n);
+  CHECK_THROWS(solver.solve(a, rhs));
 }

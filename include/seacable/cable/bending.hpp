@@ -5,10 +5,11 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "seacable/cable/cable_system.hpp"
 #include "seacable/cable/discretisation.hpp"
 
 namespace seacable::cable {
+
+struct Loads;  // cable_system.hpp
 
 /// Bending energy [J] of all lines, for node positions `positions` (3 x nodes, column = node index).
 ///
@@ -30,18 +31,23 @@ namespace seacable::cable {
 /// bends through them.
 [[nodiscard]] double bending_energy(const Discretisation& d, const Eigen::Matrix3Xd& positions);
 
+/// Where add_bending puts its tangent in the block pattern of CableSystem.
+struct BendingPattern {
+  std::vector<int> segment_edge;  ///< per segment: the edge joining its two ends, -1 when one is constrained
+  std::vector<int> hinge_edge;    ///< per hinge (bending_energy's order): the edge (i-1, i+1), or -1
+};
+
+/// Fills pattern.hinge_edge for pattern.segment_edge and `edges`: every hinge whose neighbours i-1 and
+/// i+1 are both free couples them, and the edge is appended to `edges` unless it is there already.
+void add_hinge_edges(const Discretisation& d, std::vector<std::pair<int, int>>& edges,
+                     BendingPattern& pattern);
+
 /// Adds the bending forces F = -dE/dx of bending_energy to out.force (3 x free nodes, by Node::free_index;
-/// forces on fixed and prescribed nodes are dropped). With `tangent`, adds the stiffness -dF/dx to
-/// out.stiffness on the pattern of CableSystem: the diagonal blocks, and the coupling block of every
-/// segment with two free ends, `segment_edge[s]` being that segment's edge index in out.stiffness.edges
-/// (-1 when an end is constrained). Each hinge also couples its two neighbours i-1 and i+1, which the
-/// block-tridiagonal pattern has no room for; that block is replaced by a positive semi-definite bound on
-/// the diagonal (see bending.cpp), which keeps the tangent positive definite where the exact one is but
-/// makes it approximate. Newton then converges linearly: each iteration multiplies the error by about
-/// 4 (EI / l^3) / D, with D the Newton matrix's diagonal, while that is small, and by less than 1 always.
-/// For generalised-alpha D = m l / ((1 - alpha_f) beta dt^2): the factor is 4 (1 - alpha_f) beta EI dt^2 /
-/// (m l^4). No damping; allocates nothing. `out.stiffness` must have the pattern when `tangent` is set.
-void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions,
-                 const std::vector<int>& segment_edge, bool tangent, Loads& out);
+/// forces on fixed and prescribed nodes are dropped). With `tangent`, adds the exact stiffness -dF/dx (the
+/// Hessian of the energy) to out.stiffness on `pattern`: the diagonal blocks, the coupling of every segment
+/// with two free ends and that of every hinge's two neighbours. No damping; allocates nothing.
+/// `out.stiffness` must have the pattern's edges when `tangent` is set.
+void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions, const BendingPattern& pattern,
+                 bool tangent, Loads& out);
 
 }  // namespace seacable::cable

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Symmetric block-sparse matrices of 3x3 node blocks, and their direct solution: O(N) block-tridiagonal
+// Symmetric block-sparse matrices of 3x3 node blocks, and their direct solution: O(N) block LDL^T
 // elimination when the free nodes form a chain (a single line, or lines joined end to end through bodies
-// and buoys), a sparse LDL^T where lines branch.
+// and buoys; neighbours and, for bending, second neighbours), a sparse LDL^T where lines branch. Both
+// factorise indefinite matrices and report their inertia.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,27 +26,48 @@ struct BlockSystem {
   void set_zero();
 };
 
+/// What a factorisation A = L D L^T found about A: singular (a pivot vanished to round-off), or the number
+/// of its negative eigenvalues, which by Sylvester's law of inertia is that of D.
+struct Inertia {
+  bool singular = false;
+  int negative = 0;
+  [[nodiscard]] bool positive_definite() const noexcept { return !singular && negative == 0; }
+};
+
 /// Solves A x = b for a BlockSystem of fixed pattern; the pattern is analysed once at construction.
+///
+/// On a chain (every edge (i, i+1) or (i, i+2) of the free-node numbering) the elimination is block LDL^T
+/// with 3x3 pivots in O(N), a block-pentadiagonal band where bending couples second neighbours and
+/// block-tridiagonal where it does not. Elsewhere Eigen's SimplicialLDLT on a once-analysed pattern. Neither
+/// pivots between nodes: both need only nonsingular (not positive) pivots, which the mass term of the
+/// implicit Newton matrix and the pseudo-mass shift of statics provide; an indefinite matrix (a compressed
+/// beam, snap-through) is factorised and reported, not refused.
 class BlockSolver {
  public:
   BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges);
-  /// Overwrites `rhs` (3 x n, a column per node) with the solution. Throws std::runtime_error if the
-  /// matrix is not positive definite (it always is for the Newton matrices of a physical system).
+  /// Factorises `a` (which must have the constructor's pattern) for solve(rhs); allocates nothing.
+  Inertia factorize(const BlockSystem& a);
+  /// Overwrites `rhs` (3 x n, a column per node) with the solution, by the last factorize(), which must not
+  /// have been singular.
+  void solve(Eigen::Matrix3Xd& rhs);
+  /// factorize(a) then solve(rhs); throws std::runtime_error if `a` is singular.
   void solve(const BlockSystem& a, Eigen::Matrix3Xd& rhs);
   [[nodiscard]] bool is_chain() const noexcept { return chain_; }
 
  private:
-  void solve_chain(const BlockSystem& a, Eigen::Matrix3Xd& rhs);
-  void solve_sparse(const BlockSystem& a, Eigen::Matrix3Xd& rhs);
+  Inertia factorize_chain(const BlockSystem& a);
+  Inertia factorize_sparse(const BlockSystem& a);
 
   int n_;
   bool chain_;
-  std::vector<int> edge_of_row_;  ///< chain: index of the edge (i, i+1), or -1 where the chain is broken
-  std::vector<Matrix3> inverse_pivot_;
-  Eigen::Matrix3Xd forward_;
+  bool banded_ = false;  ///< chain with second-neighbour edges
+  // Chain: the edges (i, i+1) and (i, i+2) of row i (-1: none), and the factors L_{i,i-1}, L_{i,i-2}, D_i^-1.
+  std::vector<int> edge_next_, edge_skip_;
+  std::vector<Matrix3> lower_1_, lower_2_, inverse_pivot_;
   // Sparse fallback
   Eigen::SparseMatrix<double> sparse_;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt_;
+  Eigen::VectorXd solution_;
 };
 
 }  // namespace seacable::cable

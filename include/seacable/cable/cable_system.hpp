@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "seacable/cable/bending.hpp"
 #include "seacable/cable/block_system.hpp"
 #include "seacable/cable/discretisation.hpp"
 #include "seacable/cable/payout.hpp"
@@ -54,7 +55,8 @@ class CableSystem {
   };
   [[nodiscard]] const std::vector<Winch>& winches() const noexcept { return winches_; }
 
-  /// Free-node edges (i < j) for the block pattern of the tangent matrices.
+  /// Free-node edges (i < j) for the block pattern of the tangent matrices: the segments with two free
+  /// ends, then the (i-1, i+1) pairs that bending couples.
   [[nodiscard]] const std::vector<std::pair<int, int>>& edges() const noexcept { return edges_; }
 
   /// Initial positions of the free nodes (the discretisation's straight-line guess).
@@ -115,7 +117,7 @@ class CableSystem {
   /// when rebuild() regrids).
   std::unique_ptr<waves::MovingPointKinematics> water_points_;
   std::vector<std::pair<int, int>> edges_;
-  std::vector<int> segment_edge_;      ///< edge index per segment, -1 when an end is constrained
+  BendingPattern pattern_;  ///< edge index per segment (-1 when an end is constrained) and per hinge
   std::vector<int> adjacent_segment_;  ///< per node, the first segment that touches it
   double time_ = 0.0;                  ///< time of the evaluation in progress
   double ramp_ = 0.0;
