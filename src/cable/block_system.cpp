@@ -11,17 +11,19 @@
 namespace seacable::cable {
 namespace {
 
-/// A pivot is singular when its determinant is below this fraction of its scale cubed: far below the
-/// conditioning of any Newton matrix a physical system gives, far above round-off on a singular one.
+/// A pivot is singular when its condition number (in the max norm) exceeds 1 / (64 eps): its smallest
+/// eigenvalue is then within round-off of its largest, and nothing of the solution along it is left.
 constexpr double singular_pivot = 64.0 * std::numeric_limits<double>::epsilon();
 
 /// The number of negative eigenvalues of a symmetric 3x3 pivot, or -1 if it is singular; its inverse.
 int pivot_inertia(Matrix3& pivot, Matrix3& inverse) {
   pivot = 0.5 * (pivot + pivot.transpose());  // symmetric in exact arithmetic; keep it so
-  const double scale = pivot.cwiseAbs().maxCoeff();
   const double det = pivot.determinant();
-  if (!std::isfinite(det) || !(std::abs(det) > singular_pivot * scale * scale * scale)) return -1;
+  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return -1;
   inverse = pivot.inverse();
+  const double norm = pivot.cwiseAbs().rowwise().sum().maxCoeff();
+  const double inverse_norm = inverse.cwiseAbs().rowwise().sum().maxCoeff();
+  if (!std::isfinite(inverse_norm) || !(norm * inverse_norm * singular_pivot < 1.0)) return -1;
   // Sylvester's criterion decides the common case, positive definite, from the leading minors.
   const double m1 = pivot(0, 0), m2 = pivot(0, 0) * pivot(1, 1) - pivot(0, 1) * pivot(0, 1);
   if (m1 > 0.0 && m2 > 0.0 && det > 0.0) return 0;

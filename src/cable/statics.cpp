@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -78,14 +80,24 @@ StaticsResult relax(CableSystem& system, const Eigen::Matrix3Xd& start, const St
   throw DivergenceError("statics did not converge", 0.0, result.residual);
 }
 
-/// Whether a segment with bending stiffness is compressed at x: a slack line with EI, whose straight
-/// initial guess would carry its compression as a column and buckle from it in every mode at once.
-bool compressed_beam(CableSystem& system, const Eigen::Matrix3Xd& x) {
+/// Whether x makes a column of a line with bending stiffness: a segment compressed beyond the line's Euler
+/// load pi^2 EI / L^2 (pinned ends, the line's length and least EI). That is the straight initial guess of
+/// a slack line with EI, which would buckle from there in every mode at once; round-off compression of a
+/// straight, unloaded beam is not.
+bool buckled_guess(CableSystem& system, const Eigen::Matrix3Xd& x) {
   Loads loads = system.make_loads();
   system.evaluate(0.0, x, Eigen::Matrix3Xd::Zero(3, x.cols()), false, loads);
-  const auto& segments = system.discretisation().segments;
-  for (std::size_t s = 0; s < segments.size(); ++s)
-    if (segments[s].ei > 0.0 && loads.tension[static_cast<Eigen::Index>(s)] < 0.0) return true;
+  const Discretisation& d = system.discretisation();
+  for (const auto& line : d.line_segments) {
+    double length = 0.0, ei = std::numeric_limits<double>::infinity(), compression = 0.0;
+    for (const int s : line) {
+      const Segment& seg = d.segments[static_cast<std::size_t>(s)];
+      length += seg.unstretched_length;
+      ei = std::min(ei, seg.ei);
+      compression = std::max(compression, -loads.tension[s]);
+    }
+    if (ei > 0.0 && compression > std::numbers::pi * std::numbers::pi * ei / (length * length)) return true;
+  }
   return false;
 }
 
@@ -99,7 +111,7 @@ StaticsResult solve_statics(CableSystem& system, const StaticsOptions& options) 
     ~StaticScope() { s.set_static(false); }
   } scope(system);
   const Eigen::Matrix3Xd start = system.initial_positions();
-  if (!compressed_beam(system, start)) return relax(system, start, options);
+  if (!buckled_guess(system, start)) return relax(system, start, options);
 
   // Continuation in EI. The straight guess of a slack line with bending stiffness is a column under
   // EA times its slack (a jumper's 170 m between ends 112 m apart: 34 % of EA), unstable in every mode up

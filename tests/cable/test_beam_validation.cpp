@@ -129,9 +129,8 @@ TEST_CASE("beam validation: Euler buckling load of a pinned-pinned column, pi^2 
       const Eigen::Matrix3Xd x = system.initial_positions();
       system.evaluate(0.0, x, Eigen::Matrix3Xd::Zero(3, x.cols()), true, loads);
       cable::BlockSolver solver(system.free_count(), system.edges());
-      const cable::Inertia inertia = solver.factorize(loads.stiffness);
-      REQUIRE_FALSE(inertia.singular);
-      return inertia.positive_definite();
+      // At the buckling load itself the tangent is singular: on the boundary, not definite.
+      return solver.factorize(loads.stiffness).positive_definite();
     };
     double lo = 0.0, hi = 2.0 * euler / ea * length;  // shortenings: straight and twice Euler's load
     REQUIRE(definite(lo));

@@ -238,9 +238,10 @@ TEST_CASE("bending: the tangent is the exact Hessian, second-neighbour blocks in
   CHECK((dense(k) - exact).cwiseAbs().maxCoeff() < fd_tolerance * scale);
   // Hinges (node numbers): 1, 2, 5 on line 0 (3 and 4 touch its wire segment), 7, 8, 9 on line 1. Hinge 1
   // borders the anchor and hinge 9 the prescribed end, so the (i-1, i+1) edges are (1, 3), (4, 6), (6, 8),
-  // (7, 9) in node numbers: four beyond the 10 segment edges, each carrying a nonzero block.
-  REQUIRE(k.edges.size() == 14);
-  for (std::size_t e = 10; e < k.edges.size(); ++e) {
+  // (7, 9) in node numbers: four beyond the 8 edges of segments with two free ends, each with a nonzero
+  // block.
+  REQUIRE(k.edges.size() == 12);
+  for (std::size_t e = 8; e < k.edges.size(); ++e) {
     INFO("edge " << k.edges[e].first << "-" << k.edges[e].second);
     CHECK(k.edges[e].second - k.edges[e].first == 2);
     CHECK(k.coupling[e].cwiseAbs().maxCoeff() > 1e-3 * scale);
