@@ -7,3 +7,5 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE seacable)
   seacable_target_options(${name})
 endforeach()
+# bench_bending runs the shipped jumper studies.
+target_compile_definitions(bench_bending PRIVATE SEACABLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,7 +21,7 @@ namespace seacable::cable {
 struct Loads {
   Eigen::Matrix3Xd force;     ///< N: net force on each free node
   std::vector<Matrix3> mass;  ///< kg: lumped mass with added mass, per free node
-  Eigen::VectorXd tension;    ///< N: effective tension of each segment, >= 0
+  Eigen::VectorXd tension;    ///< N: effective tension of each segment (< 0 only with bending stiffness)
   BlockSystem stiffness;      ///< N/m: -dF/dx (only when asked for)
   BlockSystem damping;        ///< N s/m: -dF/dv (only when asked for)
 };
