@@ -3,6 +3,8 @@
 // without EI, each integrator at its automatic step), and the shipped jumper studies' 107 s runs, implicit
 // at the automatic step and at 2.5 ms and explicit at 0.5 ms, with their top tension figures. Prints tables.
 // Usage: bench_bending [duration_s]   (benchmark-line duration, 600 by default)
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +12,7 @@
 
 #include "benchmark_case.hpp"
 #include "seacable/cable/simulation.hpp"
+#include "seacable/cable/statics.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/study/run_case.hpp"
 
@@ -27,6 +30,38 @@ cable::RunResult best_of_three(const auto& run) {
   return best;
 }
 
+/// Wall time of one Newton iteration's work [us]: the loads with their tangent, the implicit Newton matrix
+/// (2 M + dt^2 K at rho_inf = 0 and dt = 0.1 s), its factorisation and the solve, on the benchmark line at
+/// its static equilibrium, best of five batches of 2000.
+double newton_iteration_us(const model::Model& m) {
+  const waves::StillWater water;
+  cable::CableSystem system(cable::discretise(m), m.environment, water);
+  cable::Loads loads = system.make_loads();
+  cable::BlockSolver solver(system.free_count(), system.edges());
+  cable::BlockSystem matrix;
+  matrix.resize(system.free_count(), system.edges());
+  const Eigen::Matrix3Xd x = cable::solve_statics(system).x;
+  const Eigen::Matrix3Xd v = Eigen::Matrix3Xd::Zero(3, x.cols());
+  Eigen::Matrix3Xd rhs(3, x.cols());
+  double best = 1e300;
+  for (int batch = 0; batch < 5; ++batch) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < 2000; ++k) {
+      system.evaluate(1.0, x, v, true, loads);
+      for (std::size_t f = 0; f < matrix.diagonal.size(); ++f)
+        matrix.diagonal[f] = 2.0 * loads.mass[f] + 0.01 * loads.stiffness.diagonal[f];
+      for (std::size_t e = 0; e < matrix.coupling.size(); ++e)
+        matrix.coupling[e] = 0.01 * loads.stiffness.coupling[e];
+      if (solver.factorize(matrix).singular) return -1.0;
+      rhs = loads.force;
+      solver.solve(rhs);
+    }
+    best = std::min(best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 2000);
+  }
+  return 1e6 * best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,11 +72,23 @@ int main(int argc, char** argv) {
   const double ei = 2.0e3;
   std::printf("benchmark wire (110 m, heaved fairlead), %g s, with and without EI = %g N m^2\n", duration,
               ei);
-  std::printf("%-9s %8s %10s %12s %12s %12s %10s\n", "scheme", "segments", "dt [ms]", "us/step EI=0",
-              "us/step EI", "extra [%]", "status");
+  std::printf("one Newton iteration (loads and tangent, factorisation, solve) at the static equilibrium\n");
+  std::printf("%8s %14s %14s %12s\n", "segments", "us EI=0", "us EI", "extra [%]");
+  for (const std::int64_t segments : {50, 200}) {
+    model::Model m = bench::benchmark_case(segments, model::Integrator::implicit, std::nullopt, duration);
+    const double plain = newton_iteration_us(m);
+    m.line_types[0].ei = ei;
+    const double bent = newton_iteration_us(m);
+    std::printf("%8lld %14.2f %14.2f %12.1f\n", static_cast<long long>(segments), plain, bent,
+                100.0 * (bent / plain - 1.0));
+  }
+  std::printf("\nwhole runs, per step (split steps counted in the wall time, not in the steps)\n");
+  std::printf("%-9s %8s %10s %12s %12s %12s %14s %10s\n", "scheme", "segments", "dt [ms]", "us/step EI=0",
+              "us/step EI", "extra [%]", "split EI=0/EI", "status");
   for (const std::int64_t segments : {50, 200}) {
     for (const auto scheme : {model::Integrator::explicit_, model::Integrator::implicit}) {
       double per_step[2] = {0.0, 0.0};
+      long long split[2] = {0, 0};
       std::string status = "ok";
       double dt = 0.0;
       for (int with_ei = 0; with_ei < 2; ++with_ei) {
@@ -52,12 +99,14 @@ int main(int argc, char** argv) {
         const auto r = best_of_three([&] { return cable::simulate(m, water, {.record_series = false}); });
         if (with_ei == 0) dt = r.time_step;
         per_step[with_ei] = 1e6 * r.wall_time / static_cast<double>(r.steps);
+        split[with_ei] = r.substeps;
         if (r.status != cable::RunStatus::ok) status = r.message;
       }
-      std::printf("%-9s %8lld %10.3f %12.2f %12.2f %12.1f %10s\n",
+      const std::string splits = std::to_string(split[0]) + "/" + std::to_string(split[1]);
+      std::printf("%-9s %8lld %10.3f %12.2f %12.2f %12.1f %14s %10s\n",
                   scheme == model::Integrator::implicit ? "implicit" : "explicit",
                   static_cast<long long>(segments), dt * 1e3, per_step[0], per_step[1],
-                  100.0 * (per_step[1] / per_step[0] - 1.0), status.c_str());
+                  100.0 * (per_step[1] / per_step[0] - 1.0), splits.c_str(), status.c_str());
     }
   }
 

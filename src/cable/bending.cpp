@@ -119,7 +119,8 @@ void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions, con
     const Matrix3 p1 = identity - t1 * t1.transpose(), p2 = identity - t2 * t2.transpose();
     const Matrix3 a11 = (c / (l1 * l1)) * (w1 * t1.transpose() + t1 * w1.transpose() + cos_theta * p1);
     const Matrix3 a22 = (c / (l2 * l2)) * (w2 * t2.transpose() + t2 * w2.transpose() + cos_theta * p2);
-    const Matrix3 a12 = -(c / (l1 * l2)) * (p1 * p2);
+    // P1 P2 = I - t1 t1^T - t2 t2^T + cos(theta) t1 t2^T, without the 3x3 product.
+    const Matrix3 a12 = -(c / (l1 * l2)) * (p2 - t1 * (t1 - cos_theta * t2).transpose());
     auto& k = out.stiffness;
     if (fp >= 0) k.diagonal[static_cast<std::size_t>(fp)] += a11;
     if (fi >= 0) k.diagonal[static_cast<std::size_t>(fi)] += a11 - a12 - a12.transpose() + a22;
