@@ -26,7 +26,11 @@ struct StaticsResult {
 /// Kelley & Keyes 1998), with h grown as the residual falls (switched evolution relaxation). Far from
 /// equilibrium the steps are those of heavily damped dynamics, which cannot be lost on slack or grounded
 /// lines whose stiffness matrix is singular; near it they become Newton steps and converge quadratically.
-/// Throws DivergenceError when it does not converge.
+/// Where the tangent is indefinite (a compressed beam, snap-through) h is reduced until the shifted matrix
+/// is positive definite, so that every step descends. When the straight initial guess compresses a line
+/// with bending stiffness beyond its Euler load (a slack jumper), the system is first solved without EI
+/// (tension-only) and then, from there, with it (continuation in EI). Throws DivergenceError when it does
+/// not converge.
 [[nodiscard]] StaticsResult solve_statics(CableSystem& system, const StaticsOptions& options = {});
 
 }  // namespace seacable::cable
