@@ -152,3 +152,48 @@ TEST_CASE("beam validation: Euler buckling load of a pinned-pinned column, pi^2 
     previous_error = error;
   }
 }
+
+TEST_CASE("beam validation: a column pushed beyond buckling takes the post-buckled shape and load",
+          "[cable][bending]") {
+  // Statics from the straight guess with compression carried as a beam: a pinned-pinned column (L 10 m,
+  // EI 1e6 N m^2, EA 1e9 N, 1 kg/m in air) whose ends are pushed together by Delta = 1 cm, 0.1 % of L.
+  // The straight guess carries EA Delta / L = 1 MN, ten times Euler's load, so statics goes through the
+  // continuation in EI. Small-amplitude post-buckling (the elastica to first order; e.g. Timoshenko &
+  // Gere, Theory of Elastic Stability, 2.7): the shape is the first mode a sin(pi s / L), the shortening
+  // the inextensible arc's Delta = (a pi / L)^2 L / 4, so a = (2 / pi) sqrt(Delta L), and the axial force
+  // is Euler's P_E (1 + alpha^2 / 8) with alpha = pi a / L the end slope. The weight w (9.8 N/m) decides
+  // the side and, as a load on the first mode, lowers the force: Galerkin on sin(pi s / L) gives
+  // (P_E - P)(pi / L)^2 (L / 2) a = 2 w L / pi, so P = P_E - 4 w L^2 / (pi^3 a) (0.6 % of P_E). The arc is
+  // shorter by the axial strain P / EA = 1e-4, a tenth of Delta / L, so the bending takes Delta - P L / EA
+  // of the shortening. Left out: alpha^2 / 8 = 0.05 % and the chain's pi^2 / (12 N^2) = 0.05 % at 40
+  // segments: within 1 % with margin.
+  constexpr double post_buckling_tolerance = 0.01;
+  const double length = 10.0, ei = 1e6, delta = 0.01;
+  model::Model m;
+  m.environment.water_depth = 100.0;
+  m.line_types.push_back({.name = "column", .diameter = 0.05, .mass_per_length = 1.0, .ea = 1e9, .ei = ei});
+  m.points.push_back({.name = "a", .kind = model::PointKind::fixed, .position = {0, 0, 10}});
+  m.points.push_back({.name = "b", .kind = model::PointKind::fixed, .position = {length - delta, 0, 10}});
+  m.lines.push_back({.name = "column",
+                     .line_type = "column",
+                     .end_a = "a",
+                     .end_b = "b",
+                     .length = length,
+                     .segments = 40});
+  const waves::StillWater water;
+  cable::CableSystem system(cable::discretise(m), m.environment, water);
+  // The nodes weigh 2.45 N while EA / l = 4e9 N/m turns the positions' round-off (2e-15 m) into 8e-6 N of
+  // residual: 1e-6 of the node weight is below that floor, 1e-4 is above it.
+  const cable::StaticsResult s = cable::solve_statics(system, {.force_tolerance = 1e-4});
+  const double amplitude = 10.0 - s.x.row(2).minCoeff();
+  const double w = 1.0 * m.environment.gravity, pi = std::numbers::pi;
+  const double euler =
+      pi * pi * ei / (length * length) - 4.0 * w * length * length / (pi * pi * pi * amplitude);
+  const double compression = -s.tension[20];  // the middle segment
+  const double expected = 2.0 / pi * std::sqrt((delta - compression * length / 1e9) * length);
+  INFO("midspan deflection " << amplitude << " m (closed form " << expected << " m), compression "
+                             << compression << " N (closed form " << euler << " N), " << s.iterations
+                             << " iterations");
+  CHECK_THAT(amplitude, WithinRel(expected, post_buckling_tolerance));
+  CHECK_THAT(compression, WithinRel(euler, post_buckling_tolerance));
+}
