@@ -110,8 +110,10 @@ if(NOT SEACABLE_SANITIZE)
   add_test(NAME slurm.templates_on_a_one_node_cluster
            COMMAND bash "${PROJECT_SOURCE_DIR}/tests/slurm/slurm_cluster.sh" $<TARGET_FILE:seacable_cli>
                    "${PROJECT_SOURCE_DIR}")
+  # Mostly waiting (for slurmctld's 30 s time-limit check, for jobs): a high COST starts it first, so the
+  # other tests run beside it instead of after it.
   set_tests_properties(slurm.templates_on_a_one_node_cluster PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
-                       TIMEOUT 900)
+                       TIMEOUT 900 COST 10000)
 endif()
 
 # The batch API on several ranks: rows in order and identical on every rank (a program, not Catch2,

@@ -53,6 +53,7 @@ started_ok=0
 stop_all() {
   local status=$?
   set +e
+  [[ -n ${long_reference:-} ]] && kill "$long_reference" 2> /dev/null  # the reference run, if still running
   if [[ -f $D/slurmctld.pid ]] && command -v scancel > /dev/null; then
     scancel --quiet --full --user=root 2> /dev/null  # our private cluster runs only our jobs
     sleep 1
@@ -153,7 +154,9 @@ study_variant() {  # study_variant DURATION REALISATIONS OUT
 study_variant 600.0 8 study.toml
 study_variant 3600.0 60 long.toml
 "$exe" run study.toml -q --threads 1 -o serial.h5 > /dev/null
-"$exe" run long.toml -q --threads 2 -o long_serial.h5 > /dev/null
+# The long reference runs beside the first jobs, which mostly wait; it must be done before its comparison.
+"$exe" run long.toml -q --threads 1 -o long_serial.h5 > /dev/null &
+long_reference=$!
 same_tables() { "$python" "$src/tests/slurm/same_tables.py" "$@"; }
 failures=0
 check() {  # check NAME COMMAND...: runs it, counts a failure
@@ -178,6 +181,7 @@ sbatch --wait --quiet --nodes=1 --ntasks=1 --ntasks-per-node=1 --cpus-per-task=2
   --output="$D/log/resume.log" \
   "$src/slurm/run_study.sbatch" long.toml limit.h5 || true
 check "the resubmitted job resumed" grep -q "resuming:" "$D/log/resume.log"
+wait "$long_reference" || { echo "FAIL: the long study's reference run failed"; exit 1; }
 check "stopped and resumed: tables identical to the serial run" same_tables long_serial.h5 limit.h5
 
 # 3. A job array of 3 slices, merged.
