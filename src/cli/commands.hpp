@@ -28,5 +28,6 @@ Action add_info(CLI::App& app, const Invocation& invocation);
 Action add_simulate(CLI::App& app, const Invocation& invocation);
 Action add_run(CLI::App& app, const Invocation& invocation);
 Action add_merge(CLI::App& app, const Invocation& invocation);
+Action add_envelope(CLI::App& app, const Invocation& invocation);
 
 }  // namespace seacable::cli

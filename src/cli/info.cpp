@@ -12,6 +12,7 @@
 #include "seacable/build_info.hpp"
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/io/diagnostics.hpp"
+#include "seacable/io/envelope_results.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/io/results_file.hpp"
 #include "study_summary.hpp"
@@ -128,7 +129,9 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
     }
     if (!options->file.empty() && is_study_results(options->file)) {
       try {
-        if (options->csv)
+        if (io::has_envelope(options->file) && !options->csv)
+          io::print_envelope_table(options->file, std::cout);
+        else if (options->csv)
           write_case_csv(options->file, std::cout);
         else
           print_study_summary(options->file, std::cout);

@@ -2,6 +2,7 @@
 // The key reference of docs/input-format.md, generated from the schema so that the two cannot disagree.
 #include <sstream>
 
+#include "envelope_schema.hpp"
 #include "model_schema.hpp"
 #include "seacable/io/load_model.hpp"
 #include "study_schema.hpp"
@@ -27,6 +28,7 @@ std::string input_reference_markdown() {
   std::vector<detail::SectionDoc> sections;
   detail::model_schema().document("", "file", sections);
   detail::study_schema().document("study", "optional table, study files only", sections);
+  detail::envelope_schema().document("envelope", "optional table, study files only", sections);
   std::ostringstream md;
   for (const auto& s : sections) {
     if (s.keys.empty()) continue;

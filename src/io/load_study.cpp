@@ -7,6 +7,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "envelope_schema.hpp"
 #include "model_override.hpp"
 #include "model_reader.hpp"
 #include "seacable/io/diagnostics.hpp"
@@ -31,6 +32,17 @@ model::Model CaseModels::model_for(std::span<const study::FactorValue> values) c
       throw InputError(std::move(d));
     }
   return detail::parse_model_table(document, document_->file_name);
+}
+
+std::optional<double> CaseModels::number_at(std::span<const study::FactorValue> values,
+                                            const std::string& path, std::string& error) const {
+  toml::table document = document_->base;
+  for (std::size_t i = 0; i < values.size() && i < document_->paths.size(); ++i)
+    if (const auto problem = detail::set_key(document, document_->paths[i], values[i])) {
+      error = *problem;
+      return std::nullopt;
+    }
+  return detail::number_at(document, path, error);
 }
 
 std::vector<std::string> study_metric_names() {
@@ -161,6 +173,60 @@ std::vector<study::SeaState> make_sea_states(const detail::SeaStatesInput& in, c
   return out;
 }
 
+envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::Model& base,
+                                 const toml::table& root, const toml::table& table, StudyReader& reader) {
+  envelope::Envelope e;
+  e.tp = in.tp;
+  e.headings = in.heading;
+  e.realisations_first = in.realisations;
+  e.realisations_max = in.max_realisations;
+  e.hs_step = in.hs_step;
+  if (in.hs_range.size() != 2 || !(in.hs_range[0] < in.hs_range[1]))
+    reader.error("envelope.hs_range", "", "expected [lowest, highest] with lowest < highest");
+  else
+    e.hs_min = in.hs_range[0], e.hs_max = in.hs_range[1];
+  if (in.max_realisations < in.realisations)
+    reader.error("envelope.max_realisations", std::to_string(in.max_realisations),
+                 "expected at least realisations (" + std::to_string(in.realisations) + ")");
+  if (!base.sea || !base.sea->spectrum || base.sea->spectrum->kind == model::SpectrumKind::table)
+    reader.error(
+        "envelope", "",
+        "expected a [sea.spectrum] (JONSWAP, Pierson-Moskowitz or Torsethaugen) in the model for the "
+        "envelope's sea states to set; its kind, gamma and spreading apply to every sea state");
+  else if (e.headings.empty())
+    e.headings.push_back(base.sea->spectrum->heading);
+  const auto names = study_metric_names();
+  for (std::size_t i = 0; i < in.criteria.size(); ++i) {
+    const auto& c = in.criteria[i];
+    const std::string key = detail::index_key("envelope.criteria", i);
+    envelope::Criterion out;
+    out.metric = c.metric, out.statistic = c.statistic, out.level = c.level.value_or(NAN);
+    out.event = c.event, out.requirement = c.requirement, out.limit = c.limit, out.of = c.of;
+    out.line = reader.line(key);
+    if (const auto* limit = table.at_path("criteria[" + std::to_string(i) + "].limit").node())
+      out.line = detail::line_of(*limit);
+    if (c.statistic != envelope::Statistic::probability) {
+      if (c.metric.empty()) {
+        reader.error(
+            key + ".metric", "",
+            "expected a run metric for statistic " + std::string(envelope::statistic_name(c.statistic)));
+      } else if (std::find(names.begin(), names.end(), c.metric) == names.end()) {
+        std::string message = "unknown metric";
+        if (const auto guess = model::nearest(c.metric, names))
+          message += "; did you mean \"" + *guess + "\"?";
+        reader.error(key + ".metric", "\"" + c.metric + "\"", message);
+      }
+    }
+    if (c.statistic == envelope::Statistic::percentile && !c.level)
+      reader.error(key + ".level", "", "expected a level in [0, 100] for statistic percentile");
+    if (!c.of.empty())
+      if (const auto error = detail::check_key_path(root, c.of))
+        reader.error(key + ".of", "\"" + c.of + "\"", *error);
+    e.criteria.push_back(out);
+  }
+  return e;
+}
+
 }  // namespace
 
 StudyInput parse_study(const std::string& text, const std::string& file_name) {
@@ -176,6 +242,14 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
   // Moved, not copied: a toml++ copy keeps no source lines, and messages need them.
   const toml::table study_table = std::move(*root.get("study")->as_table());
   root.erase("study");
+  std::optional<toml::table> envelope_table;
+  if (auto* node = root.get("envelope"); node != nullptr) {
+    if (auto* t = node->as_table())
+      envelope_table = std::move(*t);
+    else
+      diagnostics.add({file_name, detail::line_of(*node), "envelope", "", "expected a table [envelope]"});
+    root.erase("envelope");
+  }
 
   // The base model first: its faults are reported with the study's, in one pass.
   model::Model base;
@@ -195,6 +269,11 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
   detail::study_schema().parse(study_table, in, ctx, "study");
   lines.emplace("study", detail::line_of(study_table));
   StudyReader reader(file_name, diagnostics, lines);
+  detail::EnvelopeTable envelope_in;
+  if (envelope_table) {
+    detail::envelope_schema().parse(*envelope_table, envelope_in, ctx, "envelope");
+    lines.emplace("envelope", detail::line_of(*envelope_table));
+  }
   const bool study_keys_ok = diagnostics.size() == errors_before;
 
   study::Study s;
@@ -241,6 +320,10 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
       reader.error(detail::index_key("study.metrics", i), "\"" + s.metrics[i] + "\"", message);
     }
   if (in.sea_states && base_ok) s.sea_states = make_sea_states(*in.sea_states, base, reader);
+  std::optional<envelope::Envelope> envelope;
+  if (envelope_table && base_ok && study_keys_ok) {
+    envelope = make_envelope(envelope_in, base, root, *envelope_table, reader);
+  }
 
   auto document = std::make_shared<CaseModels::Document>();
   document->base = root;
@@ -279,10 +362,21 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
         }
         if (diagnostics.size() > 50) break;  // one bad range makes many bad variants; the first tell it
       }
+      // A limit that is a fraction of a model value needs that value in every variant.
+      if (envelope)
+        for (std::size_t i = 0; i < envelope->criteria.size(); ++i) {
+          const auto& c = envelope->criteria[i];
+          std::string error;
+          if (c.of.empty()) continue;
+          if (const auto x = models.number_at(point, c.of, error); !x || !std::isfinite(*x))
+            reader.error(detail::index_key("envelope.criteria", i) + ".of", "\"" + c.of + "\"",
+                         "in design variant " + std::to_string(d) + ": " +
+                             (x ? std::string("not a finite number") : error));
+        }
     }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
-  return {std::move(s), std::move(base), std::move(models), file_name, text};
+  return {std::move(s), std::move(base), std::move(models), file_name, text, std::move(envelope)};
 }
 
 bool has_study_table(const std::string& text) {

@@ -128,6 +128,27 @@ std::optional<std::string> check_key_path(const toml::table& root, const std::st
   return std::nullopt;
 }
 
+std::optional<double> number_at(const toml::table& root, const std::string& path, std::string& error) {
+  if (auto problem = check_key_path(root, path)) {
+    error = *problem;
+    return std::nullopt;
+  }
+  const auto steps = parse_path(path);
+  toml::table copy = root;
+  toml::table* parent = nullptr;
+  (void)walk(copy, *steps, parent);
+  const Step& last = steps->back();
+  const toml::node* node = parent->get(last.key);
+  if (node != nullptr && last.selector) node = node->as_array()->get(*as_index(*last.selector));
+  if (node == nullptr) {
+    error = "the model has no value at \"" + path + "\"";
+    return std::nullopt;
+  }
+  if (const auto x = node->value<double>()) return *x;
+  error = "\"" + path + "\" is not a number in the model";
+  return std::nullopt;
+}
+
 std::optional<std::string> set_key(toml::table& root, const std::string& path,
                                    const study::FactorValue& value) {
   const auto steps = parse_path(path);

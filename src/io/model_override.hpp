@@ -22,4 +22,8 @@ namespace seacable::io::detail {
 /// The same check without writing: can `path` be set in `root`?
 [[nodiscard]] std::optional<std::string> check_key_path(const toml::table& root, const std::string& path);
 
+/// The number at `path` in `root` (an integer is taken as a number), or why there is none.
+[[nodiscard]] std::optional<double> number_at(const toml::table& root, const std::string& path,
+                                              std::string& error);
+
 }  // namespace seacable::io::detail

@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
+#include "seacable/envelope/envelope.hpp"
 #include "seacable/model/model.hpp"
 #include "seacable/study/study.hpp"
 
@@ -22,6 +24,10 @@ class CaseModels {
   explicit CaseModels(std::shared_ptr<const Document> document) : document_(std::move(document)) {}
   /// The checked model of the design point `values` (one per factor). Throws InputError.
   [[nodiscard]] model::Model model_for(std::span<const study::FactorValue> values) const;
+  /// The number at key path `path` of the design point's document (e.g. a line type's mbl), or nullopt
+  /// with the reason in `error`.
+  [[nodiscard]] std::optional<double> number_at(std::span<const study::FactorValue> values,
+                                                const std::string& path, std::string& error) const;
 
  private:
   std::shared_ptr<const Document> document_;
@@ -33,6 +39,8 @@ struct StudyInput {
   CaseModels models;
   std::string path;  ///< as given by the user
   std::string text;  ///< the whole file (recorded in the results file)
+  /// The [envelope] table, when the file has one (`seacable envelope` searches it).
+  std::optional<envelope::Envelope> envelope;
 };
 
 /// Reads and checks a study file. Throws InputError listing every problem: of the model, of [study] (a

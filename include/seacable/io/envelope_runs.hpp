@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+// What the envelope search needs from a study file: the run of one realisation of one sea state of a
+// design variant, and the criteria with their limits resolved per variant. Shared by `seacable envelope`
+// and the tests.
+#pragma once
+
+#include <vector>
+
+#include "seacable/envelope/search.hpp"
+#include "seacable/io/load_study.hpp"
+#include "seacable/study/plan.hpp"
+
+namespace seacable::io {
+
+/// The value of a run-table metric column of a row, by name (as in study_metric_names()).
+[[nodiscard]] std::function<double(const study::RunRow&)> run_metric_reader(const std::string& name);
+
+/// The search settings of the study's [envelope]: criteria with absolute limits per design variant (a
+/// limit `of` a model value is that fraction of each variant's value), the study's confidence, resamples
+/// and seed. The input must have an envelope.
+[[nodiscard]] envelope::SearchSettings envelope_settings(const StudyInput& input, const study::Plan& plan);
+
+/// One realisation of a sea state: the design variant's model with the sea state set, its sea keyed by
+/// (study seed, cell, realisation) through the run spec, simulated. `input` and `plan` must outlive it.
+[[nodiscard]] envelope::SeaStateRun envelope_run_function(const StudyInput& input, const study::Plan& plan);
+
+}  // namespace seacable::io

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: MIT
+// `seacable envelope STUDY -o env.h5`: the limiting Hs per design variant, heading and Tp, searched on all
+// ranks and threads; the table an engineer hands to a warranty surveyor at the end.
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "seacable/io/diagnostics.hpp"
+#include "seacable/io/envelope_results.hpp"
+#include "seacable/io/envelope_runs.hpp"
+#include "seacable/io/load_study.hpp"
+#include "seacable/io/results_error.hpp"
+#include "seacable/study/parallel.hpp"
+#include "seacable/study/run_case.hpp"
+
+namespace seacable::cli {
+namespace {
+
+std::atomic<bool> stop_signal{false};
+extern "C" void on_envelope_stop(int) {
+  stop_signal.store(true);
+}
+
+struct Options {
+  std::string file, output;
+  bool dry_run = false, quiet = false;
+  int threads = 0;
+};
+
+void print_plan(const io::StudyInput& input, const envelope::SearchSettings& s, double run_cost, int ranks,
+                int threads) {
+  const auto& e = s.envelope;
+  const auto levels = envelope::hs_levels(e);
+  const auto cells = s.designs * static_cast<std::int64_t>(e.tp.size() * e.headings.size());
+  const auto n = static_cast<double>(levels.size());
+  // Bisection over n levels evaluates ceil(log2(n + 1)) of them in each cell.
+  const auto evaluations = static_cast<std::int64_t>(std::ceil(std::log2(n + 1)));
+  const auto low = cells * evaluations * e.realisations_first,
+             high = cells * evaluations * e.realisations_max;
+  const auto grid = cells * static_cast<std::int64_t>(levels.size()) * e.realisations_first;
+  std::printf(
+      "  envelope: %lld design variants x %zu headings x %zu peak periods = %lld cells; Hs %g to %g m "
+      "in %zu levels\n",
+      static_cast<long long>(s.designs), e.headings.size(), e.tp.size(), static_cast<long long>(cells),
+      e.hs_min, e.hs_max, levels.size());
+  std::printf(
+      "  %lld sea states per cell (bisection), %lld to %lld realisations each: %lld to %lld runs "
+      "(a full Hs grid: %lld)\n",
+      static_cast<long long>(evaluations), static_cast<long long>(e.realisations_first),
+      static_cast<long long>(e.realisations_max), static_cast<long long>(low), static_cast<long long>(high),
+      static_cast<long long>(grid));
+  std::printf("  estimated cost: %.3g s per run; %.3g to %.3g min on %d rank(s) x %d thread(s)\n", run_cost,
+              run_cost * static_cast<double>(low) / 60.0 / (ranks * threads),
+              run_cost * static_cast<double>(high) / 60.0 / (ranks * threads), ranks, threads);
+  for (std::size_t k = 0; k < e.criteria.size(); ++k)
+    std::printf("  criterion %c: %s\n", static_cast<char>('a' + k),
+                envelope::describe(e.criteria[k]).c_str());
+  (void)input;
+  std::fflush(stdout);
+}
+
+int run_envelope(const Options& o, const Invocation& invocation) {
+  int argc = invocation.argc;
+  char** argv = invocation.argv;
+  const study::MpiSession mpi(argc, argv);
+  const bool lead = mpi.rank() == 0;
+  const auto start_time = io::utc_now_iso8601();
+  io::StudyInput input;
+  try {
+    input = io::load_study(o.file);
+  } catch (const io::InputError& e) {
+    if (lead) std::cerr << e.diagnostics().text();
+    return exit_input_error;
+  }
+  if (!input.envelope) {
+    if (lead)
+      std::cerr << o.file
+                << ":1: expected an [envelope] table (tp, hs_range, hs_step, [[envelope.criteria]]) "
+                << "for `seacable envelope`; docs/envelope.md\n";
+    return exit_input_error;
+  }
+  const study::Plan plan(input.study);
+  const auto settings = io::envelope_settings(input, plan);
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  if (lead) {
+    std::printf("%s: %s\n", o.file.c_str(), input.base.title.c_str());
+    print_plan(input, settings, study::estimated_run_seconds(input.base), mpi.size(), threads);
+  }
+  if (o.dry_run) return exit_ok;
+
+  std::signal(SIGTERM, on_envelope_stop);
+  std::signal(SIGINT, on_envelope_stop);
+  study::ExecutorOptions options;
+  options.threads = threads;
+  options.stop_requested = [] { return stop_signal.load(); };
+  const auto start = std::chrono::steady_clock::now();
+  std::int64_t total = 0;
+  const envelope::RoundReport report = [&](std::int64_t round, std::int64_t runs, std::int64_t open) {
+    total += runs;
+    if (!lead || o.quiet) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "  round %lld: %lld runs in %lld open cells; %lld runs in %.1f s (%.3g runs/s)\n",
+                 static_cast<long long>(round), static_cast<long long>(runs), static_cast<long long>(open),
+                 static_cast<long long>(total), elapsed,
+                 elapsed > 0 ? static_cast<double>(total) / elapsed : 0.0);
+  };
+  const auto result =
+      envelope::search(mpi, settings, io::envelope_run_function(input, plan), options, report);
+  if (!lead) return exit_ok;
+  if (result.stopped) {
+    std::printf(
+        "  stopped by a signal after %lld rounds; nothing written (an envelope does not resume yet)\n",
+        static_cast<long long>(result.rounds));
+    return exit_failure;
+  }
+  const io::Provenance provenance{
+      input.path, input.text, io::join_command_line(invocation.argc, invocation.argv), "", start_time,
+      mpi.size(), threads};
+  try {
+    io::write_envelope_results(o.output, provenance, input, plan, settings, result);
+  } catch (const io::ResultsError& e) {
+    std::cerr << "seacable: error: " << e.what() << "\n";
+    return exit_failure;
+  }
+  std::cout << "\n";
+  io::print_envelope_table(o.output, std::cout);
+  std::cout << "results: " << std::filesystem::absolute(o.output).string() << "\n";
+  std::int64_t ok = 0;
+  for (const auto& st : result.sea_states)
+    ok += st.runs_ok;
+  return ok == 0 ? exit_failure : exit_ok;
+}
+
+}  // namespace
+
+Action add_envelope(CLI::App& app, const Invocation& invocation) {
+  auto* command = app.add_subcommand(
+      "envelope",
+      "Search the operability envelope of a study's [envelope]: the limiting Hs per design variant, "
+      "wave heading and peak period, on all ranks and threads");
+  auto options = std::make_shared<Options>();
+  command->add_option("study", options->file, "Study file (TOML) with [study] and [envelope] tables")
+      ->required();
+  command->add_option("-o,--output", options->output, "Results file (.h5)");
+  command->add_flag("--dry-run", options->dry_run, "Print the search's size and estimated cost, run nothing");
+  command->add_option("--threads", options->threads, "Worker threads per rank (default: OMP_NUM_THREADS)")
+      ->check(CLI::Range(1, 4096));
+  command->add_flag("-q,--quiet", options->quiet, "No progress lines");
+  return [options, invocation]() -> int {
+    if (options->output.empty() && !options->dry_run) {
+      std::cerr << "seacable envelope: -o/--output is required (unless --dry-run)\n";
+      return int{exit_input_error};
+    }
+    return run_envelope(*options, invocation);
+  };
+}
+
+}  // namespace seacable::cli

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// The input keys of a study file's [envelope] table, each declared once (reading, validation, docs).
+#include "envelope_schema.hpp"
+
+namespace seacable::io::detail {
+namespace {
+
+using envelope::Requirement;
+using envelope::Statistic;
+
+TableSchema<CriterionInput> criterion_schema() {
+  TableSchema<CriterionInput> s(
+      "An acceptance criterion: a statistic of a run metric over the realisations of a sea state (or the "
+      "probability of an event), against a limit. A sea state passes a criterion when the bound of the "
+      "statistic's interval at the study's `confidence` facing the limit is on the safe side of it, fails "
+      "when the other bound is beyond it, and is undecided in between (docs/envelope.md).");
+  s.key("metric", &CriterionInput::metric)
+      .doc("Run metric (names as in the run table); not used by probability")
+      .example("\"top_tension_max\"");
+  s.choice("statistic", &CriterionInput::statistic,
+           {{"mpm", Statistic::mpm},
+            {"p90", Statistic::p90},
+            {"mean", Statistic::mean},
+            {"max", Statistic::max},
+            {"percentile", Statistic::percentile},
+            {"probability", Statistic::probability}})
+      .doc(
+          "Gumbel MPM or P90 (bootstrap interval), mean (Student t), max or percentile (on the value), or "
+          "the probability of `event` (Clopper-Pearson)")
+      .example("\"p90\"");
+  s.key("level", &CriterionInput::level)
+      .at_least(0)
+      .at_most(100)
+      .doc("Level of a percentile statistic")
+      .example("95.0");
+  s.choice("event", &CriterionInput::event,
+           {{"slack", envelope::Event::slack},
+            {"snap", envelope::Event::snap},
+            {"end_stop", envelope::Event::end_stop}})
+      .doc("For probability: some segment slack, a snap load, or a compensator end-stop hit")
+      .example("\"slack\"");
+  s.choice("require", &CriterionInput::requirement,
+           {{"at_most", Requirement::at_most}, {"at_least", Requirement::at_least}})
+      .doc(
+          "Whether the statistic must stay at most (tensions, motions) or at least (a minimum tension) the "
+          "limit")
+      .example("\"at_least\"");
+  s.key("limit", &CriterionInput::limit)
+      .required()
+      .doc("The limit, in the metric's unit, or with `of` a fraction of that model value")
+      .example("0.2");
+  s.key("of", &CriterionInput::of)
+      .doc("Key path of a model number the limit is a fraction of (of each design variant's model)")
+      .example("\"line_types[wire_47mm].mbl\"");
+  return s;
+}
+
+TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput>& criteria) {
+  TableSchema<EnvelopeTable> s(
+      "An operability envelope, searched by `seacable envelope`: for every design variant, wave heading "
+      "and peak period, the largest Hs on the levels hs_range[0] + k hs_step at which every criterion "
+      "holds. The model's [sea.spectrum] keeps its kind, gamma and spreading (docs/envelope.md).");
+  s.key("tp", &EnvelopeTable::tp)
+      .required()
+      .nonempty()
+      .greater_than(0)
+      .unit("s")
+      .doc("Peak periods: the rows of the table")
+      .example("[7.0, 9.0, 11.0]");
+  s.key("heading_deg", &EnvelopeTable::heading)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .default_text("the model's [sea.spectrum] heading")
+      .doc("Wave headings (directions the waves travel towards, from +x towards +y): the columns")
+      .example("[0.0, 45.0, 90.0]");
+  s.key("hs_range", &EnvelopeTable::hs_range)
+      .required()
+      .greater_than(0)
+      .unit("m")
+      .doc("[lowest, highest] Hs searched")
+      .example("[0.5, 4.0]");
+  s.key("hs_step", &EnvelopeTable::hs_step)
+      .required()
+      .greater_than(0)
+      .unit("m")
+      .doc("Resolution of the limiting Hs: the spacing of the levels searched")
+      .example("0.25");
+  s.key("realisations", &EnvelopeTable::realisations)
+      .at_least(2)
+      .doc("Random sea realisations of a sea state when first evaluated")
+      .example("10");
+  s.key("max_realisations", &EnvelopeTable::max_realisations)
+      .at_least(2)
+      .doc("At most this many: realisations are doubled while a criterion's interval straddles its limit")
+      .example("40");
+  s.array("criteria", &EnvelopeTable::criteria, criteria, 1);
+  return s;
+}
+
+struct EnvelopeSchemas {
+  TableSchema<CriterionInput> criterion = criterion_schema();
+  TableSchema<EnvelopeTable> envelope = make_envelope_schema(criterion);
+};
+
+}  // namespace
+
+const TableSchema<EnvelopeTable>& envelope_schema() {
+  static const EnvelopeSchemas schemas;
+  return schemas.envelope;
+}
+
+}  // namespace seacable::io::detail
