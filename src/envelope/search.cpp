@@ -224,6 +224,7 @@ class Search {
 
   /// A failure below a pass, or a statistic whose interval at a higher Hs lies wholly on the safe side
   /// of its interval at a lower Hs: the criteria are then not monotone in Hs, and the bracket may mislead.
+  /// Bisection sees only the levels it evaluates; the full grid sees every one.
   bool non_monotone(const std::vector<const EvaluatedSeaState*>& seen) const {
     for (std::size_t i = 0; i < seen.size(); ++i)
       for (std::size_t j = i + 1; j < seen.size(); ++j) {
@@ -234,6 +235,9 @@ class Search {
           const bool at_most = s_.rules[k].criterion.requirement == Requirement::at_most;
           const auto& x = a.criteria[k];
           const auto& y = b.criteria[k];
+          // Only statistics with an interval: a maximum or a percentile of a few runs wobbles by a little
+          // between levels even with the same seas, and without an interval a wobble cannot be told apart.
+          if (!(x.low < x.high) || !(y.low < y.high)) continue;
           if (at_most ? y.high < x.low : y.low > x.high) return true;
         }
       }

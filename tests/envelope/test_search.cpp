@@ -150,18 +150,24 @@ TEST_CASE("a cell whose criterion falls with Hs is reported non-monotone", "[env
   CHECK_FALSE(grid.cells[1].non_monotone);
   CHECK(grid.cells[1].last_pass == 2.0);
   // Bisection sees only what it evaluates: here 2, 3 and 3.5 m, where |Hs - 2| + 1 rises, so the dip
-  // below 1 m goes unseen (the grid is what finds it). A statistic that falls between two evaluated
-  // levels is seen: 2.1 at 2 m, 1.0 at 3 m.
+  // below 1 m goes unseen (the grid is what finds it).
   s.full_grid = false;
   const auto found = search(serial, s, run);
   CHECK_FALSE(found.cells[0].non_monotone);
   CHECK(found.cells[0].last_pass == 3.0);
   CHECK_FALSE(found.cells[1].non_monotone);
   CHECK(found.cells[1].last_pass == 2.0);
-  const SeaStateRun dip = [](const SeaStateQuery& q, const study::RunSpec&, const std::atomic<bool>&) {
+  // A mean that falls clearly (disjoint intervals) between two evaluated levels is seen: 2.1 at 2 m, 1.0
+  // at 3 m, each +-1 % over two realisations (Student t interval +-6.3 %).
+  Criterion mean = c;
+  mean.statistic = Statistic::mean, mean.limit = 2.5;
+  s.envelope.criteria = {mean};
+  s.rules = {{mean, {2.5}, [](const study::RunRow& r) { return r.metrics.top_tension_max; }}};
+  const SeaStateRun dip = [](const SeaStateQuery& q, const study::RunSpec& spec, const std::atomic<bool>&) {
     study::RunRow row;
     row.status = static_cast<std::int32_t>(study::RunState::ok);
-    row.metrics.top_tension_max = q.tp_index == 0 ? (q.hs < 2.5 ? 2.1 : q.hs < 3.25 ? 1.0 : 3.0) : q.hs;
+    const double v = q.tp_index == 0 ? (q.hs < 2.5 ? 2.1 : q.hs < 3.25 ? 1.0 : 3.0) : q.hs;
+    row.metrics.top_tension_max = v * (spec.realisation == 0 ? 1.01 : 0.99);
     return row;
   };
   const auto seen = search(serial, s, dip);
