@@ -53,6 +53,18 @@ foreach(study IN LISTS shipped_studies)
                COMMAND seacable_cli run "${study}" -q --threads 2 -o "${CMAKE_CURRENT_BINARY_DIR}/run_${name}.h5")
       set_tests_properties(studies.run.${name} PROPERTIES LABELS studies)
     endif()
+    # A study with an [envelope] is also searched, and its results file read back by `info`.
+    string(FIND "${study_text}" "\n[envelope]" envelope_table)
+    if(envelope_table GREATER -1)
+      set(envelope_file "${CMAKE_CURRENT_BINARY_DIR}/envelope_${name}.h5")
+      add_test(NAME studies.envelope.${name}
+               COMMAND seacable_cli envelope "${study}" -q --threads 2 -o "${envelope_file}")
+      set_tests_properties(studies.envelope.${name} PROPERTIES LABELS studies FIXTURES_SETUP envelope_${name}
+                           PASS_REGULAR_EXPRESSION "Tp s \\\\ heading deg")
+      add_test(NAME studies.envelope_info.${name} COMMAND seacable_cli info "${envelope_file}")
+      set_tests_properties(studies.envelope_info.${name} PROPERTIES LABELS studies
+                           FIXTURES_REQUIRED envelope_${name} PASS_REGULAR_EXPRESSION "governing criterion")
+    endif()
   endif()
 endforeach()
 
@@ -104,4 +116,16 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
   set_tests_properties(study.mpi_submit_on_3_ranks PROPERTIES LABELS study
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
                        PASS_REGULAR_EXPRESSION "2 batches of 97 runs: ok")
+  # The envelope search on 2 and 3 ranks: the same answer as one process, the analytic limits.
+  add_executable(mpi_envelope_check envelope/mpi_envelope_check.cpp)
+  target_link_libraries(mpi_envelope_check PRIVATE seacable MPI::MPI_CXX)
+  seacable_target_options(mpi_envelope_check)
+  foreach(ranks IN ITEMS 2 3)
+    add_test(NAME envelope.mpi_search_on_${ranks}_ranks
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                     $<TARGET_FILE:mpi_envelope_check>)
+    set_tests_properties(envelope.mpi_search_on_${ranks}_ranks PROPERTIES LABELS envelope
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                         PASS_REGULAR_EXPRESSION "mpi_envelope_check: ${ranks} ranks, 12 cells, .*: ok")
+  endforeach()
 endif()
