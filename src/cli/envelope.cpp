@@ -30,7 +30,7 @@ extern "C" void on_envelope_stop(int) {
 
 struct Options {
   std::string file, output;
-  bool dry_run = false, quiet = false;
+  bool dry_run = false, quiet = false, full_grid = false;
   int threads = 0;
 };
 
@@ -87,7 +87,8 @@ int run_envelope(const Options& o, const Invocation& invocation) {
     return exit_input_error;
   }
   const study::Plan plan(input.study);
-  const auto settings = io::envelope_settings(input, plan);
+  auto settings = io::envelope_settings(input, plan);
+  settings.full_grid = o.full_grid;
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   if (lead) {
     std::printf("%s: %s\n", o.file.c_str(), input.base.title.c_str());
@@ -153,6 +154,8 @@ Action add_envelope(CLI::App& app, const Invocation& invocation) {
   command->add_option("--threads", options->threads, "Worker threads per rank (default: OMP_NUM_THREADS)")
       ->check(CLI::Range(1, 4096));
   command->add_flag("-q,--quiet", options->quiet, "No progress lines");
+  command->add_flag("--full-grid", options->full_grid,
+                    "Evaluate every Hs level of every cell instead of bisecting: the brute-force reference");
   return [options, invocation]() -> int {
     if (options->output.empty() && !options->dry_run) {
       std::cerr << "seacable envelope: -o/--output is required (unless --dry-run)\n";
