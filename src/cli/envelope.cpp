@@ -8,15 +8,20 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <optional>
 
 #include "commands.hpp"
 #include "seacable/io/diagnostics.hpp"
+#include "seacable/io/envelope_journal.hpp"
 #include "seacable/io/envelope_results.hpp"
 #include "seacable/io/envelope_runs.hpp"
 #include "seacable/io/load_study.hpp"
 #include "seacable/io/results_error.hpp"
+#include "seacable/io/study_results.hpp"
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
 
@@ -30,7 +35,7 @@ extern "C" void on_envelope_stop(int) {
 
 struct Options {
   std::string file, output;
-  bool dry_run = false, quiet = false, full_grid = false;
+  bool dry_run = false, quiet = false, full_grid = false, resume = false;
   int threads = 0;
 };
 
@@ -96,6 +101,48 @@ int run_envelope(const Options& o, const Invocation& invocation) {
   }
   if (o.dry_run) return exit_ok;
 
+  // Rank 0 keeps the journal; every rank learns what it holds, to replay it.
+  std::optional<io::EnvelopeJournal> journal;
+  std::int64_t opened = 1;
+  std::vector<std::int64_t> words;
+  static_assert(sizeof(study::RunRow) % sizeof(std::int64_t) == 0, "rows travel as 64-bit words");
+  if (lead) {
+    const std::filesystem::path output(o.output);
+    if (o.resume && std::filesystem::exists(output) &&
+        !std::filesystem::exists(io::EnvelopeJournal::path_for(output))) {
+      opened = 2;
+    } else {
+      try {
+        journal.emplace(output, io::study_digest(input, plan), o.resume);
+        const auto& rows = journal->recovered();
+        words.resize(rows.size() * sizeof(study::RunRow) / sizeof(std::int64_t));
+        if (!rows.empty()) std::memcpy(words.data(), rows.data(), rows.size() * sizeof(study::RunRow));
+        if (o.resume)
+          std::printf("  resuming: %zu runs in %s\n", rows.size(),
+                      io::EnvelopeJournal::path_for(output).c_str());
+      } catch (const io::ResultsError& e) {
+        std::cerr << "seacable: error: " << e.what() << "\n";
+        opened = 0;
+      }
+    }
+  }
+  opened = mpi.broadcast(opened);
+  if (opened == 0) return o.resume ? exit_input_error : exit_failure;
+  if (opened == 2) {
+    if (lead) {
+      std::printf("  %s is complete already; nothing to resume\n\n", o.output.c_str());
+      io::print_envelope_table(o.output, std::cout);
+    }
+    return exit_ok;
+  }
+  words = mpi.broadcast(std::move(words));
+  std::map<std::pair<std::int64_t, std::int64_t>, study::RunRow> journalled;
+  for (std::size_t i = 0; i < words.size() * sizeof(std::int64_t) / sizeof(study::RunRow); ++i) {
+    study::RunRow row;
+    std::memcpy(&row, reinterpret_cast<const char*>(words.data()) + i * sizeof(study::RunRow), sizeof row);
+    journalled[{row.case_id, row.realisation}] = row;
+  }
+
   std::signal(SIGTERM, on_envelope_stop);
   std::signal(SIGINT, on_envelope_stop);
   study::ExecutorOptions options;
@@ -112,13 +159,31 @@ int run_envelope(const Options& o, const Invocation& invocation) {
                  static_cast<long long>(total), elapsed,
                  elapsed > 0 ? static_cast<double>(total) / elapsed : 0.0);
   };
-  const auto result =
-      envelope::search(mpi, settings, io::envelope_run_function(input, plan), options, report);
+  // A run already in the journal is its row there: the search is deterministic, so replaying the rows
+  // takes it through the same rounds, and only what is missing runs.
+  const auto simulate = io::envelope_run_function(input, plan);
+  const envelope::SeaStateRun run = [&](const envelope::SeaStateQuery& q, const study::RunSpec& spec,
+                                        const std::atomic<bool>& cancel) {
+    if (const auto it = journalled.find({spec.case_id, spec.realisation});
+        it != journalled.end() && it->second.design == spec.design && it->second.sea_state == spec.sea_state)
+      return it->second;
+    return simulate(q, spec, cancel);
+  };
+  const envelope::RowsReport keep = [&](std::span<const study::RunRow> rows) {
+    if (!journal) return;
+    std::vector<study::RunRow> fresh;
+    for (const auto& r : rows)
+      if (r.status != static_cast<std::int32_t>(study::RunState::pending) &&
+          !journalled.contains({r.case_id, r.realisation}))
+        fresh.push_back(r);
+    journal->append(fresh);
+  };
+  const auto result = envelope::search(mpi, settings, run, options, report, keep);
   if (!lead) return exit_ok;
   if (result.stopped) {
     std::printf(
-        "  stopped by a signal after %lld rounds; nothing written (an envelope does not resume yet)\n",
-        static_cast<long long>(result.rounds));
+        "  stopped by a signal after %lld rounds; the finished runs are in %s: continue with --resume\n",
+        static_cast<long long>(result.rounds), io::EnvelopeJournal::path_for(o.output).c_str());
     return exit_failure;
   }
   const io::Provenance provenance{
@@ -130,6 +195,7 @@ int run_envelope(const Options& o, const Invocation& invocation) {
     std::cerr << "seacable: error: " << e.what() << "\n";
     return exit_failure;
   }
+  journal->remove();
   std::cout << "\n";
   io::print_envelope_table(o.output, std::cout);
   std::cout << "results: " << std::filesystem::absolute(o.output).string() << "\n";
@@ -150,6 +216,9 @@ Action add_envelope(CLI::App& app, const Invocation& invocation) {
   command->add_option("study", options->file, "Study file (TOML) with [study] and [envelope] tables")
       ->required();
   command->add_option("-o,--output", options->output, "Results file (.h5)");
+  command->add_flag("--resume", options->resume,
+                    "Continue a killed or stopped search from its NAME.journal, running only what is missing "
+                    "(with no journal, start afresh)");
   command->add_flag("--dry-run", options->dry_run, "Print the search's size and estimated cost, run nothing");
   command->add_option("--threads", options->threads, "Worker threads per rank (default: OMP_NUM_THREADS)")
       ->check(CLI::Range(1, 4096));

@@ -52,7 +52,8 @@ class Search {
   }
 
   SearchResult run(const study::MpiSession& mpi, const SeaStateRun& run,
-                   const study::ExecutorOptions& options, const RoundReport& report) {
+                   const study::ExecutorOptions& options, const RoundReport& report,
+                   const RowsReport& rows_report) {
     for (;;) {
       std::int64_t open_cells = 0;
       for (std::size_t c = 0; c < cells_.size(); ++c)
@@ -80,6 +81,7 @@ class Search {
         return run(states[static_cast<std::size_t>(spec.case_id)].query, spec, cancel);
       };
       const auto rows = study::submit(mpi, specs, wrapped, options);
+      if (rows_report) rows_report(rows);
       if (std::any_of(rows.begin(), rows.end(), [](const study::RunRow& r) {
             return r.status == static_cast<std::int32_t>(study::RunState::pending);
           })) {
@@ -253,9 +255,10 @@ class Search {
 }  // namespace
 
 SearchResult search(const study::MpiSession& mpi, const SearchSettings& settings, const SeaStateRun& run,
-                    const study::ExecutorOptions& options, const RoundReport& report) {
+                    const study::ExecutorOptions& options, const RoundReport& report,
+                    const RowsReport& rows_report) {
   Search s(settings);
-  return s.run(mpi, run, options, report);
+  return s.run(mpi, run, options, report, rows_report);
 }
 
 }  // namespace seacable::envelope

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <vector>
 
 #include "seacable/envelope/decision.hpp"
@@ -79,9 +80,13 @@ struct SearchResult {
 /// Called on every rank after each round: round number, runs submitted in it, cells still open.
 using RoundReport = std::function<void(std::int64_t round, std::int64_t runs, std::int64_t open_cells)>;
 
+/// Called on every rank with each round's rows as `submit` returns them (pending ones included when a
+/// stop cut the round short), before they are judged: what a journal keeps.
+using RowsReport = std::function<void(std::span<const study::RunRow> rows)>;
+
 /// Collective like study::submit: every rank calls it with the same settings and gets the same result.
 [[nodiscard]] SearchResult search(const study::MpiSession& mpi, const SearchSettings& settings,
                                   const SeaStateRun& run, const study::ExecutorOptions& options = {},
-                                  const RoundReport& report = {});
+                                  const RoundReport& report = {}, const RowsReport& rows_report = {});
 
 }  // namespace seacable::envelope
