@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: MIT
 // `seacable envelope` as a user meets it: the plan on --dry-run, input errors with status 2 and nothing
-// written, and the table at the end and from `info`.
+// written, the table at the end and from `info`, and a killed or stopped search resumed to the same table.
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "cli_test_support.hpp"
+#include "seacable/io/envelope_journal.hpp"
 
+extern char** environ;
 namespace fs = std::filesystem;
 using namespace cli_test;
 
@@ -65,4 +72,110 @@ TEST_CASE("envelope: the Tp x heading table at the end and from info", "[cli][en
   // The limit of the cable test's brute-force comparison (tests/envelope/test_envelope_cable.cpp): 4.25 m,
   // governed by the payload's speed (c).
   CHECK_THAT(info.out, Catch::Contains("4.25 c"));
+}
+
+namespace {
+
+/// The small envelope with a longer record (about 0.15 s per run on one thread), its RAO file by
+/// absolute path so that the copy runs from the scratch directory.
+fs::path slow_envelope(const fs::path& directory) {
+  std::ifstream in(std::string(SEACABLE_TEST_DATA) + "/good/envelope_small.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::string rao = "\"../../../studies/data/generic_ocv_rao.csv\"";
+  text.replace(text.find(rao), rao.size(),
+               "\"" + std::string(SEACABLE_SOURCE_DIR) + "/studies/data/generic_ocv_rao.csv\"");
+  text.replace(text.find("duration = 100.0"), 16, "duration = 300.0");
+  const auto file = directory / "slow.toml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> words{SEACABLE_EXECUTABLE};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words)
+    argv.push_back(w.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  pid_t pid = -1;
+  REQUIRE(posix_spawn(&pid, SEACABLE_EXECUTABLE, &actions, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int wait_status(pid_t pid) {
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw);
+}
+
+/// `info`'s table without the file's name.
+std::string table_of(const fs::path& file, const ScratchDirectory& scratch) {
+  auto text = run("info '" + file.string() + "'", scratch).out;
+  const auto at = text.find(file.string());
+  if (at != std::string::npos) text.erase(at, file.string().size());
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("envelope: a search killed at any moment resumes to the same table", "[cli][envelope][slow]") {
+  ScratchDirectory scratch;
+  const auto study = slow_envelope(scratch.path);
+  const auto reference = scratch.path / "reference.h5";
+  REQUIRE(run("envelope '" + study.string() + "' -q --threads 2 -o '" + reference.string() + "'", scratch)
+              .status == 0);
+  const auto out = scratch.path / "killed.h5";
+  const auto log = scratch.path / "log.txt";
+  const std::vector<std::string> args{"envelope", study.string(), "--resume",  "-q", "--threads",
+                                      "1",        "-o",           out.string()};
+  int kills = 0;
+  for (const int ms : {30, 700, 900, 900}) {  // at start-up, then in the middle of rounds
+    const pid_t pid = spawn(args, log);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    if (::kill(pid, SIGKILL) == 0) ++kills;
+    wait_status(pid);
+    if (fs::exists(out)) break;
+  }
+  CHECK(kills >= 3);
+  REQUIRE_FALSE(fs::exists(out));
+  CHECK(fs::exists(seacable::io::EnvelopeJournal::path_for(out)));
+  const auto finish =
+      run("envelope '" + study.string() + "' --resume --threads 2 -o '" + out.string() + "'", scratch);
+  INFO(slurp(log) << finish.out << finish.err);
+  REQUIRE(finish.status == 0);
+  CHECK_THAT(finish.out, Catch::Contains("resuming: "));
+  CHECK(table_of(out, scratch) == table_of(reference, scratch));
+  CHECK_FALSE(fs::exists(seacable::io::EnvelopeJournal::path_for(out)));
+  // Resumed once more: complete already, the table again.
+  const auto again = run("envelope '" + study.string() + "' --resume -o '" + out.string() + "'", scratch);
+  CHECK(again.status == 0);
+  CHECK_THAT(again.out, Catch::Contains("complete already"));
+}
+
+TEST_CASE("envelope: SIGTERM stops the search with status 1, and --resume completes it",
+          "[cli][envelope][slow]") {
+  ScratchDirectory scratch;
+  const auto study = slow_envelope(scratch.path);
+  const auto out = scratch.path / "stopped.h5";
+  const auto log = scratch.path / "log.txt";
+  const pid_t pid = spawn({"envelope", study.string(), "--threads", "1", "-o", out.string()}, log);
+  // The signal comes once the first round is reported, so that some rows are in the journal.
+  for (int i = 0; i < 3000 && slurp(log).find("round 1:") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGTERM);
+  const int status = wait_status(pid);
+  REQUIRE_FALSE(fs::exists(out));
+  CHECK(status == 1);
+  CHECK_THAT(slurp(log), Catch::Contains("--resume"));
+  const auto o = run("envelope '" + study.string() + "' -q --resume -o '" + out.string() + "'", scratch);
+  REQUIRE(o.status == 0);
+  CHECK_THAT(o.out, Catch::Contains("resuming: "));
+  CHECK_THAT(o.out, Catch::Contains("Tp s \\ heading deg"));
 }
