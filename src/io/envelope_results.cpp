@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "seacable/envelope/workability.hpp"
 #include "seacable/io/hdf5/file.hpp"
 #include "seacable/io/hdf5/group.hpp"
 #include "seacable/io/results_file.hpp"
@@ -119,7 +120,8 @@ void write_envelope_results(const std::filesystem::path& output, const Provenanc
   group.set_attribute("criteria", std::span<const std::string>(criteria));
   for (const auto& f : input.study.factors)
     paths.push_back(f.path);
-  if (!paths.empty()) group.set_attribute("factors", std::span<const std::string>(paths));  // none: no attribute
+  if (!paths.empty())
+    group.set_attribute("factors", std::span<const std::string>(paths));  // none: no attribute
   group.set_attribute("rounds", result.rounds);
   group.set_attribute("runs", result.runs);
   group.set_attribute("complete", std::int64_t{result.stopped ? 0 : 1});
@@ -163,6 +165,16 @@ void write_envelope_results(const std::filesystem::path& output, const Provenanc
                       l.non_monotone ? 1 : 0, l.evaluations, l.runs});
   }
   group.write_table("limits", limit_type(), std::span<const LimitRow>(limits));
+  if (e.scatter) {
+    std::vector<double> share, rows;
+    for (std::int64_t d = 0; d < settings.designs; ++d)
+      share.push_back(envelope::workability(e, result.cells, d, *e.scatter));
+    for (const auto& r : e.scatter->rows)
+      rows.insert(rows.end(), {r.hs, r.tp, r.probability});
+    group.write_dataset("workability", share, {share.size(), 1});
+    group.set_attribute("workability_heading", e.headings[e.scatter->heading_index]);
+    group.write_dataset("scatter", rows, {e.scatter->rows.size(), 3});
+  }
   file.commit();
 }
 
@@ -177,11 +189,19 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
   const auto tp = g.doubles_attribute("tp");
   const auto headings = g.doubles_attribute("headings");
   const auto criteria = g.strings_attribute("criteria");
-  const auto factors = g.has_attribute("factors") ? g.strings_attribute("factors") : std::vector<std::string>{};
+  const auto factors =
+      g.has_attribute("factors") ? g.strings_attribute("factors") : std::vector<std::string>{};
   const std::int64_t designs = g.int_attribute("designs");
   const double hs_min = g.double_attribute("hs_min"), hs_max = g.double_attribute("hs_max");
   const auto limits = g.open_row_table("limits", limit_type()).read_all();
   const auto design_values = g.open_row_matrix("design_values");
+  std::vector<double> workability;
+  double workability_heading = NAN;
+  if (g.contains("workability")) {
+    const auto w = g.open_row_matrix("workability");
+    workability = w.read(0, w.rows());
+    workability_heading = g.double_attribute("workability_heading") * 180.0 / std::numbers::pi;
+  }
   out << "envelope \"" << g.string_attribute("name") << "\" (" << results.string() << "): limiting Hs [m] at "
       << number(100 * g.double_attribute("confidence"), "%g") << " % confidence, Hs " << number(hs_min, "%g")
       << " to " << number(hs_max, "%g") << " m in steps of " << number(g.double_attribute("hs_step"), "%g")
@@ -224,6 +244,10 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
       }
       out << "\n";
     }
+    if (!workability.empty())
+      out << "  workable at the site (scatter diagram, waves heading " << number(workability_heading, "%.0f")
+          << " deg): " << number(100 * workability[static_cast<std::size_t>(d)], "%.1f")
+          << " % of the time\n";
   }
   out << "\n  governing criterion (the one failing at the first failing Hs):\n";
   for (std::size_t k = 0; k < criteria.size(); ++k)

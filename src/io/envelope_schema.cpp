@@ -55,7 +55,27 @@ TableSchema<CriterionInput> criterion_schema() {
   return s;
 }
 
-TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput>& criteria) {
+TableSchema<WorkabilityInput> workability_schema() {
+  TableSchema<WorkabilityInput> s(
+      "A site's scatter diagram: the share of time the operation is workable is the probability of its rows "
+      "inside each design variant's envelope at `heading_deg` (docs/envelope.md, Workability).");
+  s.key("scatter", &WorkabilityInput::scatter)
+      .required()
+      .at_least(0)
+      .doc("Rows [hs m, tp s, probability]; the probabilities need not sum to 1 (they are normalised)")
+      .example("[[1.0, 7.0, 0.3], [2.0, 8.5, 0.4], [3.0, 10.0, 0.3]]");
+  s.key("heading_deg", &WorkabilityInput::heading)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .default_text("the envelope's first heading")
+      .doc("The wave heading at the site: one of the envelope's heading_deg")
+      .example("90.0");
+  return s;
+}
+
+TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput>& criteria,
+                                                const TableSchema<WorkabilityInput>& workability) {
   TableSchema<EnvelopeTable> s(
       "An operability envelope, searched by `seacable envelope`: for every design variant, wave heading "
       "and peak period, the largest Hs on the levels hs_range[0] + k hs_step at which every criterion "
@@ -95,12 +115,14 @@ TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput
       .doc("At most this many: realisations are doubled while a criterion's interval straddles its limit")
       .example("40");
   s.array("criteria", &EnvelopeTable::criteria, criteria, 1);
+  s.optional_table("workability", &EnvelopeTable::workability, workability);
   return s;
 }
 
 struct EnvelopeSchemas {
   TableSchema<CriterionInput> criterion = criterion_schema();
-  TableSchema<EnvelopeTable> envelope = make_envelope_schema(criterion);
+  TableSchema<WorkabilityInput> workability = workability_schema();
+  TableSchema<EnvelopeTable> envelope = make_envelope_schema(criterion, workability);
 };
 
 }  // namespace

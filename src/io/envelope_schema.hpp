@@ -3,6 +3,7 @@
 // envelope::Envelope by load_study once the model is known.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "schema.hpp"
@@ -21,6 +22,11 @@ struct CriterionInput {
   std::string of;
 };
 
+struct WorkabilityInput {
+  std::vector<std::array<double, 3>> scatter;  ///< [hs m, tp s, probability]
+  std::optional<double> heading;               ///< rad
+};
+
 struct EnvelopeTable {
   std::vector<double> tp;
   std::vector<double> heading;  ///< rad
@@ -29,6 +35,7 @@ struct EnvelopeTable {
   std::int64_t realisations = 8;
   std::int64_t max_realisations = 32;
   std::vector<CriterionInput> criteria;
+  std::optional<WorkabilityInput> workability;
 };
 
 /// Every key of [envelope]; built once, on first use.

@@ -224,6 +224,27 @@ envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::M
         reader.error(key + ".of", "\"" + c.of + "\"", *error);
     e.criteria.push_back(out);
   }
+  if (in.workability) {
+    envelope::ScatterDiagram scatter;
+    const std::string key = "envelope.workability";
+    for (std::size_t i = 0; i < in.workability->scatter.size(); ++i) {
+      const auto& r = in.workability->scatter[i];
+      if (!(r[0] > 0 && r[1] > 0 && r[2] >= 0))
+        reader.error(detail::index_key(key + ".scatter", i), "", "expected hs > 0, tp > 0, probability >= 0");
+      scatter.rows.push_back({r[0], r[1], r[2]});
+    }
+    if (in.workability->scatter.empty()) reader.error(key + ".scatter", "", "expected at least one row");
+    if (const auto h = in.workability->heading) {
+      const auto at = std::find_if(e.headings.begin(), e.headings.end(),
+                                   [&](double x) { return std::abs(x - *h) < 1e-9; });
+      if (at == e.headings.end())
+        reader.error(key + ".heading_deg", detail::number_text(*h * 180.0 / 3.14159265358979323846),
+                     "expected one of the envelope's heading_deg");
+      else
+        scatter.heading_index = static_cast<std::size_t>(at - e.headings.begin());
+    }
+    e.scatter = std::move(scatter);
+  }
   return e;
 }
 

@@ -63,6 +63,13 @@ TEST_CASE("the small envelope reads as written", "[io][envelope]") {
   CHECK(e.criteria[1].statistic == envelope::Statistic::percentile);
   CHECK(e.criteria[1].requirement == envelope::Requirement::at_least);
   CHECK(e.criteria[1].level == 10.0);
+  CHECK_FALSE(e.scatter);
+  const auto with_site = io::parse_study(
+      envelope_study() + "\n[envelope.workability]\nscatter = [[1.0, 10.0, 0.5], [2.0, 10.0, 0.5]]\n",
+      "env.toml");
+  REQUIRE(with_site.envelope->scatter);
+  CHECK(with_site.envelope->scatter->rows.size() == 2);
+  CHECK(with_site.envelope->scatter->heading_index == 0);
   // A model file's reader leaves [envelope] to the study reader.
   CHECK_NOTHROW(io::parse_study(edited("[envelope]", "[envelope]"), "env.toml"));
 }
@@ -107,6 +114,14 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
     const auto m = rejection(edited("hs_step = 0.25", "hs_stepp = 0.25"));
     CHECK_THAT(m, Catch::Contains("envelope.hs_step: missing required key"));
     CHECK_THAT(m, Catch::Contains("did you mean \"hs_step\""));
+  }
+  SECTION("a workability heading that is not one of the envelope's") {
+    const auto text =
+        envelope_study() + "\n[envelope.workability]\nheading_deg = 45.0\nscatter = [[1.0, 10.0, 1.0]]\n";
+    const auto m = rejection(text);
+    CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "heading_deg = 45.0")) +
+                                  ": envelope.workability.heading_deg"));
+    CHECK_THAT(m, Catch::Contains("expected one of the envelope's heading_deg"));
   }
   SECTION("no criteria") {
     auto text = envelope_study();

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,13 +47,23 @@ struct Criterion {
   std::size_t line = 0;  ///< where the criterion is declared, for messages
 };
 
+/// A site's scatter diagram, for the share of time the operation is workable.
+struct ScatterDiagram {
+  struct Row {
+    double hs = 0.0, tp = 0.0, probability = 0.0;  ///< m, s, 1
+  };
+  std::vector<Row> rows{};
+  std::size_t heading_index = 0;  ///< the envelope heading the sea comes from at the site
+};
+
 struct Envelope {
   std::vector<double> tp{};                          ///< s: peak periods, the table's rows
   std::vector<double> headings{};                    ///< rad: wave headings, the table's columns
   double hs_min = 0.0, hs_max = 0.0, hs_step = 0.0;  ///< m
   std::vector<Criterion> criteria{};
-  std::int64_t realisations_first = 8;  ///< realisations of a sea state at its first evaluation
-  std::int64_t realisations_max = 32;   ///< at most, where a criterion's interval straddles its limit
+  std::int64_t realisations_first = 8;      ///< realisations of a sea state at its first evaluation
+  std::int64_t realisations_max = 32;       ///< at most, where a criterion's interval straddles its limit
+  std::optional<ScatterDiagram> scatter{};  ///< workability: with a site's scatter diagram
 };
 
 /// The Hs levels searched: hs_min + k hs_step up to hs_max, the last one hs_max itself.

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// Workability from a scatter diagram.
+#include "seacable/envelope/workability.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seacable::envelope {
+namespace {
+
+double cell_limit(std::span<const CellLimit> cells, std::int64_t design, std::size_t heading,
+                  std::size_t tp) {
+  for (const auto& c : cells)
+    if (c.design == design && c.heading_index == static_cast<std::int64_t>(heading) &&
+        c.tp_index == static_cast<std::int64_t>(tp))
+      return std::isfinite(c.last_pass) ? c.last_pass : 0.0;
+  return 0.0;
+}
+
+}  // namespace
+
+double limit_at(const Envelope& e, std::span<const CellLimit> cells, std::int64_t design, std::size_t heading,
+                double tp) {
+  // The envelope's periods in order, with their indices.
+  std::vector<std::pair<double, std::size_t>> periods;
+  for (std::size_t i = 0; i < e.tp.size(); ++i)
+    periods.emplace_back(e.tp[i], i);
+  std::sort(periods.begin(), periods.end());
+  constexpr double same = 1e-9;  // s: a scatter period written as the envelope's
+  if (periods.empty() || tp < periods.front().first - same || tp > periods.back().first + same) return 0.0;
+  for (std::size_t k = 0; k < periods.size(); ++k) {
+    if (std::abs(tp - periods[k].first) <= same) return cell_limit(cells, design, heading, periods[k].second);
+    if (k + 1 < periods.size() && tp < periods[k + 1].first)
+      return std::min(cell_limit(cells, design, heading, periods[k].second),
+                      cell_limit(cells, design, heading, periods[k + 1].second));
+  }
+  return 0.0;
+}
+
+double workability(const Envelope& e, std::span<const CellLimit> cells, std::int64_t design,
+                   const ScatterDiagram& scatter) {
+  double total = 0.0, workable = 0.0;
+  for (const auto& r : scatter.rows) {
+    total += r.probability;
+    // A limit is a level of the search: Hs written as that level counts as inside.
+    if (r.hs <= limit_at(e, cells, design, scatter.heading_index, r.tp) + 1e-9) workable += r.probability;
+  }
+  return total > 0 ? workable / total : statistics_detail::nan;
+}
+
+}  // namespace seacable::envelope

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Workability from a scatter diagram against a hand sum, and the limit between and outside the
+// envelope's peak periods.
+#include <catch2/catch.hpp>
+
+#include "seacable/envelope/workability.hpp"
+
+using namespace seacable::envelope;
+
+namespace {
+
+CellLimit cell(std::int64_t design, std::int64_t heading, std::int64_t tp, double last_pass) {
+  CellLimit c;
+  c.design = design, c.heading_index = heading, c.tp_index = tp, c.last_pass = last_pass;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("workability is the scatter's probability inside the envelope: a hand sum",
+          "[envelope][workability]") {
+  Envelope e;
+  e.tp = {10.0, 7.0};  // not in order: the limit looks periods up by value
+  e.headings = {0.0, 1.5707963267948966};
+  const std::vector<CellLimit> cells{cell(0, 1, 0, 4.0), cell(0, 1, 1, 3.5), cell(0, 0, 0, 9.0),
+                                     cell(0, 0, 1, 9.0), cell(1, 1, 0, 3.0), cell(1, 1, 1, NAN)};
+  CHECK(limit_at(e, cells, 0, 1, 7.0) == 3.5);
+  CHECK(limit_at(e, cells, 0, 1, 8.5) == 3.5);   // between: the smaller of 3.5 and 4.0
+  CHECK(limit_at(e, cells, 0, 1, 12.0) == 0.0);  // outside the envelope's periods: not shown workable
+  CHECK(limit_at(e, cells, 1, 1, 7.0) == 0.0);   // not even hs_min passed
+  ScatterDiagram s;
+  s.heading_index = 1;
+  s.rows = {{1.0, 7.0, 0.15}, {1.5, 8.5, 0.20},  {2.0, 7.0, 0.10},  {2.5, 10.0, 0.15},
+            {3.0, 8.5, 0.15}, {3.5, 10.0, 0.10}, {4.5, 10.0, 0.10}, {2.0, 12.0, 0.05}};
+  // Design 0 by hand: every row but (4.5, 10) above 4.0 and (2.0, 12) outside: 1 - 0.10 - 0.05.
+  CHECK_THAT(workability(e, cells, 0, s), Catch::Matchers::WithinAbs(0.85, 1e-12));
+  // Design 1: Tp 7 has no limit, so neither has 8.5 (the smaller); at Tp 10 (3 m) only (2.5, 10): 0.15.
+  CHECK_THAT(workability(e, cells, 1, s), Catch::Matchers::WithinAbs(0.15, 1e-12));
+  // Probabilities are normalised: doubling them all changes nothing.
+  for (auto& r : s.rows)
+    r.probability *= 2;
+  CHECK_THAT(workability(e, cells, 0, s), Catch::Matchers::WithinAbs(0.85, 1e-12));
+  s.heading_index = 0;  // head seas: limits of 9 m hold every row within the periods
+  CHECK_THAT(workability(e, cells, 0, s), Catch::Matchers::WithinAbs(0.95, 1e-12));
+}
