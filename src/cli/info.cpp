@@ -119,7 +119,9 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
   command->add_option("file", options->file,
                       "A model file to describe (lines, discretisation, stable step), or a study's results "
                       "file (.h5) to summarise");
-  command->add_flag("--csv", options->csv, "With a study's results file: print its case table as CSV");
+  command->add_flag(
+      "--csv", options->csv,
+      "With a study's results file: print its case table as CSV (an envelope's: its limits table)");
   command->add_option("-o,--output", options->output,
                       "Also write the description to this results file (.h5)");
   return [options, invocation] {
@@ -129,8 +131,9 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
     }
     if (!options->file.empty() && is_study_results(options->file)) {
       try {
-        if (io::has_envelope(options->file) && !options->csv)
-          io::print_envelope_table(options->file, std::cout);
+        if (io::has_envelope(options->file))
+          options->csv ? io::write_envelope_csv(options->file, std::cout)
+                       : io::print_envelope_table(options->file, std::cout);
         else if (options->csv)
           write_case_csv(options->file, std::cout);
         else

@@ -261,3 +261,33 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
 }
 
 }  // namespace seacable::io
+
+namespace seacable::io {
+
+void write_envelope_csv(const std::filesystem::path& results, std::ostream& out) {
+  const auto file = hdf5::File::open(results, hdf5::File::Access::read_only);
+  const auto g = file.open_group("envelope");
+  const auto criteria = g.strings_attribute("criteria");
+  const auto factors =
+      g.has_attribute("factors") ? g.strings_attribute("factors") : std::vector<std::string>{};
+  const auto limits = g.open_row_table("limits", limit_type()).read_all();
+  const auto design_values = g.open_row_matrix("design_values");
+  const auto csv = [](double x) { return std::isfinite(x) ? number(x, "%.10g") : std::string(); };
+  out << "cell,design";
+  for (const auto& f : factors)
+    out << "," << f;
+  out << ",tp,heading_deg,limit_hs,last_pass,first_fail,governing,undecided,non_monotone,evaluations,runs\n";
+  for (const auto& l : limits) {
+    out << l.cell << "," << l.design;
+    if (!factors.empty())
+      for (double x : design_values.read(static_cast<std::uint64_t>(l.design), 1))
+        out << "," << csv(x);
+    out << "," << csv(l.tp) << "," << csv(l.heading * 180.0 / std::numbers::pi) << "," << csv(l.limit_hs)
+        << "," << csv(l.last_pass) << "," << csv(l.first_fail) << ","
+        << (l.governing >= 0 ? "\"" + criteria.at(static_cast<std::size_t>(l.governing)) + "\""
+                             : std::string())
+        << "," << l.undecided << "," << l.non_monotone << "," << l.evaluations << "," << l.runs << "\n";
+  }
+}
+
+}  // namespace seacable::io

@@ -25,4 +25,7 @@ void write_envelope_results(const std::filesystem::path& output, const Provenanc
 /// letter of its governing criterion, then the criteria and the marks' meaning.
 void print_envelope_table(const std::filesystem::path& results, std::ostream& out);
 
+/// Writes the limits table as CSV, one row per cell with its design's factor values, a header line first.
+void write_envelope_csv(const std::filesystem::path& results, std::ostream& out);
+
 }  // namespace seacable::io
