@@ -88,6 +88,22 @@ add_test(NAME analysis.study_cases
 set_tests_properties(analysis.study_cases PROPERTIES FIXTURES_REQUIRED study_h5 LABELS analysis
                      PASS_REGULAR_EXPRESSION "small: 4 cases x 6 realisations")
 
+# The envelope plots, drawn from the shipped envelope study's results file, are written and not blank.
+if(NOT SEACABLE_SANITIZE)
+  set(envelope_plots "${CMAKE_CURRENT_BINARY_DIR}/envelope_plots")
+  add_test(NAME analysis.plot_envelope
+           COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_envelope.py"
+                   "${CMAKE_CURRENT_BINARY_DIR}/envelope_envelope_lift.h5" -o "${envelope_plots}")
+  set_tests_properties(analysis.plot_envelope PROPERTIES LABELS analysis FIXTURES_REQUIRED envelope_envelope_lift
+                       FIXTURES_SETUP envelope_plots PASS_REGULAR_EXPRESSION "polar_tp10.png")
+  add_test(NAME analysis.plot_envelope_not_blank
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                   "${envelope_plots}/limits_design0.png" "${envelope_plots}/limits_design1.png"
+                   "${envelope_plots}/polar_tp7.png" "${envelope_plots}/polar_tp10.png")
+  set_tests_properties(analysis.plot_envelope_not_blank PROPERTIES LABELS analysis FIXTURES_REQUIRED envelope_plots
+                       PASS_REGULAR_EXPRESSION "images: ok")
+endif()
+
 # The batch templates are valid bash everywhere, and run under a real one-node Slurm where one can be set up
 # (root, Debian's slurm-wlm: tests/slurm/slurm_cluster.sh installs and starts it, and stops what it started).
 # Elsewhere that test is reported as skipped, with the reason in its output.
