@@ -37,6 +37,29 @@ double limit_at(const Envelope& e, std::span<const CellLimit> cells, std::int64_
   return 0.0;
 }
 
+double limit_for_heading(const Envelope& e, std::span<const CellLimit> cells, std::int64_t design,
+                         double heading, double tp) {
+  constexpr double turn = 2 * 3.14159265358979323846;
+  const auto wrap = [](double a) { return a - turn * std::floor(a / turn); };
+  const double h = wrap(heading);
+  std::vector<std::pair<double, std::size_t>> around;
+  for (std::size_t i = 0; i < e.headings.size(); ++i)
+    around.emplace_back(wrap(e.headings[i]), i);
+  if (around.empty()) return 0.0;
+  std::sort(around.begin(), around.end());
+  for (const auto& [a, i] : around)
+    if (std::abs(a - h) < 1e-9 || std::abs(std::abs(a - h) - turn) < 1e-9)
+      return limit_at(e, cells, design, i, tp);
+  // The neighbours on either side, the last and the first joined around the circle.
+  std::size_t above = 0;
+  while (above < around.size() && around[above].first < h)
+    ++above;
+  const auto& next = around[above % around.size()];
+  const auto& previous = around[(above + around.size() - 1) % around.size()];
+  return std::min(limit_at(e, cells, design, previous.second, tp),
+                  limit_at(e, cells, design, next.second, tp));
+}
+
 double workability(const Envelope& e, std::span<const CellLimit> cells, std::int64_t design,
                    const ScatterDiagram& scatter) {
   double total = 0.0, workable = 0.0;

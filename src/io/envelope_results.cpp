@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "seacable/envelope/weather_windows.hpp"
 #include "seacable/envelope/workability.hpp"
 #include "seacable/io/hdf5/file.hpp"
 #include "seacable/io/hdf5/group.hpp"
@@ -27,6 +28,23 @@ struct CriterionRow {
   double estimate, low, high, limit;
   std::int32_t decision;
 };
+
+struct WindowRow {
+  std::int64_t design, month, starts, censored;
+  double share_with_window, mean_wait, p90_wait;
+};
+
+hdf5::CompoundType<WindowRow> window_type() {
+  using R = WindowRow;
+  return hdf5::CompoundType<R>{}
+      .add("design", &R::design)
+      .add("month", &R::month)
+      .add("starts", &R::starts)
+      .add("censored", &R::censored)
+      .add("share_with_window", &R::share_with_window, "1")
+      .add("mean_wait", &R::mean_wait, "s")
+      .add("p90_wait", &R::p90_wait, "s");
+}
 
 struct LimitRow {
   std::int64_t cell, design, heading_index, tp_index;
@@ -175,6 +193,26 @@ void write_envelope_results(const std::filesystem::path& output, const Provenanc
     group.set_attribute("workability_heading", e.headings[e.scatter->heading_index]);
     group.write_dataset("scatter", rows, {e.scatter->rows.size(), 3});
   }
+  if (e.hindcast) {
+    const auto& h = *e.hindcast;
+    std::vector<envelope::SeaRecord> series;
+    for (std::size_t i = 0; i < h.time.size(); ++i)
+      series.push_back({h.time[i], h.month[i], h.hs[i], h.tp[i], h.heading[i]});
+    std::vector<WindowRow> windows;
+    for (std::int64_t d = 0; d < settings.designs; ++d) {
+      const auto stats =
+          envelope::weather_windows(series, h.operation + h.contingency, [&](const envelope::SeaRecord& r) {
+            return envelope::limit_for_heading(e, result.cells, d, r.heading, r.tp);
+          });
+      for (const auto& w : stats)
+        windows.push_back({d, w.month, w.starts, w.censored, w.share_with_window, w.mean_wait, w.p90_wait});
+    }
+    (void)group.write_table("windows", window_type(), std::span<const WindowRow>(windows));
+    group.set_attribute("hindcast", h.file);
+    group.set_attribute("operation", h.operation);
+    group.set_attribute("contingency", h.contingency);
+    group.set_attribute("hindcast_records", static_cast<std::int64_t>(h.time.size()));
+  }
   file.commit();
 }
 
@@ -201,6 +239,15 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
     const auto w = g.open_row_matrix("workability");
     workability = w.read(0, w.rows());
     workability_heading = g.double_attribute("workability_heading") * 180.0 / std::numbers::pi;
+  }
+  std::vector<WindowRow> windows;
+  std::string hindcast;
+  double operation = 0, contingency = 0;
+  if (g.contains("windows")) {
+    windows = g.open_row_table("windows", window_type()).read_all();
+    hindcast = g.string_attribute("hindcast");
+    operation = g.double_attribute("operation");
+    contingency = g.double_attribute("contingency");
   }
   out << "envelope \"" << g.string_attribute("name") << "\" (" << results.string() << "): limiting Hs [m] at "
       << number(100 * g.double_attribute("confidence"), "%g") << " % confidence, Hs " << number(hs_min, "%g")
@@ -244,6 +291,14 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
       }
       out << "\n";
     }
+    for (const auto& w : windows)
+      if (w.design == d && w.month == 0)
+        out << "  weather windows (" << hindcast << ", " << number(operation / 3600, "%g") << " h + "
+            << number(contingency / 3600, "%g")
+            << " h contingency): " << number(100 * w.share_with_window, "%.1f")
+            << " % of start times have one; wait mean " << number(w.mean_wait / 3600, "%.1f") << " h, P90 "
+            << number(w.p90_wait / 3600, "%.1f") << " h" << (w.censored ? " (some starts see none)" : "")
+            << "\n";
     if (!workability.empty())
       out << "  workable at the site (scatter diagram, waves heading " << number(workability_heading, "%.0f")
           << " deg): " << number(100 * workability[static_cast<std::size_t>(d)], "%.1f")

@@ -57,10 +57,10 @@ TableSchema<CriterionInput> criterion_schema() {
 
 TableSchema<WorkabilityInput> workability_schema() {
   TableSchema<WorkabilityInput> s(
-      "A site's scatter diagram: the share of time the operation is workable is the probability of its rows "
-      "inside each design variant's envelope at `heading_deg` (docs/envelope.md, Workability).");
+      "A site's scatter diagram (the share of time the operation is workable is the probability of its rows "
+      "inside each design variant's envelope at `heading_deg`) and/or a hindcast series (the weather windows "
+      "for an operation of `operation_hours` plus `contingency_hours`); docs/envelope.md, Workability.");
   s.key("scatter", &WorkabilityInput::scatter)
-      .required()
       .at_least(0)
       .doc("Rows [hs m, tp s, probability]; the probabilities need not sum to 1 (they are normalised)")
       .example("[[1.0, 7.0, 0.3], [2.0, 8.5, 0.4], [3.0, 10.0, 0.3]]");
@@ -69,8 +69,22 @@ TableSchema<WorkabilityInput> workability_schema() {
       .at_least(-360)
       .at_most(360)
       .default_text("the envelope's first heading")
-      .doc("The wave heading at the site: one of the envelope's heading_deg")
+      .doc("The wave heading of the scatter diagram: one of the envelope's heading_deg")
       .example("90.0");
+  s.key("hindcast", &WorkabilityInput::hindcast)
+      .doc(
+          "A series of sea states (CSV: time,hs,tp,direction_deg; relative to this file) for weather windows")
+      .example("\"data/hindcast_synthetic.csv\"");
+  s.key("operation_hours", &WorkabilityInput::operation_hours)
+      .greater_than(0)
+      .unit("h")
+      .doc("Duration of the operation, for weather windows (required with hindcast)")
+      .example("6.0");
+  s.key("contingency_hours", &WorkabilityInput::contingency_hours)
+      .at_least(0)
+      .unit("h")
+      .doc("Added to the operation's duration: the window needed is their sum")
+      .example("3.0");
   return s;
 }
 

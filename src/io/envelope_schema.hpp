@@ -25,6 +25,9 @@ struct CriterionInput {
 struct WorkabilityInput {
   std::vector<std::array<double, 3>> scatter;  ///< [hs m, tp s, probability]
   std::optional<double> heading;               ///< rad
+  std::string hindcast;                        ///< CSV file, relative to the study file
+  double operation_hours = 0.0;
+  double contingency_hours = 0.0;
 };
 
 struct EnvelopeTable {

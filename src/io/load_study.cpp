@@ -11,6 +11,7 @@
 #include "model_override.hpp"
 #include "model_reader.hpp"
 #include "seacable/io/diagnostics.hpp"
+#include "seacable/io/hindcast_csv.hpp"
 #include "seacable/io/run_output.hpp"
 #include "seacable/study/plan.hpp"
 #include "study_schema.hpp"
@@ -174,7 +175,8 @@ std::vector<study::SeaState> make_sea_states(const detail::SeaStatesInput& in, c
 }
 
 envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::Model& base,
-                                 const toml::table& root, const toml::table& table, StudyReader& reader) {
+                                 const toml::table& root, const toml::table& table,
+                                 const std::string& directory, StudyReader& reader) {
   envelope::Envelope e;
   e.tp = in.tp;
   e.headings = in.heading;
@@ -225,25 +227,51 @@ envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::M
     e.criteria.push_back(out);
   }
   if (in.workability) {
-    envelope::ScatterDiagram scatter;
+    const auto& w = *in.workability;
     const std::string key = "envelope.workability";
-    for (std::size_t i = 0; i < in.workability->scatter.size(); ++i) {
-      const auto& r = in.workability->scatter[i];
-      if (!(r[0] > 0 && r[1] > 0 && r[2] >= 0))
-        reader.error(detail::index_key(key + ".scatter", i), "", "expected hs > 0, tp > 0, probability >= 0");
-      scatter.rows.push_back({r[0], r[1], r[2]});
+    if (w.scatter.empty() && w.hindcast.empty())
+      reader.error(key, "", "expected a scatter diagram, a hindcast series, or both");
+    if (!w.scatter.empty()) {
+      envelope::ScatterDiagram scatter;
+      for (std::size_t i = 0; i < w.scatter.size(); ++i) {
+        const auto& r = w.scatter[i];
+        if (!(r[0] > 0 && r[1] > 0 && r[2] >= 0))
+          reader.error(detail::index_key(key + ".scatter", i), "",
+                       "expected hs > 0, tp > 0, probability >= 0");
+        scatter.rows.push_back({r[0], r[1], r[2]});
+      }
+      if (const auto h = w.heading) {
+        const auto at = std::find_if(e.headings.begin(), e.headings.end(),
+                                     [&](double x) { return std::abs(x - *h) < 1e-9; });
+        if (at == e.headings.end())
+          reader.error(key + ".heading_deg", detail::number_text(*h * 180.0 / 3.14159265358979323846),
+                       "expected one of the envelope's heading_deg");
+        else
+          scatter.heading_index = static_cast<std::size_t>(at - e.headings.begin());
+      }
+      e.scatter = std::move(scatter);
     }
-    if (in.workability->scatter.empty()) reader.error(key + ".scatter", "", "expected at least one row");
-    if (const auto h = in.workability->heading) {
-      const auto at = std::find_if(e.headings.begin(), e.headings.end(),
-                                   [&](double x) { return std::abs(x - *h) < 1e-9; });
-      if (at == e.headings.end())
-        reader.error(key + ".heading_deg", detail::number_text(*h * 180.0 / 3.14159265358979323846),
-                     "expected one of the envelope's heading_deg");
-      else
-        scatter.heading_index = static_cast<std::size_t>(at - e.headings.begin());
+    if (!w.hindcast.empty()) {
+      if (!(w.operation_hours > 0))
+        reader.error(key + ".operation_hours", "",
+                     "expected the operation's duration (> 0 h) with a hindcast");
+      envelope::HindcastSeries series;
+      series.file = w.hindcast;
+      series.operation = 3600.0 * w.operation_hours;
+      series.contingency = 3600.0 * w.contingency_hours;
+      try {
+        const auto records = read_hindcast_csv(std::filesystem::path(directory) / w.hindcast);
+        for (const auto& r : records) {
+          series.time.push_back(r.time), series.month.push_back(r.month);
+          series.hs.push_back(r.hs), series.tp.push_back(r.tp), series.heading.push_back(r.heading);
+        }
+        if (records.size() < 2)
+          reader.error(key + ".hindcast", "\"" + w.hindcast + "\"", "expected at least two records");
+      } catch (const std::exception& ex) {
+        reader.error(key + ".hindcast", "\"" + w.hindcast + "\"", ex.what());
+      }
+      e.hindcast = std::move(series);
     }
-    e.scatter = std::move(scatter);
   }
   return e;
 }
@@ -343,7 +371,8 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
   if (in.sea_states && base_ok) s.sea_states = make_sea_states(*in.sea_states, base, reader);
   std::optional<envelope::Envelope> envelope;
   if (envelope_table && base_ok && study_keys_ok) {
-    envelope = make_envelope(envelope_in, base, root, *envelope_table, reader);
+    envelope = make_envelope(envelope_in, base, root, *envelope_table,
+                             std::filesystem::path(file_name).parent_path().string(), reader);
   }
 
   auto document = std::make_shared<CaseModels::Document>();

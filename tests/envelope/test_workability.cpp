@@ -43,3 +43,18 @@ TEST_CASE("workability is the scatter's probability inside the envelope: a hand 
   s.heading_index = 0;  // head seas: limits of 9 m hold every row within the periods
   CHECK_THAT(workability(e, cells, 0, s), Catch::Matchers::WithinAbs(0.95, 1e-12));
 }
+
+TEST_CASE("a sea between two envelope headings takes the smaller of their limits",
+          "[envelope][workability]") {
+  Envelope e;
+  e.tp = {8.0};
+  e.headings = {0.0, 1.5707963267948966};  // 0 and 90 deg
+  const std::vector<CellLimit> cells{cell(0, 0, 0, 5.0), cell(0, 1, 0, 2.0)};
+  constexpr double deg = 3.14159265358979323846 / 180.0;
+  CHECK(limit_for_heading(e, cells, 0, 0.0, 8.0) == 5.0);
+  CHECK(limit_for_heading(e, cells, 0, 360.0 * deg, 8.0) == 5.0);  // the same heading, once round
+  CHECK(limit_for_heading(e, cells, 0, 90.0 * deg, 8.0) == 2.0);
+  CHECK(limit_for_heading(e, cells, 0, 30.0 * deg, 8.0) == 2.0);   // between 0 and 90
+  CHECK(limit_for_heading(e, cells, 0, 200.0 * deg, 8.0) == 2.0);  // between 90 and 360
+  CHECK(limit_for_heading(e, cells, 0, -10.0 * deg, 9.0) == 0.0);  // a period outside the envelope's
+}

@@ -123,6 +123,12 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
                                   ": envelope.workability.heading_deg"));
     CHECK_THAT(m, Catch::Contains("expected one of the envelope's heading_deg"));
   }
+  SECTION("a hindcast without the operation's duration, and one that cannot be read") {
+    const auto m = rejection(envelope_study() + "\n[envelope.workability]\nhindcast = \"nowhere.csv\"\n");
+    CHECK_THAT(m, Catch::Contains("envelope.workability.operation_hours"));
+    CHECK_THAT(m, Catch::Contains("envelope.workability.hindcast = \"nowhere.csv\""));
+    CHECK_THAT(m, Catch::Contains("cannot read the hindcast file"));
+  }
   SECTION("no criteria") {
     auto text = envelope_study();
     text = text.substr(0, text.find("[[envelope.criteria]]"));

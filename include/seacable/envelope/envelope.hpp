@@ -56,14 +56,25 @@ struct ScatterDiagram {
   std::size_t heading_index = 0;  ///< the envelope heading the sea comes from at the site
 };
 
+/// A site's series of sea states, for weather windows of an operation.
+struct HindcastSeries {
+  std::string file{};                         ///< as written in the study file, for reports
+  std::vector<double> time{};                 ///< s since 1970-01-01 UTC
+  std::vector<int> month{};                   ///< 1 to 12
+  std::vector<double> hs{}, tp{}, heading{};  ///< m, s, rad (direction the waves travel towards)
+  double operation = 0.0;                     ///< s: the operation's duration
+  double contingency = 0.0;                   ///< s: added to it for the window needed
+};
+
 struct Envelope {
   std::vector<double> tp{};                          ///< s: peak periods, the table's rows
   std::vector<double> headings{};                    ///< rad: wave headings, the table's columns
   double hs_min = 0.0, hs_max = 0.0, hs_step = 0.0;  ///< m
   std::vector<Criterion> criteria{};
-  std::int64_t realisations_first = 8;      ///< realisations of a sea state at its first evaluation
-  std::int64_t realisations_max = 32;       ///< at most, where a criterion's interval straddles its limit
-  std::optional<ScatterDiagram> scatter{};  ///< workability: with a site's scatter diagram
+  std::int64_t realisations_first = 8;       ///< realisations of a sea state at its first evaluation
+  std::int64_t realisations_max = 32;        ///< at most, where a criterion's interval straddles its limit
+  std::optional<ScatterDiagram> scatter{};   ///< workability: with a site's scatter diagram
+  std::optional<HindcastSeries> hindcast{};  ///< weather windows: with a site's series
 };
 
 /// The Hs levels searched: hs_min + k hs_step up to hs_max, the last one hs_max itself.

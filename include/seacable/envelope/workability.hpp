@@ -17,6 +17,11 @@ namespace seacable::envelope {
 [[nodiscard]] double limit_at(const Envelope& envelope, std::span<const CellLimit> cells, std::int64_t design,
                               std::size_t heading_index, double tp);
 
+/// The limit for a sea coming from any heading (rad): at one of the envelope's headings its limit, between
+/// two neighbouring ones (around the circle) the smaller of their limits at `tp`.
+[[nodiscard]] double limit_for_heading(const Envelope& envelope, std::span<const CellLimit> cells,
+                                       std::int64_t design, double heading, double tp);
+
 /// Sum of the probabilities of the scatter rows with Hs at most the limit at their Tp, over the sum of all
 /// of them: a share in [0, 1]; NaN when the probabilities sum to 0.
 [[nodiscard]] double workability(const Envelope& envelope, std::span<const CellLimit> cells,
