@@ -39,8 +39,7 @@ struct Options {
   int threads = 0;
 };
 
-void print_plan(const io::StudyInput& input, const envelope::SearchSettings& s, double run_cost, int ranks,
-                int threads) {
+void print_plan(const envelope::SearchSettings& s, double run_cost, int ranks, int threads) {
   const auto& e = s.envelope;
   const auto levels = envelope::hs_levels(e);
   const auto cells = s.designs * static_cast<std::int64_t>(e.tp.size() * e.headings.size());
@@ -67,7 +66,6 @@ void print_plan(const io::StudyInput& input, const envelope::SearchSettings& s, 
   for (std::size_t k = 0; k < e.criteria.size(); ++k)
     std::printf("  criterion %c: %s\n", static_cast<char>('a' + k),
                 envelope::describe(e.criteria[k]).c_str());
-  (void)input;
   std::fflush(stdout);
 }
 
@@ -97,7 +95,7 @@ int run_envelope(const Options& o, const Invocation& invocation) {
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   if (lead) {
     std::printf("%s: %s\n", o.file.c_str(), input.base.title.c_str());
-    print_plan(input, settings, study::estimated_run_seconds(input.base), mpi.size(), threads);
+    print_plan(settings, study::estimated_run_seconds(input.base), mpi.size(), threads);
   }
   if (o.dry_run) return exit_ok;
 

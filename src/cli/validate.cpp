@@ -37,7 +37,13 @@ Action add_validate(CLI::App& app) {
           const study::Plan plan(input.study);
           std::cout << file << ": valid study (" << plan.designs() << " design variants x "
                     << plan.sea_states() << " sea states x " << plan.realisations()
-                    << " realisations = " << plan.runs() << " runs)\n";
+                    << " realisations = " << plan.runs() << " runs";
+          if (const auto& e = input.envelope)
+            std::cout << "; an envelope of "
+                      << plan.designs() * static_cast<std::int64_t>(e->tp.size() * e->headings.size())
+                      << " cells x " << envelope::hs_levels(*e).size() << " Hs levels, " << e->criteria.size()
+                      << " criteria";
+          std::cout << ")\n";
           continue;
         }
         const auto input = io::load_model(file);

@@ -71,7 +71,7 @@ toml::table parse_toml(std::string_view text, const std::string& file_name) {
 
 model::Model parse_model(std::string_view text, const std::string& file_name) {
   toml::table root = detail::parse_toml(text, file_name);
-  root.erase("study");  // a study file's base model is a model file; its [study] is load_study's
+  root.erase("study");     // a study file's base model is a model file; its [study] is load_study's
   root.erase("envelope");  // and so is its [envelope]
   return detail::parse_model_table(root, file_name);
 }
