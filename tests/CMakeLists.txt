@@ -136,12 +136,16 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
   add_executable(mpi_envelope_check envelope/mpi_envelope_check.cpp)
   target_link_libraries(mpi_envelope_check PRIVATE seacable MPI::MPI_CXX)
   seacable_target_options(mpi_envelope_check)
-  foreach(ranks IN ITEMS 2 3)
-    add_test(NAME envelope.mpi_search_on_${ranks}_ranks
+  foreach(layout IN ITEMS 2x1 2x2 3x1)
+    string(REPLACE "x" ";" parts "${layout}")
+    list(GET parts 0 ranks)
+    list(GET parts 1 threads)
+    add_test(NAME envelope.mpi_search_on_${ranks}_ranks_x_${threads}_threads
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
-                     $<TARGET_FILE:mpi_envelope_check>)
-    set_tests_properties(envelope.mpi_search_on_${ranks}_ranks PROPERTIES LABELS envelope
+                     $<TARGET_FILE:mpi_envelope_check> ${threads})
+    set_tests_properties(envelope.mpi_search_on_${ranks}_ranks_x_${threads}_threads PROPERTIES LABELS envelope
                          ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-                         PASS_REGULAR_EXPRESSION "mpi_envelope_check: ${ranks} ranks, 12 cells, .*: ok")
+                         PASS_REGULAR_EXPRESSION
+                         "mpi_envelope_check: ${ranks} ranks x ${threads} threads, 12 cells, .*: ok")
   endforeach()
 endif()

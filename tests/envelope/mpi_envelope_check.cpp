@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "analytic_case.hpp"
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
   study::MpiSession mpi(argc, argv);
   const auto settings = testing::analytic_settings();
   study::ExecutorOptions options;
-  options.threads = 2;
+  options.threads = argc > 1 ? std::atoi(argv[1]) : 2;  // worker threads per rank
   const auto result = search(mpi, settings, testing::analytic_run, options);
   int failures = 0;
   for (const auto& c : result.cells) {
@@ -75,8 +76,8 @@ int main(int argc, char** argv) {
   int total = 0;
   MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
   if (mpi.rank() == 0)
-    std::printf("mpi_envelope_check: %d ranks, %zu cells, %lld rounds, %lld runs: %s\n", mpi.size(),
-                result.cells.size(), static_cast<long long>(result.rounds),
+    std::printf("mpi_envelope_check: %d ranks x %d threads, %zu cells, %lld rounds, %lld runs: %s\n",
+                mpi.size(), options.threads, result.cells.size(), static_cast<long long>(result.rounds),
                 static_cast<long long>(result.runs), total == 0 ? "ok" : "MISMATCH");
   return total == 0 ? 0 : 1;
 }
