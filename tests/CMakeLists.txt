@@ -88,6 +88,19 @@ add_test(NAME analysis.study_cases
 set_tests_properties(analysis.study_cases PROPERTIES FIXTURES_REQUIRED study_h5 LABELS analysis
                      PASS_REGULAR_EXPRESSION "small: 4 cases x 6 realisations")
 
+# Any study's plots, from the small study's results file: written and not blank.
+set(study_plots "${CMAKE_CURRENT_BINARY_DIR}/study_plots")
+add_test(NAME analysis.plot_study
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_study.py" "${analysis_study}" -o "${study_plots}")
+set_tests_properties(analysis.plot_study PROPERTIES FIXTURES_REQUIRED study_h5 FIXTURES_SETUP study_plots
+                     LABELS analysis PASS_REGULAR_EXPRESSION "series_run3.png")
+add_test(NAME analysis.plot_study_not_blank
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                 "${study_plots}/cases_top_tension_max.png" "${study_plots}/gumbel_case0_top_tension_max.png"
+                 "${study_plots}/series_run3.png")
+set_tests_properties(analysis.plot_study_not_blank PROPERTIES FIXTURES_REQUIRED study_plots LABELS analysis
+                     PASS_REGULAR_EXPRESSION "images: ok")
+
 # The envelope plots, drawn from the shipped envelope study's results file, are written and not blank.
 if(NOT SEACABLE_SANITIZE)
   set(envelope_plots "${CMAKE_CURRENT_BINARY_DIR}/envelope_plots")
