@@ -111,7 +111,11 @@ int run_envelope(const Options& o, const Invocation& invocation) {
       opened = 2;
     } else {
       try {
-        journal.emplace(output, io::study_digest(input, plan), o.resume);
+        // The grid numbers its sea states otherwise than the search: its journal must not be replayed by
+        // a search, nor the other way round (a digest is hex, so a 'g' cannot occur in the search's).
+        std::string digest = io::study_digest(input, plan);
+        if (o.full_grid) digest.back() = 'g';
+        journal.emplace(output, digest, o.resume);
         const auto& rows = journal->recovered();
         words.resize(rows.size() * sizeof(study::RunRow) / sizeof(std::int64_t));
         if (!rows.empty()) std::memcpy(words.data(), rows.data(), rows.size() * sizeof(study::RunRow));
