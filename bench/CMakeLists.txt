@@ -5,6 +5,7 @@ foreach(source IN LISTS bench_sources)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE seacable)
+  target_compile_definitions(${name} PRIVATE SEACABLE_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   seacable_target_options(${name})
 endforeach()
 # bench_bending runs the shipped jumper studies.

@@ -17,7 +17,7 @@ add_library(seacable_test_main OBJECT test_main.cpp)
 target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(module IN ITEMS model io waves vessel cable winch study cli)
+foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp")
   if(NOT module_tests)
     continue()
@@ -74,6 +74,18 @@ foreach(study IN LISTS shipped_studies)
                COMMAND seacable_cli run "${study}" -q --threads 2 -o "${CMAKE_CURRENT_BINARY_DIR}/run_${name}.h5")
       set_tests_properties(studies.run.${name} PROPERTIES LABELS studies)
     endif()
+    # A study with an [envelope] is also searched, and its results file read back by `info`.
+    string(FIND "${study_text}" "\n[envelope]" envelope_table)
+    if(envelope_table GREATER -1)
+      set(envelope_file "${CMAKE_CURRENT_BINARY_DIR}/envelope_${name}.h5")
+      add_test(NAME studies.envelope.${name}
+               COMMAND seacable_cli envelope "${study}" -q --threads 2 -o "${envelope_file}")
+      set_tests_properties(studies.envelope.${name} PROPERTIES LABELS studies FIXTURES_SETUP envelope_${name}
+                           PASS_REGULAR_EXPRESSION "Tp s \\\\ heading deg")
+      add_test(NAME studies.envelope_info.${name} COMMAND seacable_cli info "${envelope_file}")
+      set_tests_properties(studies.envelope_info.${name} PROPERTIES LABELS studies
+                           FIXTURES_REQUIRED envelope_${name} PASS_REGULAR_EXPRESSION "governing criterion")
+    endif()
   endif()
 endforeach()
 
@@ -96,6 +108,35 @@ add_test(NAME analysis.study_cases
          COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/study_cases.py" "${analysis_study}")
 set_tests_properties(analysis.study_cases PROPERTIES FIXTURES_REQUIRED study_h5 LABELS analysis
                      PASS_REGULAR_EXPRESSION "small: 4 cases x 6 realisations")
+
+# Any study's plots, from the small study's results file: written and not blank.
+set(study_plots "${CMAKE_CURRENT_BINARY_DIR}/study_plots")
+add_test(NAME analysis.plot_study
+         COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_study.py" "${analysis_study}" -o "${study_plots}")
+set_tests_properties(analysis.plot_study PROPERTIES FIXTURES_REQUIRED study_h5 FIXTURES_SETUP study_plots
+                     LABELS analysis PASS_REGULAR_EXPRESSION "series_run3.png")
+add_test(NAME analysis.plot_study_not_blank
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                 "${study_plots}/cases_top_tension_max.png" "${study_plots}/gumbel_case0_top_tension_max.png"
+                 "${study_plots}/series_run3.png")
+set_tests_properties(analysis.plot_study_not_blank PROPERTIES FIXTURES_REQUIRED study_plots LABELS analysis
+                     PASS_REGULAR_EXPRESSION "images: ok")
+
+# The envelope plots, drawn from the shipped envelope study's results file, are written and not blank.
+if(NOT SEACABLE_SANITIZE)
+  set(envelope_plots "${CMAKE_CURRENT_BINARY_DIR}/envelope_plots")
+  add_test(NAME analysis.plot_envelope
+           COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_envelope.py"
+                   "${CMAKE_CURRENT_BINARY_DIR}/envelope_envelope_lift.h5" -o "${envelope_plots}")
+  set_tests_properties(analysis.plot_envelope PROPERTIES LABELS analysis FIXTURES_REQUIRED envelope_envelope_lift
+                       FIXTURES_SETUP envelope_plots PASS_REGULAR_EXPRESSION "polar_tp10.png")
+  add_test(NAME analysis.plot_envelope_not_blank
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                   "${envelope_plots}/limits_design0.png" "${envelope_plots}/limits_design1.png"
+                   "${envelope_plots}/polar_tp7.png" "${envelope_plots}/polar_tp10.png")
+  set_tests_properties(analysis.plot_envelope_not_blank PROPERTIES LABELS analysis FIXTURES_REQUIRED envelope_plots
+                       PASS_REGULAR_EXPRESSION "images: ok")
+endif()
 
 # The batch templates are valid bash everywhere, and run under a real one-node Slurm where one can be set up
 # (root, Debian's slurm-wlm: tests/slurm/slurm_cluster.sh installs and starts it, and stops what it started).
@@ -127,4 +168,20 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
   set_tests_properties(study.mpi_submit_on_3_ranks PROPERTIES LABELS study
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
                        PASS_REGULAR_EXPRESSION "2 batches of 97 runs: ok")
+  # The envelope search on 2 and 3 ranks: the same answer as one process, the analytic limits.
+  add_executable(mpi_envelope_check envelope/mpi_envelope_check.cpp)
+  target_link_libraries(mpi_envelope_check PRIVATE seacable MPI::MPI_CXX)
+  seacable_target_options(mpi_envelope_check)
+  foreach(layout IN ITEMS 2x1 2x2 3x1)
+    string(REPLACE "x" ";" parts "${layout}")
+    list(GET parts 0 ranks)
+    list(GET parts 1 threads)
+    add_test(NAME envelope.mpi_search_on_${ranks}_ranks_x_${threads}_threads
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                     $<TARGET_FILE:mpi_envelope_check> ${threads})
+    set_tests_properties(envelope.mpi_search_on_${ranks}_ranks_x_${threads}_threads PROPERTIES LABELS envelope
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                         PASS_REGULAR_EXPRESSION
+                         "mpi_envelope_check: ${ranks} ranks x ${threads} threads, 12 cells, .*: ok")
+  endforeach()
 endif()

@@ -12,6 +12,7 @@
 #include "seacable/build_info.hpp"
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/io/diagnostics.hpp"
+#include "seacable/io/envelope_results.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/io/results_file.hpp"
 #include "study_summary.hpp"
@@ -121,7 +122,9 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
   command->add_option("file", options->file,
                       "A model file to describe (lines, discretisation, stable step), or a study's results "
                       "file (.h5) to summarise");
-  command->add_flag("--csv", options->csv, "With a study's results file: print its case table as CSV");
+  command->add_flag(
+      "--csv", options->csv,
+      "With a study's results file: print its case table as CSV (an envelope's: its limits table)");
   command->add_option("-o,--output", options->output,
                       "Also write the description to this results file (.h5)");
   return [options, invocation] {
@@ -131,7 +134,10 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
     }
     if (!options->file.empty() && is_study_results(options->file)) {
       try {
-        if (options->csv)
+        if (io::has_envelope(options->file))
+          options->csv ? io::write_envelope_csv(options->file, std::cout)
+                       : io::print_envelope_table(options->file, std::cout);
+        else if (options->csv)
           write_case_csv(options->file, std::cout);
         else
           print_study_summary(options->file, std::cout);

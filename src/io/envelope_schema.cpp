@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+// The input keys of a study file's [envelope] table, each declared once (reading, validation, docs).
+#include "envelope_schema.hpp"
+
+namespace seacable::io::detail {
+namespace {
+
+using envelope::Requirement;
+using envelope::Statistic;
+
+TableSchema<CriterionInput> criterion_schema() {
+  TableSchema<CriterionInput> s(
+      "An acceptance criterion: a statistic of a run metric over the realisations of a sea state (or the "
+      "probability of an event), against a limit. A sea state passes a criterion when the bound of the "
+      "statistic's interval at the study's `confidence` facing the limit is on the safe side of it, fails "
+      "when the other bound is beyond it, and is undecided in between (docs/envelope.md).");
+  s.key("metric", &CriterionInput::metric)
+      .doc("Run metric (names as in the run table); not used by probability")
+      .example("\"top_tension_max\"");
+  s.choice("statistic", &CriterionInput::statistic,
+           {{"mpm", Statistic::mpm},
+            {"p90", Statistic::p90},
+            {"mean", Statistic::mean},
+            {"max", Statistic::max},
+            {"percentile", Statistic::percentile},
+            {"probability", Statistic::probability}})
+      .doc(
+          "Gumbel MPM or P90 (bootstrap interval), mean (Student t), max or percentile (on the value), or "
+          "the probability of `event` (Clopper-Pearson)")
+      .example("\"p90\"");
+  s.key("level", &CriterionInput::level)
+      .at_least(0)
+      .at_most(100)
+      .doc("Level of a percentile statistic")
+      .example("95.0");
+  s.choice("event", &CriterionInput::event,
+           {{"slack", envelope::Event::slack},
+            {"snap", envelope::Event::snap},
+            {"end_stop", envelope::Event::end_stop}})
+      .doc("For probability: some segment slack, a snap load, or a compensator end-stop hit")
+      .example("\"slack\"");
+  s.choice("require", &CriterionInput::requirement,
+           {{"at_most", Requirement::at_most}, {"at_least", Requirement::at_least}})
+      .doc(
+          "Whether the statistic must stay at most (tensions, motions) or at least (a minimum tension) the "
+          "limit")
+      .example("\"at_least\"");
+  s.key("limit", &CriterionInput::limit)
+      .required()
+      .doc("The limit, in the metric's unit, or with `of` a fraction of that model value")
+      .example("0.2");
+  s.key("of", &CriterionInput::of)
+      .doc("Key path of a model number the limit is a fraction of (of each design variant's model)")
+      .example("\"line_types[wire_47mm].mbl\"");
+  return s;
+}
+
+TableSchema<WorkabilityInput> workability_schema() {
+  TableSchema<WorkabilityInput> s(
+      "A site's scatter diagram (the share of time the operation is workable is the probability of its rows "
+      "inside each design variant's envelope at `heading_deg`) and/or a hindcast series (the weather windows "
+      "for an operation of `operation_hours` plus `contingency_hours`); docs/envelope.md, Workability.");
+  s.key("scatter", &WorkabilityInput::scatter)
+      .at_least(0)
+      .doc("Rows [hs m, tp s, probability]; the probabilities need not sum to 1 (they are normalised)")
+      .example("[[1.0, 7.0, 0.3], [2.0, 8.5, 0.4], [3.0, 10.0, 0.3]]");
+  s.key("heading_deg", &WorkabilityInput::heading)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .default_text("the envelope's first heading")
+      .doc("The wave heading of the scatter diagram: one of the envelope's heading_deg")
+      .example("90.0");
+  s.key("hindcast", &WorkabilityInput::hindcast)
+      .doc(
+          "A series of sea states (CSV: time,hs,tp,direction_deg; relative to this file) for weather windows")
+      .example("\"data/hindcast_synthetic.csv\"");
+  s.key("operation_hours", &WorkabilityInput::operation_hours)
+      .greater_than(0)
+      .unit("h")
+      .doc("Duration of the operation, for weather windows (required with hindcast)")
+      .example("6.0");
+  s.key("contingency_hours", &WorkabilityInput::contingency_hours)
+      .at_least(0)
+      .unit("h")
+      .doc("Added to the operation's duration: the window needed is their sum")
+      .example("3.0");
+  return s;
+}
+
+TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput>& criteria,
+                                                const TableSchema<WorkabilityInput>& workability) {
+  TableSchema<EnvelopeTable> s(
+      "An operability envelope, searched by `seacable envelope`: for every design variant, wave heading "
+      "and peak period, the largest Hs on the levels hs_range[0] + k hs_step at which every criterion "
+      "holds. The model's [sea.spectrum] keeps its kind, gamma and spreading (docs/envelope.md).");
+  s.key("tp", &EnvelopeTable::tp)
+      .required()
+      .nonempty()
+      .greater_than(0)
+      .unit("s")
+      .doc("Peak periods: the rows of the table")
+      .example("[7.0, 9.0, 11.0]");
+  s.key("heading_deg", &EnvelopeTable::heading)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .default_text("the model's [sea.spectrum] heading")
+      .doc("Wave headings (directions the waves travel towards, from +x towards +y): the columns")
+      .example("[0.0, 45.0, 90.0]");
+  s.key("hs_range", &EnvelopeTable::hs_range)
+      .required()
+      .greater_than(0)
+      .unit("m")
+      .doc("[lowest, highest] Hs searched")
+      .example("[0.5, 4.0]");
+  s.key("hs_step", &EnvelopeTable::hs_step)
+      .required()
+      .greater_than(0)
+      .unit("m")
+      .doc("Resolution of the limiting Hs: the spacing of the levels searched")
+      .example("0.25");
+  s.key("realisations", &EnvelopeTable::realisations)
+      .at_least(2)
+      .doc("Random sea realisations of a sea state when first evaluated")
+      .example("10");
+  s.key("max_realisations", &EnvelopeTable::max_realisations)
+      .at_least(2)
+      .doc("At most this many: realisations are doubled while a criterion's interval straddles its limit")
+      .example("40");
+  s.array("criteria", &EnvelopeTable::criteria, criteria, 1);
+  s.optional_table("workability", &EnvelopeTable::workability, workability);
+  return s;
+}
+
+struct EnvelopeSchemas {
+  TableSchema<CriterionInput> criterion = criterion_schema();
+  TableSchema<WorkabilityInput> workability = workability_schema();
+  TableSchema<EnvelopeTable> envelope = make_envelope_schema(criterion, workability);
+};
+
+}  // namespace
+
+const TableSchema<EnvelopeTable>& envelope_schema() {
+  static const EnvelopeSchemas schemas;
+  return schemas.envelope;
+}
+
+}  // namespace seacable::io::detail
