@@ -24,16 +24,12 @@
 #include "seacable/io/study_results.hpp"
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
+#include "stop_signal.hpp"
 
 namespace seacable::cli {
 namespace {
 
-std::atomic<bool> stop_signal{false};
-extern "C" void on_envelope_stop(int) {
-  stop_signal.store(true);
-}
-
-struct Options {
+struct EnvelopeOptions {
   std::string file, output;
   bool dry_run = false, quiet = false, full_grid = false, resume = false;
   int threads = 0;
@@ -69,7 +65,7 @@ void print_plan(const envelope::SearchSettings& s, double run_cost, int ranks, i
   std::fflush(stdout);
 }
 
-int run_envelope(const Options& o, const Invocation& invocation) {
+int run_envelope(const EnvelopeOptions& o, const Invocation& invocation) {
   int argc = invocation.argc;
   char** argv = invocation.argv;
   const study::MpiSession mpi(argc, argv);
@@ -145,11 +141,10 @@ int run_envelope(const Options& o, const Invocation& invocation) {
     journalled[{row.case_id, row.realisation}] = row;
   }
 
-  std::signal(SIGTERM, on_envelope_stop);
-  std::signal(SIGINT, on_envelope_stop);
+  catch_stop_signals();
   study::ExecutorOptions options;
   options.threads = threads;
-  options.stop_requested = [] { return stop_signal.load(); };
+  options.stop_requested = [] { return stop_requested(); };
   const auto start = std::chrono::steady_clock::now();
   std::int64_t total = 0;
   const envelope::RoundReport report = [&](std::int64_t round, std::int64_t runs, std::int64_t open) {
@@ -214,7 +209,7 @@ Action add_envelope(CLI::App& app, const Invocation& invocation) {
       "envelope",
       "Search the operability envelope of a study's [envelope]: the limiting Hs per design variant, "
       "wave heading and peak period, on all ranks and threads");
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<EnvelopeOptions>();
   command->add_option("study", options->file, "Study file (TOML) with [study] and [envelope] tables")
       ->required();
   command->add_option("-o,--output", options->output, "Results file (.h5)");

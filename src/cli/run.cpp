@@ -20,16 +20,11 @@
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
 #include "seacable/study/slice.hpp"
+#include "stop_signal.hpp"
 #include "study_summary.hpp"
 
 namespace seacable::cli {
 namespace {
-
-/// Set by SIGTERM (a Slurm time limit, a requeue) or SIGINT (Ctrl-C): finish cleanly, keep what is done.
-std::atomic<bool> stop_signal{false};
-extern "C" void on_stop_signal(int) {
-  stop_signal.store(true);
-}
 
 struct RunOptions {
   std::string file;
@@ -157,8 +152,7 @@ int run_study(const RunOptions& o, const Invocation& invocation) {
   }
   pending = mpi.broadcast(std::move(pending));
 
-  std::signal(SIGTERM, on_stop_signal);
-  std::signal(SIGINT, on_stop_signal);
+  catch_stop_signals();
   const auto run = io::study_run_function(input, plan);
   std::vector<study::RunSpec> runs;
   runs.reserve(pending.size());
@@ -170,7 +164,7 @@ int run_study(const RunOptions& o, const Invocation& invocation) {
   Progress progress(lead && results ? results->progress().done() : 0, planned, o.quiet);
   study::ExecutorOptions options;
   options.threads = threads;
-  options.stop_requested = [] { return stop_signal.load(); };
+  options.stop_requested = [] { return stop_requested(); };
   options.on_progress = [&](std::int64_t done, std::int64_t) { progress.update(done, false); };
   const study::RowSink sink = [&](std::size_t, const study::RunRow& row) { results->write(row); };
   const auto summary = study::execute(mpi, runs, run, sink, options);

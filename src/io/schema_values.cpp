@@ -7,11 +7,6 @@
 namespace seacable::io::detail {
 namespace {
 
-void reject(const toml::node& node, const std::string& key, const std::string& noun, const ValueSpec& spec,
-            const Context& ctx) {
-  ctx.error(line_of(node), key, value_text(node), "expected " + expected_text(noun, spec));
-}
-
 /// Reads each element of an array as a number within the spec's range.
 std::optional<std::vector<double>> read_numbers(const toml::array& array, const ValueSpec& spec,
                                                 const Context& ctx, const std::string& key,
@@ -30,6 +25,11 @@ std::optional<std::vector<double>> read_numbers(const toml::array& array, const 
 }
 
 }  // namespace
+
+void reject(const toml::node& node, const std::string& key, const std::string& noun, const ValueSpec& spec,
+            const Context& ctx) {
+  ctx.error(line_of(node), key, value_text(node), "expected " + expected_text(noun, spec));
+}
 
 std::string expected_text(const std::string& noun, const ValueSpec& spec) {
   std::string out = noun;

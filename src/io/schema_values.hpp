@@ -28,6 +28,9 @@ struct ValueSpec {
 
 /// The "a number > 0 (m)" phrase that follows "expected" in messages and fills the docs' allowed column.
 std::string expected_text(const std::string& noun, const ValueSpec& spec);
+/// Reports `node` at `key` as not a `noun` of the spec's range (the one message every reader gives).
+void reject(const toml::node& node, const std::string& key, const std::string& noun, const ValueSpec& spec,
+            const Context& ctx);
 
 /// Per kind of value: type() and noun() for docs and messages, read() to check and convert, show() for
 /// defaults, and poison(), the value left in place of a rejected one (NaN where there is one) so that the

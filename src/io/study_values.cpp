@@ -5,11 +5,6 @@
 namespace seacable::io::detail {
 namespace {
 
-void reject(const toml::node& node, const std::string& key, const std::string& noun, const ValueSpec& spec,
-            const Context& ctx) {
-  ctx.error(line_of(node), key, value_text(node), "expected " + expected_text(noun, spec));
-}
-
 /// A number or a word; numbers must lie in the spec's range.
 std::optional<study::FactorValue> read_factor_value(const toml::node& node, const ValueSpec& spec) {
   if (const auto* s = node.as_string()) return study::FactorValue(s->get());

@@ -11,7 +11,7 @@ namespace seacable::study {
 
 namespace {
 
-constexpr double missing = std::numeric_limits<double>::quiet_NaN();
+constexpr double not_defined = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uintmax_t max_root_iterations = 100;
 
 // Weighted mean of z with weights exp(-z / b), computed with exp(-(z - zmin) / b) <= 1 so that nothing
@@ -70,7 +70,7 @@ GumbelFit fit_gumbel(std::span<const double> maxima) {
   if (!(g_lo < 0.0 && g_hi > 0.0)) return {};
 
   std::uintmax_t iterations = max_root_iterations;
-  double b = missing;
+  double b = not_defined;
   try {
     const auto [a, c] = boost::math::tools::toms748_solve(
         g, lo, hi, g_lo, g_hi,
@@ -95,7 +95,7 @@ GumbelFit fit_gumbel(std::span<const double> maxima) {
 }
 
 double gumbel_quantile(const GumbelFit& fit, double non_exceedance) {
-  if (!fit.converged || !(non_exceedance > 0.0 && non_exceedance < 1.0)) return missing;
+  if (!fit.converged || !(non_exceedance > 0.0 && non_exceedance < 1.0)) return not_defined;
   return fit.location - fit.scale * std::log(-std::log(non_exceedance));
 }
 
