@@ -92,7 +92,9 @@ fs::path slow_envelope(const fs::path& directory) {
   const std::string rao = "\"../../../studies/data/generic_ocv_rao.csv\"";
   text.replace(text.find(rao), rao.size(),
                "\"" + std::string(SEACABLE_SOURCE_DIR) + "/studies/data/generic_ocv_rao.csv\"");
-  text.replace(text.find("duration = 100.0"), 16, "duration = 300.0");
+  // 1200 s records: about 4.5 s for the whole search on one idle core here (300 s took 1.1 s, so the
+  // kill loop below, 2.5 s in all, let it finish before the kills it needs when the machine was idle).
+  text.replace(text.find("duration = 100.0"), 16, "duration = 1200.0");
   const auto file = directory / "slow.toml";
   std::ofstream(file) << text;
   return file;
@@ -142,7 +144,7 @@ TEST_CASE("envelope: a search killed at any moment resumes to the same table", "
   const std::vector<std::string> args{"envelope", study.string(), "--resume",  "-q", "--threads",
                                       "1",        "-o",           out.string()};
   int kills = 0;
-  for (const int ms : {30, 700, 900, 900}) {  // at start-up, then in the middle of rounds
+  for (const int ms : {30, 500, 700, 700}) {  // at start-up, then in the middle of rounds
     const pid_t pid = spawn(args, log);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     if (::kill(pid, SIGKILL) == 0) ++kills;
