@@ -17,8 +17,6 @@
 #include "seacable/io/hdf5/group.hpp"
 #include "seacable/io/study_results.hpp"
 
-extern char** environ;
-
 namespace fs = std::filesystem;
 using namespace cli_test;
 using namespace seacable;
@@ -72,30 +70,6 @@ Outcome run_shell(const std::string& command, const ScratchDirectory& scratch) {
   const auto out = scratch.path / "stdout.txt", err = scratch.path / "stderr.txt";
   const int raw = std::system((command + " > '" + out.string() + "' 2> '" + err.string() + "'").c_str());
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
-/// Starts seacable with `args` in the background; its output goes to `log`.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> words{SEACABLE_EXECUTABLE};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words)
-    argv.push_back(w.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  pid_t pid = -1;
-  REQUIRE(posix_spawn(&pid, SEACABLE_EXECUTABLE, &actions, nullptr, argv.data(), environ) == 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
-int wait_status(pid_t pid) {
-  int raw = 0;
-  waitpid(pid, &raw, 0);
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -WTERMSIG(raw);
 }
 
 }  // namespace
