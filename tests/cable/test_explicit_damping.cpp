@@ -61,7 +61,7 @@ TEST_CASE("the benchmark wire's damping ratio at its top axial mode is the input
 }
 
 TEST_CASE("explicit runs on the damped benchmark wire are stable below the bound and not above it",
-          "[cable][dynamics]") {
+          "[cable][dynamics][slow]") {
   // Issue 19: with axial_damping_ratio 1 the automatic step (0.8 of the undamped bound, 1.19 ms) diverged
   // at t = 0.071 s. Now the automatic step (0.8 of the damped bound) and 0.95 of the bound must run and
   // match the implicit run, and 5 % above the bound the run must be unstable, which shows the bound is

@@ -64,14 +64,17 @@ void check_agreement(char axis, double agreement) {
 // The largest difference of the two histories, measured relative to the 47.1 kN static top tension: x 16 N
 // (3.4e-4), y 1.9 N (4.0e-5), z 61 N (1.3e-3: the top rises 5 m out of the water); the tolerances are those
 // with a margin of half again.
-TEST_CASE("jumper x: statics, and both integrators agree on the top tension", "[cable][bending][studies]") {
+TEST_CASE("jumper x: statics, and both integrators agree on the top tension",
+          "[cable][bending][studies][slow]") {
   check_agreement('x', 5e-4);
 }
 
-TEST_CASE("jumper y: statics, and both integrators agree on the top tension", "[cable][bending][studies]") {
+TEST_CASE("jumper y: statics, and both integrators agree on the top tension",
+          "[cable][bending][studies][slow]") {
   check_agreement('y', 6e-5);
 }
 
-TEST_CASE("jumper z: statics, and both integrators agree on the top tension", "[cable][bending][studies]") {
+TEST_CASE("jumper z: statics, and both integrators agree on the top tension",
+          "[cable][bending][studies][slow]") {
   check_agreement('z', 2e-3);
 }

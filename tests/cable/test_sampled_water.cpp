@@ -48,7 +48,8 @@ HeldWireRuns held_wire_runs(double hs, double tp, std::uint64_t realisation, mod
 
 }  // namespace
 
-TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchanged", "[cable][waves]") {
+TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchanged",
+          "[cable][waves][slow]") {
   // Issue 3's benchmark wire (110 m, 50 segments), its fairlead at -5 m held still, in a JONSWAP sea of
   // Hs 3 m, Tp 9 s. The sampling tolerance, 1e-3 of the RMS water acceleration, enters the Morison
   // loads linearly (inertia) or nearly so (drag about a larger relative velocity); the tension statistics
@@ -82,7 +83,7 @@ TEST_CASE("Sampled wave kinematics leave a cable run's tension statistics unchan
 }
 
 TEST_CASE("Sampled wave kinematics leave a cable's minimum tension under a deep trough unchanged",
-          "[cable][waves]") {
+          "[cable][waves][slow]") {
   // The same wire, fairlead held, in a JONSWAP sea of Hs 6 m, Tp 11 s whose deepest trough (6.4 m, 4.2
   // sigma, at 572 s) uncovers the top node (at -5 m) and sets the minimum tension. Interpolated through it,
   // at tolerance 1e-2, the minimum moved by 35 N (6.2e-3, 0.28 of the tension's standard deviation);

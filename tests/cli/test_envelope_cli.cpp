@@ -55,7 +55,7 @@ TEST_CASE("envelope: the plan on --dry-run, status 2 on bad input with nothing w
   CHECK_FALSE(fs::exists(scratch.path / "e.h5.partial"));
 }
 
-TEST_CASE("envelope: the Tp x heading table at the end and from info", "[cli][envelope]") {
+TEST_CASE("envelope: the Tp x heading table at the end and from info", "[cli][envelope][slow]") {
   ScratchDirectory scratch;
   const auto output = (scratch.path / "env.h5").string();
   const auto o =

@@ -220,7 +220,7 @@ TEST_CASE("info summarises a study's results file and exports its case table as 
   CHECK(rows == 4);
 }
 
-TEST_CASE("slices of a study, merged, give the tables of one uninterrupted run", "[cli][study]") {
+TEST_CASE("slices of a study, merged, give the tables of one uninterrupted run", "[cli][study][slow]") {
   ScratchDirectory scratch;
   const auto study = study_copy(scratch.path, "30.0");
   const auto reference = scratch.path / "whole.h5";

@@ -11,7 +11,7 @@
 using namespace seacable;
 
 TEST_CASE("on a real lift the search agrees with a brute-force Hs grid for under 30 % of its runs",
-          "[envelope][cable]") {
+          "[envelope][cable][slow]") {
   const auto input = io::load_study(std::string(SEACABLE_TEST_DATA) + "/good/envelope_small.toml");
   REQUIRE(input.envelope);
   const study::Plan plan(input.study);
