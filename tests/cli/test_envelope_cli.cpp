@@ -120,15 +120,25 @@ TEST_CASE("envelope: a search killed at any moment resumes to the same table", "
   const auto log = scratch.path / "log.txt";
   const std::vector<std::string> args{"envelope", study.string(), "--resume",  "-q", "--threads",
                                       "1",        "-o",           out.string()};
+  // The first kill comes at start-up; the next ones each once the journal has grown since the last kill,
+  // so that every kill lands in the middle of a search that has made progress. Fixed delays either found
+  // no journal yet (a loaded machine) or the search already finished (an idle one).
+  const auto journal = seacable::io::EnvelopeJournal::path_for(out);
+  const auto journal_size = [&] { return fs::exists(journal) ? fs::file_size(journal) : std::uintmax_t{0}; };
   int kills = 0;
-  for (const int ms : {30, 500, 700, 700}) {  // at start-up, then in the middle of rounds
+  std::uintmax_t journalled = 0;
+  for (int attempt = 0; attempt < 3 && !fs::exists(out); ++attempt) {
     const pid_t pid = spawn(args, log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    if (attempt == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    else
+      for (int i = 0; i < 6000 && journal_size() <= journalled && !fs::exists(out); ++i)  // 60 s at most
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (::kill(pid, SIGKILL) == 0) ++kills;
     wait_status(pid);
-    if (fs::exists(out)) break;
+    journalled = journal_size();
   }
-  CHECK(kills >= 3);
+  CHECK(kills == 3);
   REQUIRE_FALSE(fs::exists(out));
   CHECK(fs::exists(seacable::io::EnvelopeJournal::path_for(out)));
   const auto finish =
