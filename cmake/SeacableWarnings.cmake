@@ -1,11 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Warning and sanitizer flags, applied to seacable's own targets only (never to the dependencies).
-# seacable_target_options(TARGET [SANITIZER_RUNTIME_ONLY]): with SANITIZER_RUNTIME_ONLY (the test
-# executables) a sanitized build links the sanitizers' runtime but does not instrument the target's own
-# code: the library's code is what the sanitizers check, every call into it from a test is checked, and
-# the test files, the bulk of the build, compile about as fast as in a plain build.
 function(seacable_target_options target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "SANITIZER_RUNTIME_ONLY" "" "")
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
                                            $<$<BOOL:${SEACABLE_WERROR}>:-Werror>)
   # No a * b + c fused into one FMA behind our backs: GCC contracts by default in C++, and only the
@@ -17,10 +12,8 @@ function(seacable_target_options target)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
   if(SEACABLE_SANITIZE)
-    if(NOT arg_SANITIZER_RUNTIME_ONLY)
-      target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                               -fno-sanitize-recover=all)
-    endif()
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
     # The sanitizers' instrumentation makes GCC's flow analysis report uninitialised uses inside libstdc++
     # (std::regex, std::function) that are not there; the Release build keeps the warning.
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)

@@ -33,7 +33,7 @@ foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
     SEACABLE_EXECUTABLE="$<TARGET_FILE:seacable_cli>"
     SEACABLE_MPIEXEC="$<$<BOOL:${SEACABLE_WITH_MPI}>:${MPIEXEC_EXECUTABLE}>")
   add_dependencies(${target} seacable_cli)
-  seacable_target_options(${target} SANITIZER_RUNTIME_ONLY)
+  seacable_target_options(${target})
   # GCC 12 raises false -Warray-bounds and -Wstringop-overflow bounds inside std::string's char_traits
   # copies of a short literal (https://gcc.gnu.org/bugzilla/show_bug.cgi?id=105329) once std::string comes
   # from the precompiled header: off for GCC 12's tests only, on for the library and other compilers.
