@@ -13,8 +13,10 @@ set(CMAKE_UNITY_BUILD OFF)
 set(SEACABLE_TEST_PCH <catch2/catch.hpp> <Eigen/Dense> <algorithm> <cmath> <filesystem> <string> <vector>)
 set(SEACABLE_TEST_PCH_OWNER "")
 
-add_library(seacable_test_main OBJECT test_main.cpp)
-target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2)
+# The Catch2 runner and the reference numerics every test executable shares, each compiled once.
+add_library(seacable_test_main OBJECT test_main.cpp support/dense_eigenvalues.cpp)
+target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen)
+seacable_target_options(seacable_test_main)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
@@ -25,6 +27,7 @@ foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
   set(target test_${module})
   add_executable(${target} ${module_tests} $<TARGET_OBJECTS:seacable_test_main>)
   target_link_libraries(${target} PRIVATE seacable Catch2::Catch2 tomlplusplus::tomlplusplus)
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_include_directories(${target} SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
   target_link_libraries(${target} PRIVATE ${HDF5_C_LIBRARIES})
   target_compile_definitions(${target} PRIVATE

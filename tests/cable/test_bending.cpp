@@ -11,6 +11,7 @@
 #include "seacable/cable/bending.hpp"
 #include "seacable/cable/cable_system.hpp"
 #include "seacable/waves/water_kinematics.hpp"
+#include "support/dense_eigenvalues.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -265,9 +266,7 @@ TEST_CASE("bending: the tangent of a straight line without tension is positive d
   for (int i = 0; i < segments - 1; ++i)
     for (int j = 0; j < segments - 1; ++j)
       transverse.block<2, 2>(2 * i, 2 * j) = k.block<2, 2>(3 * i + 1, 3 * j + 1);
-  const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(transverse, Eigen::EigenvaluesOnly)
-                            .eigenvalues()
-                            .minCoeff();
+  const double lowest = test::symmetric_eigenvalues(transverse).minCoeff();
   const double s1 = 2.0 - 2.0 * std::cos(std::numbers::pi / segments);
   CHECK_THAT(lowest, WithinRel(ei / (l * l * l) * s1 * s1, roundoff_tolerance * 1e3));
 }
@@ -349,9 +348,7 @@ TEST_CASE("bending: pinned-pinned frequencies of a tensioned beam, omega = k sqr
   }
   lateral(x0);
   const double node_mass = loads.mass[0](1, 1);  // m l0, the same at every interior node
-  const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(
-                                     0.5 * (k + k.transpose()) / node_mass, Eigen::EigenvaluesOnly)
-                                     .eigenvalues();
+  const Eigen::VectorXd lambda = test::symmetric_eigenvalues(0.5 * (k + k.transpose()) / node_mass);
 
   const double l0 = length / segments, ls = span / segments, mu = 7.2;
   const double tension = 1.57e7 * strain;

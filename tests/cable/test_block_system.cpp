@@ -6,6 +6,7 @@
 #include <random>
 
 #include "seacable/cable/block_system.hpp"
+#include "support/dense_eigenvalues.hpp"
 
 using namespace seacable;
 
@@ -82,7 +83,7 @@ TEST_CASE("block solvers: second neighbours (bending) and indefinite matrices, w
     CHECK(solver.is_chain() == (edges.size() == band.size()));
     const cable::Inertia inertia = solver.factorize(a);
     REQUIRE_FALSE(inertia.singular);
-    const Eigen::VectorXd lambda = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+    const Eigen::VectorXd lambda = test::symmetric_eigenvalues(dense);
     INFO("shift " << shift << ", chain " << solver.is_chain() << ", smallest |eigenvalue| "
                   << lambda.cwiseAbs().minCoeff());
     CHECK(inertia.negative == (lambda.array() < 0.0).count());

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Discretisation properties against a published wet weight and the exact spectrum of the node chain.
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "seacable/cable/line_properties.hpp"
+#include "support/dense_eigenvalues.hpp"
 
 using Catch::Matchers::WithinRel;
 using namespace seacable;
@@ -49,7 +50,7 @@ double chain_highest_frequency(double k, double node_mass, int segments) {
   }
   const Eigen::VectorXd inv_sqrt_m = m.cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd A = inv_sqrt_m.asDiagonal() * K * inv_sqrt_m.asDiagonal();
-  return std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().maxCoeff());
+  return std::sqrt(test::symmetric_eigenvalues(A).maxCoeff());
 }
 
 }  // namespace

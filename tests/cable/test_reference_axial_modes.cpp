@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Checks of the hanging line's axial frequencies: the frequency equation, the spring-mass and Rayleigh
 // limits, and the spectrum of the lumped-mass chain as it is refined.
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
 #include "reference/axial_modes.hpp"
+#include "support/dense_eigenvalues.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -32,7 +33,7 @@ std::vector<double> chain_frequencies(double length, double m, double ea, double
   const Eigen::VectorXd d = mass.cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd A = d.asDiagonal() * K * d.asDiagonal();
   const Eigen::VectorXd lambda =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues();
+      seacable::test::symmetric_eigenvalues(A);
   std::vector<double> omega;
   for (int i = 0; i < count; ++i)
     omega.push_back(std::sqrt(lambda(i)));

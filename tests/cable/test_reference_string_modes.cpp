@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Checks of the taut string's frequencies: the chain formula against the eigenvalues of the chain matrix,
 // and the chain's convergence to the continuous string.
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
 #include "reference/string_modes.hpp"
+#include "support/dense_eigenvalues.hpp"
 
 using Catch::Matchers::WithinRel;
 
@@ -22,7 +23,7 @@ TEST_CASE("string modes: the chain formula is the spectrum of the chain matrix",
     if (i + 1 < n_free) A(i, i + 1) = A(i + 1, i) = -tension / (l * node_mass);
   }
   const Eigen::VectorXd lambda =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues();
+      seacable::test::symmetric_eigenvalues(A);
   for (int n = 1; n <= n_free; ++n) {
     INFO("N " << segments << ", mode " << n);
     CHECK_THAT(seacable::reference::chain_frequency(n, segments, length, tension, m),
