@@ -5,11 +5,11 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# Test files are never batched into unity builds: they keep small helpers of the same names (g, run,
-# spread_sea) in anonymous namespaces, and GCC's inlining across a batch raises -Wmaybe-uninitialized false
-# positives inside Eigen. What a batch would save, parsing Catch2 and Eigen once, a precompiled header
-# shared by every test executable saves instead (a test file: 1.8 s instead of 2.9-4.0 s).
-set(CMAKE_UNITY_BUILD OFF)
+# With SEACABLE_UNITY_BUILD the test files of a module are compiled in batches too, as scripts/test does: a
+# batch instantiates Catch2's and Eigen's templates once instead of once per file. So the helpers a test file
+# keeps in its anonymous namespace must have names no other test file of its module uses; what several files
+# share lives in a support header (tests/<module>/*_support.hpp, tests/support/). The precompiled header,
+# shared by every test executable, saves the parsing of Catch2 and Eigen in either mode.
 set(SEACABLE_TEST_PCH <catch2/catch.hpp> <Eigen/Dense> <algorithm> <cmath> <filesystem> <string> <vector>)
 set(SEACABLE_TEST_PCH_OWNER "")
 

@@ -266,7 +266,7 @@ TEST_CASE("bending: the tangent of a straight line without tension is positive d
   for (int i = 0; i < segments - 1; ++i)
     for (int j = 0; j < segments - 1; ++j)
       transverse.block<2, 2>(2 * i, 2 * j) = k.block<2, 2>(3 * i + 1, 3 * j + 1);
-  const double lowest = test::symmetric_eigenvalues(transverse).minCoeff();
+  const double lowest = testing::symmetric_eigenvalues(transverse).minCoeff();
   const double s1 = 2.0 - 2.0 * std::cos(std::numbers::pi / segments);
   CHECK_THAT(lowest, WithinRel(ei / (l * l * l) * s1 * s1, roundoff_tolerance * 1e3));
 }
@@ -348,7 +348,7 @@ TEST_CASE("bending: pinned-pinned frequencies of a tensioned beam, omega = k sqr
   }
   lateral(x0);
   const double node_mass = loads.mass[0](1, 1);  // m l0, the same at every interior node
-  const Eigen::VectorXd lambda = test::symmetric_eigenvalues(0.5 * (k + k.transpose()) / node_mass);
+  const Eigen::VectorXd lambda = testing::symmetric_eigenvalues(0.5 * (k + k.transpose()) / node_mass);
 
   const double l0 = length / segments, ls = span / segments, mu = 7.2;
   const double tension = 1.57e7 * strain;

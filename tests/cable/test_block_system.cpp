@@ -83,7 +83,7 @@ TEST_CASE("block solvers: second neighbours (bending) and indefinite matrices, w
     CHECK(solver.is_chain() == (edges.size() == band.size()));
     const cable::Inertia inertia = solver.factorize(a);
     REQUIRE_FALSE(inertia.singular);
-    const Eigen::VectorXd lambda = test::symmetric_eigenvalues(dense);
+    const Eigen::VectorXd lambda = testing::symmetric_eigenvalues(dense);
     INFO("shift " << shift << ", chain " << solver.is_chain() << ", smallest |eigenvalue| "
                   << lambda.cwiseAbs().minCoeff());
     CHECK(inertia.negative == (lambda.array() < 0.0).count());

@@ -50,7 +50,7 @@ double chain_highest_frequency(double k, double node_mass, int segments) {
   }
   const Eigen::VectorXd inv_sqrt_m = m.cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd A = inv_sqrt_m.asDiagonal() * K * inv_sqrt_m.asDiagonal();
-  return std::sqrt(test::symmetric_eigenvalues(A).maxCoeff());
+  return std::sqrt(testing::symmetric_eigenvalues(A).maxCoeff());
 }
 
 }  // namespace

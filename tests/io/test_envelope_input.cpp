@@ -18,14 +18,14 @@ std::string envelope_study() {
   return s.str();
 }
 
-std::string edited(const std::string& from, const std::string& to) {
+std::string edited_envelope(const std::string& from, const std::string& to) {
   std::string text = envelope_study();
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   return text.replace(at, from.size(), to);
 }
 
-std::string rejection(const std::string& text) {
+std::string envelope_rejection(const std::string& text) {
   try {
     (void)io::parse_study(text, "env.toml");
   } catch (const io::InputError& e) {
@@ -71,60 +71,60 @@ TEST_CASE("the small envelope reads as written", "[io][envelope]") {
   CHECK(with_site.envelope->scatter->rows.size() == 2);
   CHECK(with_site.envelope->scatter->heading_index == 0);
   // A model file's reader leaves [envelope] to the study reader.
-  CHECK_NOTHROW(io::parse_study(edited("[envelope]", "[envelope]"), "env.toml"));
+  CHECK_NOTHROW(io::parse_study(edited_envelope("[envelope]", "[envelope]"), "env.toml"));
 }
 
 TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]") {
   SECTION("an unknown metric, with a suggestion") {
-    const auto text = edited("metric = \"payload_max_velocity\"", "metric = \"payload_max_velocty\"");
-    const auto m = rejection(text);
+    const auto text = edited_envelope("metric = \"payload_max_velocity\"", "metric = \"payload_max_velocty\"");
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "payload_max_velocty")) +
                                   ": envelope.criteria[2].metric"));
     CHECK_THAT(m, Catch::Contains("did you mean \"payload_max_velocity\""));
   }
   SECTION("a limit `of` a key the model does not have") {
-    const auto text = edited("of = \"line_types[wire_47mm].mbl\"", "of = \"line_types[wire].mbl\"");
-    const auto m = rejection(text);
+    const auto text = edited_envelope("of = \"line_types[wire_47mm].mbl\"", "of = \"line_types[wire].mbl\"");
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "line_types[wire].mbl")) +
                                   ": envelope.criteria[0].of"));
     CHECK_THAT(m, Catch::Contains("no element of line_types is named \"wire\""));
   }
   SECTION("an unknown statistic") {
-    const auto text = edited("statistic = \"percentile\"", "statistic = \"median\"");
-    CHECK_THAT(rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "\"median\"")) +
+    const auto text = edited_envelope("statistic = \"percentile\"", "statistic = \"median\"");
+    CHECK_THAT(envelope_rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "\"median\"")) +
                                                 ": envelope.criteria[1].statistic"));
   }
   SECTION("a percentile without its level") {
-    const auto m = rejection(edited("level = 10.0\n", ""));
+    const auto m = envelope_rejection(edited_envelope("level = 10.0\n", ""));
     CHECK_THAT(m, Catch::Contains("envelope.criteria[1].level"));
     CHECK_THAT(m, Catch::Contains("expected a level in [0, 100]"));
   }
   SECTION("an Hs range the wrong way round") {
-    const auto text = edited("hs_range = [0.5, 6.5]", "hs_range = [6.5, 0.5]");
-    CHECK_THAT(rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_range")) +
+    const auto text = edited_envelope("hs_range = [0.5, 6.5]", "hs_range = [6.5, 0.5]");
+    CHECK_THAT(envelope_rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_range")) +
                                                 ": envelope.hs_range"));
   }
   SECTION("fewer maximum realisations than first ones") {
-    const auto text = edited("max_realisations = 8", "max_realisations = 3");
-    const auto m = rejection(text);
+    const auto text = edited_envelope("max_realisations = 8", "max_realisations = 3");
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "max_realisations")) +
                                   ": envelope.max_realisations"));
   }
   SECTION("a missing hs_step and an unknown key") {
-    const auto m = rejection(edited("hs_step = 0.25", "hs_stepp = 0.25"));
+    const auto m = envelope_rejection(edited_envelope("hs_step = 0.25", "hs_stepp = 0.25"));
     CHECK_THAT(m, Catch::Contains("envelope.hs_step: missing required key"));
     CHECK_THAT(m, Catch::Contains("did you mean \"hs_step\""));
   }
   SECTION("a workability heading that is not one of the envelope's") {
     const auto text =
         envelope_study() + "\n[envelope.workability]\nheading_deg = 45.0\nscatter = [[1.0, 10.0, 1.0]]\n";
-    const auto m = rejection(text);
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "heading_deg = 45.0")) +
                                   ": envelope.workability.heading_deg"));
     CHECK_THAT(m, Catch::Contains("expected one of the envelope's heading_deg"));
   }
   SECTION("a hindcast without the operation's duration, and one that cannot be read") {
-    const auto m = rejection(envelope_study() + "\n[envelope.workability]\nhindcast = \"nowhere.csv\"\n");
+    const auto m = envelope_rejection(envelope_study() + "\n[envelope.workability]\nhindcast = \"nowhere.csv\"\n");
     CHECK_THAT(m, Catch::Contains("envelope.workability.operation_hours"));
     CHECK_THAT(m, Catch::Contains("envelope.workability.hindcast = \"nowhere.csv\""));
     CHECK_THAT(m, Catch::Contains("cannot read the hindcast file"));
@@ -132,6 +132,6 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
   SECTION("no criteria") {
     auto text = envelope_study();
     text = text.substr(0, text.find("[[envelope.criteria]]"));
-    CHECK_THAT(rejection(text), Catch::Contains("expected at least 1 [[envelope.criteria]] table"));
+    CHECK_THAT(envelope_rejection(text), Catch::Contains("expected at least 1 [[envelope.criteria]] table"));
   }
 }

@@ -22,17 +22,17 @@ using seacable_test::Id;
 
 namespace {
 
-struct RunRow {
+struct TensionRow {
   std::int64_t run_id;
   double max_tension;
   const char* status;
 };
 
-h5::CompoundType<RunRow> run_type() {
-  return h5::CompoundType<RunRow>{}
-      .add("run_id", &RunRow::run_id)
-      .add("max_tension", &RunRow::max_tension, "N")
-      .add("status", &RunRow::status);
+h5::CompoundType<TensionRow> run_type() {
+  return h5::CompoundType<TensionRow>{}
+      .add("run_id", &TensionRow::run_id)
+      .add("max_tension", &TensionRow::max_tension, "N")
+      .add("status", &TensionRow::status);
 }
 
 io::Provenance sample_provenance() {
@@ -66,7 +66,7 @@ TEST_CASE("a results file is NAME.partial until commit, then NAME", "[io][result
   CHECK_FALSE(std::filesystem::exists(final_path));
 
   auto runs = results.root().create_table("runs", run_type());
-  const std::vector<RunRow> batch{{0, 1.0e5, "ok"}, {1, 2.0e5, "ok"}};
+  const std::vector<TensionRow> batch{{0, 1.0e5, "ok"}, {1, 2.0e5, "ok"}};
   runs.append(batch);
   results.flush();
   CHECK_FALSE(std::filesystem::exists(final_path));
@@ -91,7 +91,7 @@ TEST_CASE("a results file destroyed without commit stays .partial and readable",
   try {
     io::ResultsFile results(final_path, sample_provenance());
     auto runs = results.root().create_table("runs", run_type());
-    runs.append(RunRow{0, 1.0e5, "ok"});
+    runs.append(TensionRow{0, 1.0e5, "ok"});
     results.flush();
     throw std::runtime_error("run 1 diverged and the study was aborted");
   } catch (const std::runtime_error&) {
@@ -126,10 +126,10 @@ TEST_CASE("rows flushed before a crash survive in the .partial", "[io][results]"
       io::ResultsFile results(final_path, sample_provenance());
       auto runs = results.root().create_table("runs", run_type(), h5::StreamOptions{4, 0});
       for (std::int64_t i = 0; i < 10; ++i)
-        runs.append(RunRow{i, 1000.0 * static_cast<double>(i), "ok"});
+        runs.append(TensionRow{i, 1000.0 * static_cast<double>(i), "ok"});
       results.flush();
       for (std::int64_t i = 10; i < 15; ++i)
-        runs.append(RunRow{i, 0.0, "unflushed"});
+        runs.append(TensionRow{i, 0.0, "unflushed"});
       status = 0;
     } catch (...) {
     }
@@ -242,7 +242,7 @@ TEST_CASE("the h5py recipe in docs/results-format.md reads a results file", "[io
   {
     io::ResultsFile results(final_path, sample_provenance());
     auto runs = results.root().create_table("runs", run_type(), h5::StreamOptions{8, 4});
-    runs.append(std::vector<RunRow>{{0, 1.5e5, "ok"}, {1, 2.5e5, "diverged"}});
+    runs.append(std::vector<TensionRow>{{0, 1.5e5, "ok"}, {1, 2.5e5, "diverged"}});
     auto tension = results.root().create_matrix_stream("tension", 2);
     tension.set_attribute("units", "N");
     tension.append(std::vector<double>{1.0, 2.0, 3.0, 4.0});

@@ -3,7 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace seacable::test {
+namespace seacable::testing {
 
 Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& a) {
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a, Eigen::EigenvaluesOnly).eigenvalues();
@@ -13,4 +13,4 @@ Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a) {
   return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
 }
 
-}  // namespace seacable::test
+}  // namespace seacable::testing

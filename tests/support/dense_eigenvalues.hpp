@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-namespace seacable::test {
+namespace seacable::testing {
 
 /// The eigenvalues of the symmetric matrix a, ascending (Eigen's SelfAdjointEigenSolver: Householder
 /// tridiagonalisation, then implicit symmetric QR; eigenvalues only).
@@ -15,4 +15,4 @@ namespace seacable::test {
 /// The eigenvalues of the real square matrix a, in no particular order (Eigen's EigenSolver: real Schur form).
 [[nodiscard]] Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a);
 
-}  // namespace seacable::test
+}  // namespace seacable::testing

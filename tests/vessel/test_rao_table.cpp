@@ -17,7 +17,7 @@ using namespace seacable;
 using namespace seacable::vessel;
 
 namespace {
-const double degree = std::numbers::pi / 180.0;
+constexpr double rad_per_degree = std::numbers::pi / 180.0;
 const std::string header =
     "omega,heading,surge_amp,surge_phase,sway_amp,sway_phase,heave_amp,heave_phase,roll_amp,roll_phase,"
     "pitch_amp,pitch_phase,yaw_amp,yaw_phase\n";
@@ -56,10 +56,10 @@ TEST_CASE("RAO CSV: values, phase and heading conventions, rotation units", "[ve
   REQUIRE(lead.headings().size() == 2);
   const auto r = lead.at(0.5, 0.0);
   CHECK_THAT(std::abs(r[2]), WithinRel(1.0, 1e-14));
-  CHECK_THAT(std::arg(r[2]), WithinRel(-20.0 * degree, 1e-14));
-  CHECK_THAT(std::abs(r[4]), WithinRel(2.0 * degree, 1e-14));  // deg/m to rad/m
+  CHECK_THAT(std::arg(r[2]), WithinRel(-20.0 * rad_per_degree, 1e-14));
+  CHECK_THAT(std::abs(r[4]), WithinRel(2.0 * rad_per_degree, 1e-14));  // deg/m to rad/m
   const auto lag = read(path, model::RaoPhase::lag);
-  CHECK_THAT(std::arg(lag.at(0.5, 0.0)[2]), WithinRel(20.0 * degree, 1e-14));
+  CHECK_THAT(std::arg(lag.at(0.5, 0.0)[2]), WithinRel(20.0 * rad_per_degree, 1e-14));
   const auto rad =
       read(path, model::RaoPhase::lead, model::RaoHeading::towards, model::RaoRotationUnit::radians);
   CHECK_THAT(std::abs(rad.at(0.5, 0.0)[4]), WithinRel(2.0, 1e-14));
@@ -75,8 +75,8 @@ TEST_CASE("RAO interpolation: linear in frequency, periodic in heading, held at 
   const RaoTable t({1.0, 2.0}, {0.0, std::numbers::pi / 2}, {heave(1.0), heave(3.0), heave(5.0), heave(7.0)});
   CHECK_THAT(t.at(1.5, 0.0)[2].real(), WithinRel(2.0, 1e-14));
   CHECK_THAT(t.at(1.0, std::numbers::pi / 4)[2].real(), WithinRel(3.0, 1e-14));
-  CHECK_THAT(t.at(1.0, 225.0 * degree)[2].real(), WithinRel(3.0, 1e-14));  // halfway from 90 on to 360 = 0
-  CHECK_THAT(t.at(1.0, -45.0 * degree)[2].real(), WithinRel(5.0 / 3.0, 1e-14));  // -45 is 315, 5/6 of the way
+  CHECK_THAT(t.at(1.0, 225.0 * rad_per_degree)[2].real(), WithinRel(3.0, 1e-14));  // halfway from 90 on to 360 = 0
+  CHECK_THAT(t.at(1.0, -45.0 * rad_per_degree)[2].real(), WithinRel(5.0 / 3.0, 1e-14));  // -45 is 315, 5/6 of the way
   CHECK_THAT(t.at(0.2, 0.0)[2].real(), WithinRel(1.0, 1e-14));
   CHECK_THAT(t.at(9.0, std::numbers::pi / 2)[2].real(), WithinRel(7.0, 1e-14));
 }
@@ -113,7 +113,7 @@ TEST_CASE("generic vessel RAOs: long-wave limits, crane-tip heave acceleration p
   // The ship follows the surface in long waves: heave 1, pitch and roll the wave slope k = w^2/g.
   const double w = 0.05, k = w * w / 9.81;
   for (double beta_deg : {180.0, 135.0, 90.0}) {
-    const double beta = beta_deg * degree;
+    const double beta = beta_deg * rad_per_degree;
     const auto r = rao.at(w, beta);
     CHECK_THAT(std::abs(r[2]), WithinRel(1.0, 2e-3));
     CHECK_THAT(std::abs(r[4]), WithinAbs(k * std::abs(std::cos(beta)), 2e-2 * k));
@@ -124,7 +124,7 @@ TEST_CASE("generic vessel RAOs: long-wave limits, crane-tip heave acceleration p
   const Eigen::Vector3d tip(-45.0, 10.0, 25.0);
   double previous_error = 1.0;
   for (double omega : {0.3, 0.2, 0.1}) {
-    const auto sea = waves::regular_wave(2.0, 2.0 * std::numbers::pi / omega, 150.0 * degree, 0.0,
+    const auto sea = waves::regular_wave(2.0, 2.0 * std::numbers::pi / omega, 150.0 * rad_per_degree, 0.0,
                                          std::numeric_limits<double>::infinity(), 9.81);
     const RaoPointMotion m(sea, rao, {}, tip);
     double peak = 0.0;

@@ -9,14 +9,15 @@
 #include "seacable/waves/dispersion.hpp"
 #include "seacable/waves/sea_kinematics.hpp"
 #include "seacable/waves/spreading.hpp"
+#include "waves_test_support.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace seacable;
 using namespace seacable::waves;
 
+using seacable::testing::g;
 namespace {
-constexpr double g = 9.81;
 // Central differences with step h are O(h^2): for k ~ 0.1 and w ~ 1, h = 1e-3 gives ~1e-7 relative error.
 constexpr double fd_tolerance = 1e-6;
 }  // namespace

@@ -9,12 +9,14 @@
 #include "seacable/waves/airy_waves.hpp"
 #include "seacable/waves/jonswap.hpp"
 #include "seacable/waves/random_sea.hpp"
+#include "waves_test_support.hpp"
 
 using namespace seacable::waves;
 
+using seacable::testing::g;
+using seacable::testing::spread_sea;
 namespace {
 
-constexpr double g = 9.81;
 // Each term differs from the plain one by a few ulp of its size, plus the rounding of the phase psi, which
 // the two compute in a different order: a few ulp of |psi| (1e-11 rad at 3 h and w = 3 rad/s, 1e-9 rad at
 // 2e6 s). Relative to the sum of |terms|: 1e-13 + 4 eps max |psi|.
@@ -62,14 +64,6 @@ Reference direct_sum(const WaveComponents& sea, const Eigen::Vector3d& p, double
   return r;
 }
 
-WaveComponents spread_sea(double depth, std::size_t components) {
-  Discretisation d;
-  d.components = components;
-  d.duration = 10800.0;
-  const RandomSea sea(std::make_shared<Jonswap>(4.0, 10.0, 3.3), Spreading(SpreadingKind::cos_2s, 4.0), 0.7,
-                      d, depth, g);
-  return sea.realise({3, 0, 1, 0});
-}
 
 }  // namespace
 

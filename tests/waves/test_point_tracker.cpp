@@ -13,22 +13,16 @@
 #include "seacable/waves/jonswap.hpp"
 #include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/sea_kinematics.hpp"
+#include "waves_test_support.hpp"
 
 using namespace seacable::waves;
 
+using seacable::testing::g;
+using seacable::testing::spread_sea;
 namespace {
 
-constexpr double g = 9.81;
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-WaveComponents spread_sea(double depth, std::size_t components) {
-  Discretisation d;
-  d.components = components;
-  d.duration = 10800.0;
-  const RandomSea sea(std::make_shared<Jonswap>(4.0, 10.0, 3.3), Spreading(SpreadingKind::cos_2s, 4.0), 0.7,
-                      d, depth, g);
-  return sea.realise({3, 0, 1, 0});
-}
 
 /// A node of a cable in waves at time t: `kind` 0 heaves across the mean surface (and above the crests) at
 /// the top of the line, 1 drifts 0.02 m/s and heaves 3 m at 60 m depth, 2 jumps 7 m sideways every 999

@@ -15,13 +15,14 @@
 #include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/sampled_kinematics.hpp"
 #include "seacable/waves/sea_kinematics.hpp"
+#include "waves_test_support.hpp"
 
 using Catch::Matchers::WithinRel;
 using namespace seacable::waves;
 
+using seacable::testing::g;
 namespace {
 
-constexpr double g = 9.81;
 
 WaveComponents jonswap_sea(double depth, double duration) {
   Discretisation d;

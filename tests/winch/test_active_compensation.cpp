@@ -143,7 +143,7 @@ TEST_CASE("Riccati solution: residual and the scalar closed form", "[winch][lqr]
       a5.transpose() * m + m * a5 - m * b5 * r5.inverse() * b5.transpose() * m + q5;
   CHECK(residual.norm() <= 1e-9 * m.norm());
   const Eigen::MatrixXd closed = a5 - b5 * winch::lqr_gain(a5, b5, q5, r5);
-  const Eigen::VectorXcd poles = test::eigenvalues(closed);
+  const Eigen::VectorXcd poles = testing::eigenvalues(closed);
   for (Eigen::Index i = 0; i < poles.size(); ++i)
     CHECK(poles[i].real() < 0.0);
 }

@@ -8,9 +8,11 @@
 #include "seacable/cable/simulation.hpp"
 #include "seacable/model/check.hpp"
 #include "seacable/waves/water_kinematics.hpp"
+#include "winch_test_support.hpp"
 
 using namespace seacable;
 
+using seacable::testing::run_in_still_water;
 namespace {
 
 /// 10 t payload (1 m^3, 2 t added mass, no drag) on 100 m of light wire (EA 1.57e7 N, 0.5 kg/m) from a
@@ -73,25 +75,16 @@ model::Model lift(bool passive, bool active) {
   return m;
 }
 
-cable::RunResult run(const model::Model& m) {
-  const auto findings = model::check(m);
-  INFO((findings.empty() ? std::string() : findings.front().key + ": " + findings.front().expected));
-  REQUIRE(findings.empty());
-  const waves::StillWater water;
-  auto r = cable::simulate(m, water);
-  REQUIRE(r.status == cable::RunStatus::ok);
-  return r;
-}
 
 }  // namespace
 
 TEST_CASE("passive plus active compensation: less residual heave than either alone",
           "[winch][compensator][slow]") {
-  const auto passive = run(lift(true, false));
-  const auto active = run(lift(false, true));
+  const auto passive = run_in_still_water(lift(true, false));
+  const auto active = run_in_still_water(lift(false, true));
   model::Model both_model = lift(true, true);
   both_model.simulation.heave_reference = true;
-  const auto both = run(both_model);
+  const auto both = run_in_still_water(both_model);
   INFO("payload heave std: passive " << passive.metrics.payload_heave_std << " m, active "
                                      << active.metrics.payload_heave_std << " m, both "
                                      << both.metrics.payload_heave_std << " m; reduction factor "

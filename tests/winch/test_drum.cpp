@@ -9,11 +9,13 @@
 #include "seacable/model/check.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 #include "seacable/winch/drum.hpp"
+#include "winch_test_support.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace seacable;
 
+using seacable::testing::run_in_still_water;
 namespace {
 
 constexpr double rho = 1025.0;
@@ -63,13 +65,6 @@ model::Winch test_winch() {
           .max_speed = 2000.0};
 }
 
-cable::RunResult run(const model::Model& m) {
-  REQUIRE(model::check(m).empty());
-  const waves::StillWater water;
-  auto r = cable::simulate(m, water);
-  REQUIRE(r.status == cable::RunStatus::ok);
-  return r;
-}
 
 /// Least-squares fit of y = c0 + c1 t + c2 t^2 over the samples with t in [t0, t1]; returns c2.
 double quadratic_coefficient(const std::vector<double>& t, const std::vector<double>& y, double t0,
@@ -93,7 +88,7 @@ TEST_CASE("drum at full torque hauls a hanging load in as the drum equation says
   w.speed = -20.0;
   w.acceleration = 1000.0;
   const model::Model m = hanging_load(w, true);
-  const auto r = run(m);
+  const auto r = run_in_still_water(m);
   // Rigid-body reference (the line inextensible): (J / r^2 + M + Ma + m L) a = eta G tau_max / r - W, with
   // W the payload's wet weight (the wire is neutral in water). The line's axial mode rides on it and is
   // averaged out by a least-squares fit of L(t) over three of its periods.
@@ -118,7 +113,7 @@ TEST_CASE("drum speed and motor torque stay within their limits", "[winch]") {
   model::Model m = hanging_load(w, true);
   m.simulation.duration = 8.0;
   m.simulation.output_interval = 0.05;
-  const auto r = run(m);
+  const auto r = run_in_still_water(m);
   CHECK(r.metrics.winch_max_motor_torque <= w.max_torque * (1.0 + 1e-12));
   CHECK(r.metrics.winch_max_power <= *w.max_power * (1.0 + 1e-9));
   // The speed loop holds the drum at the speed limit once reached (within the loop's one-step lag).
@@ -136,7 +131,7 @@ TEST_CASE("trapezoidal payout profile stops at the final length", "[winch]") {
   model::Model m = hanging_load(w, false);
   m.simulation.duration = 30.0;
   m.simulation.output_interval = 0.1;
-  const auto r = run(m);
+  const auto r = run_in_still_water(m);
   // 20 m at 1 m/s with 5 s ramps take 25 s from t = 1 s; the brake then holds the drum.
   constexpr double stop_tolerance = 0.01;  // m: the last step's travel at the creeping end of the profile
   CHECK_THAT(r.series.line_length.back(), WithinAbs(120.0, stop_tolerance));
@@ -158,7 +153,7 @@ TEST_CASE("length control reaches and holds the target length", "[winch]") {
   model::Model m = hanging_load(w, false);
   m.simulation.duration = 20.0;
   m.simulation.output_interval = 0.1;
-  const auto r = run(m);
+  const auto r = run_in_still_water(m);
   CHECK_THAT(r.series.line_length.back(), WithinAbs(90.0, 0.01));
 }
 
@@ -181,12 +176,12 @@ TEST_CASE("constant-tension winch keeps the tension within its deadband in regul
 
   model::Model fixed = m;
   fixed.lines[0].winch.reset();
-  const auto reference = run(fixed);
+  const auto reference = run_in_still_water(fixed);
   const double set = reference.static_top_tension;
   const double deadband = 0.02 * set;
   m.lines[0].winch->tension = set;
   m.lines[0].winch->tension_deadband = deadband;
-  const auto r = run(m);
+  const auto r = run_in_still_water(m);
   INFO("fixed length: " << reference.metrics.top_tension_min << " .. " << reference.metrics.top_tension_max
                         << " N; winch: " << r.metrics.top_tension_min << " .. " << r.metrics.top_tension_max);
   CHECK(reference.metrics.top_tension_max - set > 2.0 * deadband);  // without the winch it leaves the band

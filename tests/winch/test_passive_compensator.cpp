@@ -10,11 +10,13 @@
 #include "seacable/model/check.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 #include "seacable/winch/passive_compensator.hpp"
+#include "winch_test_support.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace seacable;
 
+using seacable::testing::run_in_still_water;
 namespace {
 
 constexpr double payload_mass = 10000.0, payload_added_mass = 2000.0;
@@ -63,13 +65,6 @@ model::Model compensated_lift(double omega, double amplitude) {
   return m;
 }
 
-cable::RunResult run(const model::Model& m) {
-  REQUIRE(model::check(m).empty());
-  const waves::StillWater water;
-  auto r = cable::simulate(m, water);
-  REQUIRE(r.status == cable::RunStatus::ok);
-  return r;
-}
 
 /// Complex amplitude Y of y ~ Re(Y e^{i w t}) + c over the last `periods` periods of the record.
 std::complex<double> harmonic(const std::vector<double>& t, const Eigen::VectorXd& y, double omega,
@@ -117,7 +112,7 @@ TEST_CASE("passive compensator: payload over crane-tip heave matches the two-deg
     const Eigen::Vector2cd rhs((k + i * omega * c.damping) * amplitude, 0.0);
     const std::complex<double> expected = (a.partialPivLu().solve(rhs))[1] / amplitude;
 
-    const auto r = run(compensated_lift(omega, amplitude));
+    const auto r = run_in_still_water(compensated_lift(omega, amplitude));
     const Eigen::VectorXd z = r.series.payload_position.col(2);
     const std::complex<double> tip = std::complex<double>(0.0, -amplitude);  // A sin(w t) = Re(-i A e^{iwt})
     const std::complex<double> measured = harmonic(r.series.time, z, omega, 5) / tip;
@@ -153,9 +148,9 @@ TEST_CASE("passive compensator: exceeding the stroke hits the end stops with a t
   model::Model m = compensated_lift(2.0 * std::numbers::pi / 6.0, 0.2);
   m.simulation.duration = 60.0;
   m.simulation.output_interval = 0.1;
-  const auto free_run = run(m);
+  const auto free_run = run_in_still_water(m);
   m.compensator->stroke = 1.6;  // the static stroke is 1.34 m: 0.26 m left to the bottom stop
-  const auto limited = run(m);
+  const auto limited = run_in_still_water(m);
   INFO("stroke used " << free_run.metrics.compensator_stroke_used << " m, then "
                       << limited.metrics.compensator_stroke_used << " m; top tension max "
                       << free_run.metrics.top_tension_max << " N, then " << limited.metrics.top_tension_max);
