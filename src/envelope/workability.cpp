@@ -62,11 +62,22 @@ double limit_for_heading(const Envelope& e, std::span<const CellLimit> cells, st
 
 double workability(const Envelope& e, std::span<const CellLimit> cells, std::int64_t design,
                    const ScatterDiagram& scatter) {
+  // A limit is a level of the search: Hs written as that level counts as inside.
+  constexpr double level = 1e-9;
   double total = 0.0, workable = 0.0;
-  for (const auto& r : scatter.rows) {
-    total += r.probability;
-    // A limit is a level of the search: Hs written as that level counts as inside.
-    if (r.hs <= limit_at(e, cells, design, scatter.heading_index, r.tp) + 1e-9) workable += r.probability;
+  if (scatter.heading_distribution.empty()) {
+    for (const auto& r : scatter.rows) {
+      total += r.probability;
+      if (r.hs <= limit_at(e, cells, design, scatter.heading_index, r.tp) + level) workable += r.probability;
+    }
+  } else {
+    // Heading independent of (Hs, Tp): P(Hs, Tp, heading) = P(Hs, Tp) x P(heading).
+    for (const auto& h : scatter.heading_distribution)
+      for (const auto& r : scatter.rows) {
+        const double p = h.probability * r.probability;
+        total += p;
+        if (r.hs <= limit_for_heading(e, cells, design, h.heading, r.tp) + level) workable += p;
+      }
   }
   return total > 0 ? workable / total : statistics_detail::nan;
 }

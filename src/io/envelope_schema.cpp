@@ -71,6 +71,14 @@ TableSchema<WorkabilityInput> workability_schema() {
       .default_text("the envelope's first heading")
       .doc("The wave heading of the scatter diagram: one of the envelope's heading_deg")
       .example("90.0");
+  s.key("heading_distribution", &WorkabilityInput::heading_distribution)
+      .at_least(-360)
+      .doc(
+          "The site's wave headings with their probabilities, rows [heading_deg, probability] (normalised), "
+          "taken independent of Hs and Tp: the scatter is then the all-heading diagram and each pair counts "
+          "with P(row) x P(heading) at the limit for that heading (between two envelope headings the "
+          "smaller of their limits); instead of heading_deg")
+      .example("[[0.0, 0.2], [45.0, 0.5], [90.0, 0.3]]");
   s.key("hindcast", &WorkabilityInput::hindcast)
       .doc(
           "A series of sea states (CSV: time,hs,tp,direction_deg; relative to this file) for weather windows")
@@ -88,8 +96,59 @@ TableSchema<WorkabilityInput> workability_schema() {
   return s;
 }
 
+TableSchema<AlphaRowInput> alpha_row_schema() {
+  TableSchema<AlphaRowInput> s(
+      "One row of the alpha factor table: the reference periods it holds for, and alpha per Hs band.");
+  s.key("below_hours", &AlphaRowInput::below_hours)
+      .required()
+      .greater_than(0)
+      .unit("h")
+      .doc("The row holds for a reference period T_R below this (and not below the previous row's)")
+      .example("12.0");
+  s.key("alpha", &AlphaRowInput::alpha)
+      .required()
+      .nonempty()
+      .greater_than(0)
+      .at_most(1)
+      .doc("alpha in each Hs band of hs_bands, one value per band")
+      .example("[0.68, 0.76, 0.80]");
+  return s;
+}
+
+TableSchema<AlphaInput> alpha_schema(const TableSchema<AlphaRowInput>& rows) {
+  TableSchema<AlphaInput> s(
+      "DNV-ST-N001's alpha factor for a weather-restricted operation: the forecast limit OP_WF = alpha x "
+      "OP_LIM, OP_LIM the envelope's limiting Hs (the design limit), alpha read at the reference period "
+      "T_R = T_POP + T_C and at OP_LIM. The table is the user's (the standard's own cannot be shipped: use "
+      "the one for the operation's weather forecast level); docs/envelope.md, Alpha factor.");
+  s.key("operation_hours", &AlphaInput::operation_hours)
+      .required()
+      .greater_than(0)
+      .unit("h")
+      .doc("The planned operation period T_POP")
+      .example("6.0");
+  s.key("contingency_hours", &AlphaInput::contingency_hours)
+      .at_least(0)
+      .unit("h")
+      .default_text("operation_hours (T_R = 2 T_POP)")
+      .doc("The contingency time T_C")
+      .example("3.0");
+  s.key("hs_bands", &AlphaInput::hs_bands)
+      .required()
+      .nonempty()
+      .at_least(0)
+      .unit("m")
+      .doc(
+          "Lower ends of the table's Hs bands, increasing: band j holds from hs_bands[j] to the next; an Hs "
+          "below the first takes the first band")
+      .example("[1.0, 2.0, 4.0]");
+  s.array("rows", &AlphaInput::rows, rows, 1);
+  return s;
+}
+
 TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput>& criteria,
-                                                const TableSchema<WorkabilityInput>& workability) {
+                                                const TableSchema<WorkabilityInput>& workability,
+                                                const TableSchema<AlphaInput>& alpha) {
   TableSchema<EnvelopeTable> s(
       "An operability envelope, searched by `seacable envelope`: for every design variant, wave heading "
       "and peak period, the largest Hs on the levels hs_range[0] + k hs_step at which every criterion "
@@ -130,13 +189,16 @@ TableSchema<EnvelopeTable> make_envelope_schema(const TableSchema<CriterionInput
       .example("40");
   s.array("criteria", &EnvelopeTable::criteria, criteria, 1);
   s.optional_table("workability", &EnvelopeTable::workability, workability);
+  s.optional_table("alpha", &EnvelopeTable::alpha, alpha);
   return s;
 }
 
 struct EnvelopeSchemas {
   TableSchema<CriterionInput> criterion = criterion_schema();
   TableSchema<WorkabilityInput> workability = workability_schema();
-  TableSchema<EnvelopeTable> envelope = make_envelope_schema(criterion, workability);
+  TableSchema<AlphaRowInput> alpha_row = alpha_row_schema();
+  TableSchema<AlphaInput> alpha = alpha_schema(alpha_row);
+  TableSchema<EnvelopeTable> envelope = make_envelope_schema(criterion, workability, alpha);
 };
 
 }  // namespace

@@ -23,11 +23,24 @@ struct CriterionInput {
 };
 
 struct WorkabilityInput {
-  std::vector<std::array<double, 3>> scatter;  ///< [hs m, tp s, probability]
-  std::optional<double> heading;               ///< rad
-  std::string hindcast;                        ///< CSV file, relative to the study file
+  std::vector<std::array<double, 3>> scatter;               ///< [hs m, tp s, probability]
+  std::optional<double> heading;                            ///< rad
+  std::vector<std::array<double, 2>> heading_distribution;  ///< [heading deg, probability]
+  std::string hindcast;                                     ///< CSV file, relative to the study file
   double operation_hours = 0.0;
   double contingency_hours = 0.0;
+};
+
+struct AlphaRowInput {
+  double below_hours = 0.0;  ///< h: the row holds for T_R below this
+  std::vector<double> alpha;
+};
+
+struct AlphaInput {
+  double operation_hours = 0.0;
+  std::optional<double> contingency_hours;  ///< h; default: operation_hours
+  std::vector<double> hs_bands;             ///< m
+  std::vector<AlphaRowInput> rows;
 };
 
 struct EnvelopeTable {
@@ -39,6 +52,7 @@ struct EnvelopeTable {
   std::int64_t max_realisations = 32;
   std::vector<CriterionInput> criteria;
   std::optional<WorkabilityInput> workability;
+  std::optional<AlphaInput> alpha;
 };
 
 /// Every key of [envelope]; built once, on first use.

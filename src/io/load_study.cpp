@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <unordered_map>
 
 #include "envelope_schema.hpp"
 #include "model_override.hpp"
 #include "model_reader.hpp"
+#include "seacable/envelope/alpha_factor.hpp"
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/io/hindcast_csv.hpp"
 #include "seacable/io/run_output.hpp"
@@ -174,6 +176,41 @@ std::vector<study::SeaState> make_sea_states(const detail::SeaStatesInput& in, c
   return out;
 }
 
+envelope::AlphaTable make_alpha_table(const detail::AlphaInput& in, StudyReader& reader) {
+  const std::string key = "envelope.alpha";
+  envelope::AlphaTable t;
+  t.operation = 3600.0 * in.operation_hours;
+  t.contingency = 3600.0 * in.contingency_hours.value_or(in.operation_hours);
+  t.hs_bands = in.hs_bands;
+  for (std::size_t j = 1; j < t.hs_bands.size(); ++j)
+    if (!(t.hs_bands[j] > t.hs_bands[j - 1]))
+      reader.error(detail::index_key(key + ".hs_bands", j), detail::number_text(t.hs_bands[j]),
+                   "expected Hs bands in increasing order");
+  for (std::size_t k = 0; k < in.rows.size(); ++k) {
+    const auto& row = in.rows[k];
+    const std::string row_key = detail::index_key(key + ".rows", k);
+    if (k > 0 && !(row.below_hours > in.rows[k - 1].below_hours))
+      reader.error(row_key + ".below_hours", detail::number_text(row.below_hours),
+                   "expected rows in increasing order of below_hours");
+    if (row.alpha.size() != t.hs_bands.size())
+      reader.error(row_key + ".alpha", "",
+                   "expected " + std::to_string(t.hs_bands.size()) + " values, one per Hs band of " + key +
+                       ".hs_bands, found " + std::to_string(row.alpha.size()));
+    t.reference_periods.push_back(3600.0 * row.below_hours);
+    t.alpha.push_back(row.alpha);
+  }
+  // DNV-ST-N001: an operation with T_R of 72 h or more is not weather-restricted; the table's last row
+  // says where this one ends. Beyond it no alpha applies, which is an input fault, not a NaN in a table.
+  if (!in.rows.empty() && !(envelope::reference_period(t) < t.reference_periods.back()))
+    reader.error(key + ".operation_hours", detail::number_text(in.operation_hours),
+                 "expected a reference period T_R = operation_hours + contingency_hours (" +
+                     detail::number_text(envelope::reference_period(t) / 3600.0) +
+                     " h) below the last row's below_hours (" +
+                     detail::number_text(in.rows.back().below_hours) +
+                     " h): the table gives no alpha for it");
+  return t;
+}
+
 envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::Model& base,
                                  const toml::table& root, const toml::table& table,
                                  const std::string& directory, StudyReader& reader) {
@@ -240,6 +277,20 @@ envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::M
                        "expected hs > 0, tp > 0, probability >= 0");
         scatter.rows.push_back({r[0], r[1], r[2]});
       }
+      if (w.heading && !w.heading_distribution.empty())
+        reader.error(key + ".heading_distribution", "",
+                     "expected either heading_deg or heading_distribution, not both");
+      double heading_total = 0.0;
+      for (std::size_t i = 0; i < w.heading_distribution.size(); ++i) {
+        const auto& [heading_deg, probability] = w.heading_distribution[i];
+        if (!(probability >= 0) || !(heading_deg <= 360))
+          reader.error(detail::index_key(key + ".heading_distribution", i), "",
+                       "expected [heading_deg in [-360, 360], probability >= 0]");
+        heading_total += probability;
+        scatter.heading_distribution.push_back({heading_deg * std::numbers::pi / 180.0, probability});
+      }
+      if (!w.heading_distribution.empty() && !(heading_total > 0))
+        reader.error(key + ".heading_distribution", "", "expected probabilities that sum to more than 0");
       if (const auto h = w.heading) {
         const auto at = std::find_if(e.headings.begin(), e.headings.end(),
                                      [&](double x) { return std::abs(x - *h) < 1e-9; });
@@ -273,6 +324,7 @@ envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::M
       e.hindcast = std::move(series);
     }
   }
+  if (in.alpha) e.alpha = make_alpha_table(*in.alpha, reader);
   return e;
 }
 

@@ -75,9 +75,10 @@ TEST_CASE("envelope: the Tp x heading table at the end and from info", "[cli][en
   const auto csv = run("info --csv '" + output + "'", scratch);
   CHECK(csv.status == 0);
   CHECK_THAT(csv.out,
-             Catch::StartsWith("cell,design,tp,heading_deg,limit_hs,last_pass,first_fail,governing"));
+             Catch::StartsWith(
+                 "cell,design,tp,heading_deg,limit_hs,last_pass,first_fail,alpha,forecast_hs,governing"));
   CHECK_THAT(csv.out,
-             Catch::Contains("\n0,0,10,90,4.25,4.25,4.5,\"payload_max_velocity mpm <= 2\",1,0,4,28\n"));
+             Catch::Contains("\n0,0,10,90,4.25,4.25,4.5,,,\"payload_max_velocity mpm <= 2\",1,0,4,28\n"));
 }
 
 namespace {

@@ -52,8 +52,26 @@ struct ScatterDiagram {
   struct Row {
     double hs = 0.0, tp = 0.0, probability = 0.0;  ///< m, s, 1
   };
+  /// One heading of the site's heading distribution and its probability.
+  struct HeadingShare {
+    double heading = 0.0, probability = 0.0;  ///< rad (any, not only the envelope's), 1
+  };
   std::vector<Row> rows{};
   std::size_t heading_index = 0;  ///< the envelope heading the sea comes from at the site
+  /// When not empty, the headings of the seas with their probabilities, taken independent of Hs and Tp
+  /// (the rows are the site's all-heading scatter diagram); heading_index is then not used.
+  std::vector<HeadingShare> heading_distribution{};
+};
+
+/// DNV-ST-N001's alpha factor as a user table (the standard's own cannot be shipped): the forecast
+/// limit OP_WF = alpha x OP_LIM, with OP_LIM the design limit (the envelope's limiting Hs) and alpha read
+/// at the operation's reference period T_R = T_POP + T_C and at OP_LIM (docs/envelope.md, Alpha factor).
+struct AlphaTable {
+  std::vector<double> reference_periods{};   ///< s, increasing: row k holds for T_R below periods[k]
+  std::vector<double> hs_bands{};            ///< m, increasing: column j holds from hs_bands[j] to the next
+  std::vector<std::vector<double>> alpha{};  ///< [row][column], each in (0, 1]
+  double operation = 0.0;                    ///< s: the planned operation period T_POP
+  double contingency = 0.0;                  ///< s: the contingency time T_C
 };
 
 /// A site's series of sea states, for weather windows of an operation.
@@ -75,6 +93,7 @@ struct Envelope {
   std::int64_t realisations_max = 32;        ///< at most, where a criterion's interval straddles its limit
   std::optional<ScatterDiagram> scatter{};   ///< workability: with a site's scatter diagram
   std::optional<HindcastSeries> hindcast{};  ///< weather windows: with a site's series
+  std::optional<AlphaTable> alpha{};         ///< forecast limits: with an alpha factor table
 };
 
 /// The Hs levels searched: hs_min + k hs_step up to hs_max, the last one hs_max itself.

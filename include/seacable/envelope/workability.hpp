@@ -23,7 +23,9 @@ namespace seacable::envelope {
                                        std::int64_t design, double heading, double tp);
 
 /// Sum of the probabilities of the scatter rows with Hs at most the limit at their Tp, over the sum of all
-/// of them: a share in [0, 1]; NaN when the probabilities sum to 0.
+/// of them: a share in [0, 1]; NaN when the probabilities sum to 0. With a heading distribution, the sum
+/// runs over (row, heading) pairs with probability P(row) x P(heading) and the limit for that heading
+/// (limit_for_heading); else every row is at the scatter's heading_index.
 [[nodiscard]] double workability(const Envelope& envelope, std::span<const CellLimit> cells,
                                  std::int64_t design, const ScatterDiagram& scatter);
 
