@@ -135,3 +135,82 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
     CHECK_THAT(rejection(text), Catch::Contains("expected at least 1 [[envelope.criteria]] table"));
   }
 }
+
+TEST_CASE("a heading distribution and an alpha table read as written", "[io][envelope]") {
+  const auto input =
+      io::parse_study(envelope_study() +
+                          "\n[envelope.workability]\nscatter = [[1.0, 10.0, 1.0]]\n"
+                          "heading_distribution = [[90.0, 0.75], [180.0, 0.25]]\n"
+                          "\n[envelope.alpha]\noperation_hours = 8.0\nhs_bands = [1.0, 2.0]\n"
+                          "[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.76]\n"
+                          "[[envelope.alpha.rows]]\nbelow_hours = 24.0\nalpha = [0.63, 0.71]\n",
+                      "env.toml");
+  const auto& e = *input.envelope;
+  REQUIRE(e.scatter);
+  REQUIRE(e.scatter->heading_distribution.size() == 2);
+  CHECK(e.scatter->heading_distribution[1].heading == Approx(3.14159265358979));
+  CHECK(e.scatter->heading_distribution[1].probability == 0.25);
+  REQUIRE(e.alpha);
+  CHECK(e.alpha->operation == 8 * 3600.0);
+  CHECK(e.alpha->contingency == 8 * 3600.0);  // T_C defaults to T_POP: T_R = 2 T_POP = 16 h
+  CHECK(e.alpha->reference_periods == std::vector<double>{12 * 3600.0, 24 * 3600.0});
+  CHECK(e.alpha->alpha[1] == std::vector<double>{0.63, 0.71});
+}
+
+TEST_CASE("heading distribution and alpha table faults are reported at their line and key",
+          "[io][envelope]") {
+  const std::string site = "\n[envelope.workability]\nscatter = [[1.0, 10.0, 1.0]]\n";
+  const std::string alpha = "\n[envelope.alpha]\noperation_hours = 4.0\ncontingency_hours = 2.0\n";
+  SECTION("a heading distribution with a negative probability") {
+    const auto text = envelope_study() + site + "heading_distribution = [[90.0, 0.5], [0.0, -0.5]]\n";
+    const auto m = rejection(text);
+    CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "heading_distribution")) +
+                                  ": envelope.workability.heading_distribution[1]"));
+    CHECK_THAT(m, Catch::Contains("probability >= 0"));
+  }
+  SECTION("both a heading and a heading distribution") {
+    const auto text = envelope_study() + site + "heading_deg = 90.0\nheading_distribution = [[90.0, 1.0]]\n";
+    CHECK_THAT(rejection(text),
+               Catch::Contains("env.toml:" + std::to_string(line_of(text, "heading_distribution")) +
+                               ": envelope.workability.heading_distribution: expected either "
+                               "heading_deg or heading_distribution, not both"));
+  }
+  SECTION("an alpha row with the wrong number of values") {
+    const auto text =
+        envelope_study() + alpha +
+        "hs_bands = [1.0, 2.0, 4.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.76]\n";
+    const auto m = rejection(text);
+    CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "alpha = [0.68")) +
+                                  ": envelope.alpha.rows[0].alpha"));
+    CHECK_THAT(m, Catch::Contains("expected 3 values, one per Hs band"));
+  }
+  SECTION("an alpha above 1") {
+    const auto text =
+        envelope_study() + alpha +
+        "hs_bands = [1.0, 2.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 1.2]\n";
+    const auto m = rejection(text);
+    CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "alpha = [0.68")) +
+                                  ": envelope.alpha.rows[0].alpha"));
+    CHECK_THAT(m, Catch::Contains("each in (0, 1]"));
+  }
+  SECTION("Hs bands out of order") {
+    const auto text =
+        envelope_study() + alpha +
+        "hs_bands = [2.0, 1.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.7]\n";
+    CHECK_THAT(rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_bands")) +
+                                                ": envelope.alpha.hs_bands[1] = 1: expected Hs bands in "
+                                                "increasing order"));
+  }
+  SECTION("a reference period beyond the table: not weather-restricted by it") {
+    const auto text = envelope_study() + alpha +
+                      "hs_bands = [1.0]\n[[envelope.alpha.rows]]\nbelow_hours = 6.0\nalpha = [0.68]\n";
+    const auto m = rejection(text);
+    CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "operation_hours")) +
+                                  ": envelope.alpha.operation_hours"));
+    CHECK_THAT(m, Catch::Contains("T_R = operation_hours + contingency_hours (6 h)"));
+  }
+  SECTION("an alpha table with no rows") {
+    CHECK_THAT(rejection(envelope_study() + alpha + "hs_bands = [1.0]\n"),
+               Catch::Contains("expected at least 1 [[envelope.alpha.rows]] table"));
+  }
+}
