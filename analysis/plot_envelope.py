@@ -12,12 +12,10 @@ import argparse
 import os
 import sys
 
+import figure_files  # this directory's shared figure saving; it selects the Agg backend first
 import h5py
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 
 def main() -> int:
@@ -56,11 +54,7 @@ def main() -> int:
         ax.set_ylim(0, hs_max * 1.05)
         ax.grid(True, alpha=0.3)
         ax.legend(title="wave heading")
-        path = os.path.join(args.output, f"limits_design{d}.png")
-        fig.tight_layout()
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        written.append(path)
+        figure_files.save(fig, args.output, f"limits_design{d}.png", written)
     for t, period in enumerate(tp):
         fig = plt.figure(figsize=(5, 5))
         ax = fig.add_subplot(projection="polar")
@@ -73,11 +67,7 @@ def main() -> int:
         ax.set_rmax(hs_max * 1.05)
         ax.set_title(f"limiting Hs [m] against wave heading, Tp {period:g} s")
         ax.legend(loc="lower right")
-        path = os.path.join(args.output, f"polar_tp{period:g}.png")
-        fig.tight_layout()
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        written.append(path)
+        figure_files.save(fig, args.output, f"polar_tp{period:g}.png", written)
     for path in written:
         print(path)
     return 0

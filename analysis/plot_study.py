@@ -14,12 +14,10 @@ import argparse
 import os
 import sys
 
+import figure_files  # this directory's shared figure saving; it selects the Agg backend first
 import h5py
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 
 def main() -> int:
@@ -50,11 +48,7 @@ def main() -> int:
         ax.set_ylabel(args.metric)
         ax.grid(True, alpha=0.3)
         ax.legend()
-        path = os.path.join(args.output, f"cases_{args.metric}.png")
-        fig.tight_layout()
-        fig.savefig(path, dpi=100)
-        plt.close(fig)
-        written.append(path)
+        figure_files.save(fig, args.output, f"cases_{args.metric}.png", written)
 
         rows = runs[args.case * realisations:(args.case + 1) * realisations]
         x = np.sort(rows[args.metric][rows["status"] == 1])
@@ -70,11 +64,7 @@ def main() -> int:
             ax.set_ylabel(args.metric)
             ax.grid(True, alpha=0.3)
             ax.legend()
-            path = os.path.join(args.output, f"gumbel_case{args.case}_{args.metric}.png")
-            fig.tight_layout()
-            fig.savefig(path, dpi=100)
-            plt.close(fig)
-            written.append(path)
+            figure_files.save(fig, args.output, f"gumbel_case{args.case}_{args.metric}.png", written)
 
         if "time_series" in study:
             for name, run in study["time_series"].items():
@@ -85,11 +75,7 @@ def main() -> int:
                 ax.set_ylabel("top tension [kN]")
                 ax.set_title(name)
                 ax.grid(True, alpha=0.3)
-                path = os.path.join(args.output, f"series_{name.replace('_', '')}.png")
-                fig.tight_layout()
-                fig.savefig(path, dpi=100)
-                plt.close(fig)
-                written.append(path)
+                figure_files.save(fig, args.output, f"series_{name.replace('_', '')}.png", written)
     for path in written:
         print(path)
     return 0
