@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Plot an operability envelope's results file: limiting Hs against Tp per heading, a polar chart per Tp.
+"""Plot an operability envelope's results file: limiting Hs against Tp per heading, a polar chart per Tp,
+workability by month.
 
 Usage: /usr/bin/python3 analysis/plot_envelope.py env.h5 -o DIR
 Writes DIR/limits_design<d>.png (limiting Hs against Tp, one line per heading, the interval
-[last passing, first failing Hs] as a band) and DIR/polar_tp<T>.png (limiting Hs against heading, one line
-per design variant) and prints the files written. Uses Debian's python3-h5py, -numpy and -matplotlib
+[last passing, first failing Hs] as a band, and with an alpha table the forecast limit OP_WF dashed),
+DIR/polar_tp<T>.png (limiting Hs against heading, one line per design variant) and, with a hindcast,
+DIR/windows_by_month.png (per month of the start, the share of start times with a weather window and the
+mean and P90 wait, one bar per design variant), and prints the files written. Uses Debian's python3-h5py, -numpy and -matplotlib
 (under /usr/bin/python3). Checks what it reads: one limit per cell, intervals one level wide or open.
 """
 import argparse
@@ -33,6 +36,8 @@ def main() -> int:
         designs = int(g.attrs["designs"])
         hs_max = float(g.attrs["hs_max"])
         limits = g["limits"][()]
+        windows = g["windows"][()] if "windows" in g else None
+        operation = float(g.attrs["operation"] + g.attrs["contingency"]) if windows is not None else 0.0
     if len(limits) != designs * len(tp) * len(headings):
         print(f"{args.results}: {len(limits)} limits, expected one per cell", file=sys.stderr)
         return 1
@@ -48,6 +53,9 @@ def main() -> int:
             rows = rows[np.argsort(limits["tp"][rows])]
             line, = ax.plot(limits["tp"][rows], limit[rows], marker="o", label=f"{heading:.0f} deg")
             ax.fill_between(limits["tp"][rows], limit[rows], fail[rows], color=line.get_color(), alpha=0.2)
+            if "forecast_hs" in limits.dtype.names and np.isfinite(limits["forecast_hs"][rows]).any():
+                ax.plot(limits["tp"][rows], limits["forecast_hs"][rows], linestyle="--", color=line.get_color(),
+                        label=f"{heading:.0f} deg, forecast OP_WF")
         ax.set_xlabel("Tp [s]")
         ax.set_ylabel("limiting Hs [m]")
         ax.set_title(f"operability envelope, design {d}")
@@ -68,9 +76,42 @@ def main() -> int:
         ax.set_title(f"limiting Hs [m] against wave heading, Tp {period:g} s")
         ax.legend(loc="lower right")
         figure_files.save(fig, args.output, f"polar_tp{period:g}.png", written)
+    if windows is not None:
+        plot_windows_by_month(windows, designs, operation, args.output, written)
     for path in written:
         print(path)
     return 0
+
+
+def plot_windows_by_month(windows, designs: int, needed: float, directory: str, written: list) -> None:
+    """Per month of the start: the share of start times with a window, and the mean (bar) and P90
+    (marker) wait, one bar per design variant side by side."""
+    names = ["Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"]
+    months = np.unique(windows["month"][windows["month"] > 0])
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    width = 0.8 / max(designs, 1)
+    x = np.arange(len(months))
+    for d in range(designs):
+        rows = [np.where((windows["design"] == d) & (windows["month"] == m))[0] for m in months]
+        share = np.array([100 * windows["share_with_window"][r[0]] if len(r) else np.nan for r in rows])
+        mean = np.array([windows["mean_wait"][r[0]] / 3600 if len(r) else np.nan for r in rows])
+        p90 = np.array([windows["p90_wait"][r[0]] / 3600 if len(r) else np.nan for r in rows])
+        at = x + (d - (designs - 1) / 2) * width
+        bars = top.bar(at, share, width, label=f"design {d}")
+        bottom.bar(at, mean, width, color=bars.patches[0].get_facecolor(), label=f"design {d}: mean")
+        bottom.plot(at, p90, "v", color=bars.patches[0].get_facecolor(), markeredgecolor="black",
+                    label=f"design {d}: P90")
+    top.set_ylabel("start times with a window [%]")
+    top.set_ylim(0, 100)
+    top.set_title(f"weather windows of {needed / 3600:g} h (operation + contingency) by month")
+    top.grid(True, axis="y", alpha=0.3)
+    top.legend()
+    bottom.set_ylabel("wait for a window [h]")
+    bottom.set_xticks(x, [names[m - 1] for m in months])
+    bottom.set_xlabel("month of the start")
+    bottom.grid(True, axis="y", alpha=0.3)
+    bottom.legend(fontsize="small")
+    figure_files.save(fig, directory, "windows_by_month.png", written)
 
 
 if __name__ == "__main__":

@@ -122,18 +122,20 @@ add_test(NAME analysis.plot_study_not_blank
 set_tests_properties(analysis.plot_study_not_blank PROPERTIES FIXTURES_REQUIRED study_plots LABELS analysis
                      PASS_REGULAR_EXPRESSION "images: ok")
 
-# The envelope plots, drawn from the shipped envelope study's results file, are written and not blank.
+# The envelope plots, drawn from the shipped envelope study's results file, are written and not blank (the
+# limits with their forecast limits, the polar charts, and the weather windows by month of its hindcast).
 if(NOT SEACABLE_SANITIZE)
   set(envelope_plots "${CMAKE_CURRENT_BINARY_DIR}/envelope_plots")
   add_test(NAME analysis.plot_envelope
            COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_envelope.py"
                    "${CMAKE_CURRENT_BINARY_DIR}/envelope_envelope_lift.h5" -o "${envelope_plots}")
   set_tests_properties(analysis.plot_envelope PROPERTIES LABELS analysis FIXTURES_REQUIRED envelope_envelope_lift
-                       FIXTURES_SETUP envelope_plots PASS_REGULAR_EXPRESSION "polar_tp10.png")
+                       FIXTURES_SETUP envelope_plots PASS_REGULAR_EXPRESSION "windows_by_month.png")
   add_test(NAME analysis.plot_envelope_not_blank
            COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
                    "${envelope_plots}/limits_design0.png" "${envelope_plots}/limits_design1.png"
-                   "${envelope_plots}/polar_tp7.png" "${envelope_plots}/polar_tp10.png")
+                   "${envelope_plots}/polar_tp7.png" "${envelope_plots}/polar_tp10.png"
+                   "${envelope_plots}/windows_by_month.png")
   set_tests_properties(analysis.plot_envelope_not_blank PROPERTIES LABELS analysis FIXTURES_REQUIRED envelope_plots
                        PASS_REGULAR_EXPRESSION "images: ok")
 endif()
