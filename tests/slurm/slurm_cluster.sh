@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The batch templates under a real, one-node Slurm (ctest label `slurm`): a 2-rank study against a serial
-# run, a job stopped by its time limit and continued by a resubmission, and a job array of slices merged,
-# each ending with tables identical to the serial run's.
+# run, a job stopped by its time limit and continued by a resubmission, a job array of slices merged, and
+# a 2-rank envelope search, each ending with tables identical to the serial run's.
 #
 #   slurm_cluster.sh SEACABLE_EXECUTABLE SOURCE_DIR
 #
@@ -24,11 +24,13 @@ skip() {
 # Without a program to run, a template stops at once, says where it looked, and exits 2 (checked outside
 # Slurm: it needs none).
 nowhere=$(mktemp -d)
-message=$(cd "$nowhere" && env -i PATH=/usr/bin:/bin SLURM_SUBMIT_DIR="$nowhere" bash "$src/slurm/run_study.sbatch" \
-  s.toml r.h5 2>&1) && status=0 || status=$?
+for template in run_study envelope; do
+  message=$(cd "$nowhere" && env -i PATH=/usr/bin:/bin SLURM_SUBMIT_DIR="$nowhere" \
+    bash "$src/slurm/$template.sbatch" s.toml r.h5 2>&1) && status=0 || status=$?
+  [[ $status -eq 2 && $message == *"no seacable program in $nowhere/build/ or on PATH"* ]] ||
+    { echo "FAIL: $template.sbatch with no program: status $status, '$message'"; rmdir "$nowhere"; exit 1; }
+done
 rmdir "$nowhere"
-[[ $status -eq 2 && $message == *"no seacable program in $nowhere/build/ or on PATH"* ]] ||
-  { echo "FAIL: run_study.sbatch with no program: status $status, '$message'"; exit 1; }
 echo "ok: a template with no program to run says so and exits 2"
 
 # --- Slurm, munge ----------------------------------------------------------------------------------------
@@ -153,7 +155,14 @@ study_variant() {  # study_variant DURATION REALISATIONS OUT
 }
 study_variant 600.0 8 study.toml
 study_variant 3600.0 60 long.toml
+# The small envelope test study (2 cells, 25 Hs levels, 4 to 8 realisations: about 60 runs of 100 s, a few
+# seconds on one core), its RAO path made absolute.
+sed -e "s#\.\./\.\./\.\./studies/data/#$src/studies/data/#" -e "s/^tp = \[10.0\]/tp = [8.0, 10.0]/" \
+  "$src/tests/data/good/envelope_small.toml" > envelope.toml
+grep -q "^tp = \[8.0, 10.0\]" envelope.toml && grep -q "rao_file = \"$src/" envelope.toml ||
+  { echo "FAIL: the envelope test study's tp or rao_file line changed; update this script"; exit 1; }
 "$exe" run study.toml -q --threads 1 -o serial.h5 > /dev/null
+"$exe" envelope envelope.toml -q --threads 1 -o envelope_serial.h5 > /dev/null
 # The long reference runs beside the first jobs, which mostly wait; it must be done before its comparison.
 "$exe" run long.toml -q --threads 1 -o long_serial.h5 > /dev/null &
 long_reference=$!
@@ -191,9 +200,17 @@ check "3 slice files" test -f sliced.slice-1-of-3.h5 -a -f sliced.slice-2-of-3.h
 "$exe" merge study.toml sliced.slice-*-of-3.h5 -q -o merged.h5 > /dev/null || true
 check "study_array.sbatch, 3 slices merged: tables identical to the serial run" same_tables serial.h5 merged.h5
 
+# 4. envelope.sbatch on 2 ranks x 1 thread: the search's rounds split over the ranks.
+sbatch --wait --quiet --nodes=1 --ntasks=2 --ntasks-per-node=2 --cpus-per-task=1 --time=10 \
+  --output="$D/log/envelope.log" "$src/slurm/envelope.sbatch" envelope.toml envelope_ranks.h5 || true
+check "envelope.sbatch, 2 ranks x 1 thread: /envelope tables identical to the serial search" \
+  "$python" "$src/tests/slurm/same_envelope.py" envelope_serial.h5 envelope_ranks.h5
+envelope_log() { grep -q "on 2 rank(s)" "$D/log/envelope.log" && grep -q "governing criterion" "$D/log/envelope.log"; }
+check "the envelope job ran 2 MPI ranks and printed its table" envelope_log
+
 if ((failures > 0)); then
   echo "$failures check(s) failed"
-  for f in "$D"/log/ranks.log "$D"/log/limit.log "$D"/log/resume.log "$D"/log/array-*.log; do
+  for f in "$D"/log/ranks.log "$D"/log/limit.log "$D"/log/resume.log "$D"/log/array-*.log "$D"/log/envelope.log; do
     echo "---- $f" && tail -n 20 "$f"
   done
   exit 1
