@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <csignal>
@@ -53,6 +54,23 @@ TEST_CASE("envelope: the plan on --dry-run, status 2 on bad input with nothing w
   CHECK_THAT(o.err, Catch::Contains("envelope.criteria[1].statistic"));
   CHECK_FALSE(fs::exists(scratch.path / "e.h5"));
   CHECK_FALSE(fs::exists(scratch.path / "e.h5.partial"));
+
+  // An alpha table whose rows end before the operation's reference period (4 h + 4 h): no alpha for it.
+  std::string alpha = text.str();
+  alpha.replace(alpha.find("../../../studies/data/"), 22,
+                std::string(SEACABLE_SOURCE_DIR) + "/studies/data/");
+  alpha +=
+      "\n[envelope.alpha]\noperation_hours = 4.0\nhs_bands = [1.0]\n[[envelope.alpha.rows]]\n"
+      "below_hours = 6.0\nalpha = [0.7]\n";
+  std::ofstream(scratch.path / "alpha.toml") << alpha;
+  const auto a = run("envelope '" + (scratch.path / "alpha.toml").string() + "' -o '" +
+                         (scratch.path / "e.h5").string() + "'",
+                     scratch);
+  CHECK(a.status == 2);
+  CHECK_THAT(a.err, Catch::Contains(
+                        "alpha.toml:" + std::to_string(std::count(alpha.begin(), alpha.end(), '\n') - 4) +
+                        ": envelope.alpha.operation_hours = 4: expected a reference period T_R"));
+  CHECK_FALSE(fs::exists(scratch.path / "e.h5"));
 }
 
 TEST_CASE("envelope: the Tp x heading table at the end and from info", "[cli][envelope][slow]") {
