@@ -25,6 +25,7 @@
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
 #include "stop_signal.hpp"
+#include "study_start.hpp"
 
 namespace seacable::cli {
 namespace {
@@ -66,18 +67,12 @@ void print_plan(const envelope::SearchSettings& s, double run_cost, int ranks, i
 }
 
 int run_envelope(const EnvelopeOptions& o, const Invocation& invocation) {
-  int argc = invocation.argc;
-  char** argv = invocation.argv;
-  const study::MpiSession mpi(argc, argv);
-  const bool lead = mpi.rank() == 0;
-  const auto start_time = io::utc_now_iso8601();
-  io::StudyInput input;
-  try {
-    input = io::load_study(o.file);
-  } catch (const io::InputError& e) {
-    if (lead) std::cerr << e.diagnostics().text();
-    return exit_input_error;
-  }
+  const StudyStart started(invocation, o.file, StudyStart::Ranks::mpi);
+  if (!started.input()) return exit_input_error;  // every rank read the same file and agrees
+  const auto& mpi = started.mpi();
+  const bool lead = started.lead();
+  const auto& start_time = started.start_time();
+  const io::StudyInput& input = *started.input();
   if (!input.envelope) {
     if (lead)
       std::cerr << o.file

@@ -10,6 +10,7 @@
 #include "seacable/io/results_error.hpp"
 #include "seacable/io/study_merge.hpp"
 #include "seacable/io/study_runs.hpp"
+#include "study_start.hpp"
 #include "study_summary.hpp"
 
 namespace seacable::cli {
@@ -23,21 +24,14 @@ struct MergeOptions {
 };
 
 int merge(const MergeOptions& o, const Invocation& invocation) {
-  io::StudyInput input;
-  try {
-    input = io::load_study(o.study);
-  } catch (const io::InputError& e) {
-    std::cerr << e.diagnostics().text();
-    return exit_input_error;
-  }
+  const StudyStart started(invocation, o.study, StudyStart::Ranks::serial);
+  if (!started.input()) return exit_input_error;
+  const io::StudyInput& input = *started.input();
   const study::Plan plan(input.study);
-  const io::Provenance provenance{input.path,
-                                  input.text,
-                                  io::join_command_line(invocation.argc, invocation.argv),
-                                  "",
-                                  io::utc_now_iso8601(),
-                                  1,
-                                  1};
+  const io::Provenance provenance{
+      input.path, input.text,           io::join_command_line(invocation.argc, invocation.argv),
+      "",         started.start_time(), 1,
+      1};
   std::optional<io::StudyResults> results;
   try {
     results.emplace(io::merge_slices(o.output, provenance, input, plan,

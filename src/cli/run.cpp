@@ -21,6 +21,7 @@
 #include "seacable/study/run_case.hpp"
 #include "seacable/study/slice.hpp"
 #include "stop_signal.hpp"
+#include "study_start.hpp"
 #include "study_summary.hpp"
 
 namespace seacable::cli {
@@ -78,19 +79,12 @@ class Progress {
 };
 
 int run_study(const RunOptions& o, const Invocation& invocation) {
-  int argc = invocation.argc;
-  char** argv = invocation.argv;
-  const study::MpiSession mpi(argc, argv);
-  const bool lead = mpi.rank() == 0;
-  const auto start_time = io::utc_now_iso8601();
-
-  io::StudyInput input;
-  try {
-    input = io::load_study(o.file);
-  } catch (const io::InputError& e) {
-    if (lead) std::cerr << e.diagnostics().text();
-    return exit_input_error;  // every rank read the same file and agrees
-  }
+  const StudyStart started(invocation, o.file, StudyStart::Ranks::mpi);
+  if (!started.input()) return exit_input_error;  // every rank read the same file and agrees
+  const auto& mpi = started.mpi();
+  const bool lead = started.lead();
+  const auto& start_time = started.start_time();
+  const io::StudyInput& input = *started.input();
   const study::Plan plan(input.study);
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
   const double run_cost = study::estimated_run_seconds(input.base);
