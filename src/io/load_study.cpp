@@ -176,6 +176,68 @@ std::vector<study::SeaState> make_sea_states(const detail::SeaStatesInput& in, c
   return out;
 }
 
+/// The site of [envelope.workability]: its scatter diagram (at a heading or over a heading distribution)
+/// and its hindcast series, into `e`, whose headings are known.
+void add_workability(const detail::WorkabilityInput& w, envelope::Envelope& e, const std::string& directory,
+                     StudyReader& reader) {
+  const std::string key = "envelope.workability";
+  if (w.scatter.empty() && w.hindcast.empty())
+    reader.error(key, "", "expected a scatter diagram, a hindcast series, or both");
+  if (!w.scatter.empty()) {
+    envelope::ScatterDiagram scatter;
+    for (std::size_t i = 0; i < w.scatter.size(); ++i) {
+      const auto& r = w.scatter[i];
+      if (!(r[0] > 0 && r[1] > 0 && r[2] >= 0))
+        reader.error(detail::index_key(key + ".scatter", i), "", "expected hs > 0, tp > 0, probability >= 0");
+      scatter.rows.push_back({r[0], r[1], r[2]});
+    }
+    if (w.heading && !w.heading_distribution.empty())
+      reader.error(key + ".heading_distribution", "",
+                   "expected either heading_deg or heading_distribution, not both");
+    double heading_total = 0.0;
+    for (std::size_t i = 0; i < w.heading_distribution.size(); ++i) {
+      const auto& [heading_deg, probability] = w.heading_distribution[i];
+      if (!(probability >= 0) || !(heading_deg <= 360))
+        reader.error(detail::index_key(key + ".heading_distribution", i), "",
+                     "expected [heading_deg in [-360, 360], probability >= 0]");
+      heading_total += probability;
+      scatter.heading_distribution.push_back({heading_deg * std::numbers::pi / 180.0, probability});
+    }
+    if (!w.heading_distribution.empty() && !(heading_total > 0))
+      reader.error(key + ".heading_distribution", "", "expected probabilities that sum to more than 0");
+    if (const auto h = w.heading) {
+      const auto at = std::find_if(e.headings.begin(), e.headings.end(),
+                                   [&](double x) { return std::abs(x - *h) < 1e-9; });
+      if (at == e.headings.end())
+        reader.error(key + ".heading_deg", detail::number_text(*h * 180.0 / 3.14159265358979323846),
+                     "expected one of the envelope's heading_deg");
+      else
+        scatter.heading_index = static_cast<std::size_t>(at - e.headings.begin());
+    }
+    e.scatter = std::move(scatter);
+  }
+  if (!w.hindcast.empty()) {
+    if (!(w.operation_hours > 0))
+      reader.error(key + ".operation_hours", "", "expected the operation's duration (> 0 h) with a hindcast");
+    envelope::HindcastSeries series;
+    series.file = w.hindcast;
+    series.operation = 3600.0 * w.operation_hours;
+    series.contingency = 3600.0 * w.contingency_hours;
+    try {
+      const auto records = read_hindcast_csv(std::filesystem::path(directory) / w.hindcast);
+      for (const auto& r : records) {
+        series.time.push_back(r.time), series.month.push_back(r.month);
+        series.hs.push_back(r.hs), series.tp.push_back(r.tp), series.heading.push_back(r.heading);
+      }
+      if (records.size() < 2)
+        reader.error(key + ".hindcast", "\"" + w.hindcast + "\"", "expected at least two records");
+    } catch (const std::exception& ex) {
+      reader.error(key + ".hindcast", "\"" + w.hindcast + "\"", ex.what());
+    }
+    e.hindcast = std::move(series);
+  }
+}
+
 envelope::AlphaTable make_alpha_table(const detail::AlphaInput& in, StudyReader& reader) {
   const std::string key = "envelope.alpha";
   envelope::AlphaTable t;
@@ -263,67 +325,7 @@ envelope::Envelope make_envelope(const detail::EnvelopeTable& in, const model::M
         reader.error(key + ".of", "\"" + c.of + "\"", *error);
     e.criteria.push_back(out);
   }
-  if (in.workability) {
-    const auto& w = *in.workability;
-    const std::string key = "envelope.workability";
-    if (w.scatter.empty() && w.hindcast.empty())
-      reader.error(key, "", "expected a scatter diagram, a hindcast series, or both");
-    if (!w.scatter.empty()) {
-      envelope::ScatterDiagram scatter;
-      for (std::size_t i = 0; i < w.scatter.size(); ++i) {
-        const auto& r = w.scatter[i];
-        if (!(r[0] > 0 && r[1] > 0 && r[2] >= 0))
-          reader.error(detail::index_key(key + ".scatter", i), "",
-                       "expected hs > 0, tp > 0, probability >= 0");
-        scatter.rows.push_back({r[0], r[1], r[2]});
-      }
-      if (w.heading && !w.heading_distribution.empty())
-        reader.error(key + ".heading_distribution", "",
-                     "expected either heading_deg or heading_distribution, not both");
-      double heading_total = 0.0;
-      for (std::size_t i = 0; i < w.heading_distribution.size(); ++i) {
-        const auto& [heading_deg, probability] = w.heading_distribution[i];
-        if (!(probability >= 0) || !(heading_deg <= 360))
-          reader.error(detail::index_key(key + ".heading_distribution", i), "",
-                       "expected [heading_deg in [-360, 360], probability >= 0]");
-        heading_total += probability;
-        scatter.heading_distribution.push_back({heading_deg * std::numbers::pi / 180.0, probability});
-      }
-      if (!w.heading_distribution.empty() && !(heading_total > 0))
-        reader.error(key + ".heading_distribution", "", "expected probabilities that sum to more than 0");
-      if (const auto h = w.heading) {
-        const auto at = std::find_if(e.headings.begin(), e.headings.end(),
-                                     [&](double x) { return std::abs(x - *h) < 1e-9; });
-        if (at == e.headings.end())
-          reader.error(key + ".heading_deg", detail::number_text(*h * 180.0 / 3.14159265358979323846),
-                       "expected one of the envelope's heading_deg");
-        else
-          scatter.heading_index = static_cast<std::size_t>(at - e.headings.begin());
-      }
-      e.scatter = std::move(scatter);
-    }
-    if (!w.hindcast.empty()) {
-      if (!(w.operation_hours > 0))
-        reader.error(key + ".operation_hours", "",
-                     "expected the operation's duration (> 0 h) with a hindcast");
-      envelope::HindcastSeries series;
-      series.file = w.hindcast;
-      series.operation = 3600.0 * w.operation_hours;
-      series.contingency = 3600.0 * w.contingency_hours;
-      try {
-        const auto records = read_hindcast_csv(std::filesystem::path(directory) / w.hindcast);
-        for (const auto& r : records) {
-          series.time.push_back(r.time), series.month.push_back(r.month);
-          series.hs.push_back(r.hs), series.tp.push_back(r.tp), series.heading.push_back(r.heading);
-        }
-        if (records.size() < 2)
-          reader.error(key + ".hindcast", "\"" + w.hindcast + "\"", "expected at least two records");
-      } catch (const std::exception& ex) {
-        reader.error(key + ".hindcast", "\"" + w.hindcast + "\"", ex.what());
-      }
-      e.hindcast = std::move(series);
-    }
-  }
+  if (in.workability) add_workability(*in.workability, e, directory, reader);
   if (in.alpha) e.alpha = make_alpha_table(*in.alpha, reader);
   return e;
 }
