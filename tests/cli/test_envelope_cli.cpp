@@ -129,6 +129,47 @@ std::string table_of(const fs::path& file, const ScratchDirectory& scratch) {
 
 }  // namespace
 
+TEST_CASE("envelope: forecast limits, a heading distribution and the windows by month in the table",
+          "[cli][envelope]") {
+  ScratchDirectory scratch;
+  std::ifstream in(std::string(SEACABLE_TEST_DATA) + "/good/envelope_small.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string study = text.str();
+  const std::string shipped = std::string(SEACABLE_SOURCE_DIR) + "/studies/data/";
+  study.replace(study.find("../../../studies/data/"), 22, shipped);
+  study +=
+      "\n[envelope.workability]\nscatter = [[1.0, 10.0, 0.25], [4.25, 10.0, 0.25], [4.5, 10.0, 0.5]]\n"
+      "heading_distribution = [[90.0, 0.6], [0.0, 0.4]]\nhindcast = \"" +
+      shipped +
+      "hindcast_synthetic.csv\"\noperation_hours = 6.0\ncontingency_hours = 3.0\n"
+      "\n[envelope.alpha]\noperation_hours = 6.0\ncontingency_hours = 3.0\nhs_bands = [1.0, 2.0, 4.0]\n"
+      "[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.76, 0.80]\n";
+  std::ofstream(scratch.path / "site.toml") << study;
+  const auto output = (scratch.path / "env.h5").string();
+  const auto o = run(
+      "envelope '" + (scratch.path / "site.toml").string() + "' -q --threads 2 -o '" + output + "'", scratch);
+  REQUIRE(o.status == 0);
+  // The limit at Tp 10 s, 90 deg is 4.25 m (the table test above); T_R = 9 h and 4.25 m in the band
+  // above 4 m give alpha 0.80, so OP_WF = 3.40 m.
+  CHECK_THAT(o.out, Catch::Contains("4.25 c"));
+  CHECK_THAT(o.out, Catch::Contains("forecast limit OP_WF = alpha x OP_LIM [m] (DNV-ST-N001, T_R = 9 h"));
+  CHECK_THAT(o.out, Catch::Contains("3.40 (0.80)"));
+  // One envelope heading holds for every heading of the distribution (limit_for_heading): the rows at
+  // 1.0 and 4.25 m are inside, the one at 4.5 m is not, so 0.25 + 0.25 of the time by hand.
+  CHECK_THAT(o.out,
+             Catch::Contains("workable at the site (scatter diagram, 2 wave headings by their distribution): "
+                             "50.0 % of the time"));
+  // The synthetic hindcast runs from January to March: all start times first, then each month.
+  CHECK_THAT(o.out, Catch::Contains("weather windows by month of the start"));
+  CHECK_THAT(o.out, Catch::Contains("  month  starts  window %  mean h   P90 h"));
+  for (const char* month : {"\n    all ", "\n    Jan ", "\n    Feb ", "\n    Mar "})
+    CHECK_THAT(o.out, Catch::Contains(month));
+  CHECK_THAT(o.out, !Catch::Contains("\n    Apr "));
+  const auto csv = run("info --csv '" + output + "'", scratch);
+  CHECK_THAT(csv.out, Catch::Contains("\n0,0,10,90,4.25,4.25,4.5,0.8,3.4,\"payload_max_velocity mpm <= 2\""));
+}
+
 TEST_CASE("envelope: a search killed at any moment resumes to the same table", "[cli][envelope][slow]") {
   ScratchDirectory scratch;
   const auto study = slow_envelope(scratch.path);
