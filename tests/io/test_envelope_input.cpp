@@ -163,14 +163,14 @@ TEST_CASE("heading distribution and alpha table faults are reported at their lin
   const std::string alpha = "\n[envelope.alpha]\noperation_hours = 4.0\ncontingency_hours = 2.0\n";
   SECTION("a heading distribution with a negative probability") {
     const auto text = envelope_study() + site + "heading_distribution = [[90.0, 0.5], [0.0, -0.5]]\n";
-    const auto m = rejection(text);
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "heading_distribution")) +
                                   ": envelope.workability.heading_distribution[1]"));
     CHECK_THAT(m, Catch::Contains("probability >= 0"));
   }
   SECTION("both a heading and a heading distribution") {
     const auto text = envelope_study() + site + "heading_deg = 90.0\nheading_distribution = [[90.0, 1.0]]\n";
-    CHECK_THAT(rejection(text),
+    CHECK_THAT(envelope_rejection(text),
                Catch::Contains("env.toml:" + std::to_string(line_of(text, "heading_distribution")) +
                                ": envelope.workability.heading_distribution: expected either "
                                "heading_deg or heading_distribution, not both"));
@@ -179,7 +179,7 @@ TEST_CASE("heading distribution and alpha table faults are reported at their lin
     const auto text =
         envelope_study() + alpha +
         "hs_bands = [1.0, 2.0, 4.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.76]\n";
-    const auto m = rejection(text);
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "alpha = [0.68")) +
                                   ": envelope.alpha.rows[0].alpha"));
     CHECK_THAT(m, Catch::Contains("expected 3 values, one per Hs band"));
@@ -188,7 +188,7 @@ TEST_CASE("heading distribution and alpha table faults are reported at their lin
     const auto text =
         envelope_study() + alpha +
         "hs_bands = [1.0, 2.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 1.2]\n";
-    const auto m = rejection(text);
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "alpha = [0.68")) +
                                   ": envelope.alpha.rows[0].alpha"));
     CHECK_THAT(m, Catch::Contains("each in (0, 1]"));
@@ -197,20 +197,20 @@ TEST_CASE("heading distribution and alpha table faults are reported at their lin
     const auto text =
         envelope_study() + alpha +
         "hs_bands = [2.0, 1.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.7]\n";
-    CHECK_THAT(rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_bands")) +
+    CHECK_THAT(envelope_rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_bands")) +
                                                 ": envelope.alpha.hs_bands[1] = 1: expected Hs bands in "
                                                 "increasing order"));
   }
   SECTION("a reference period beyond the table: not weather-restricted by it") {
     const auto text = envelope_study() + alpha +
                       "hs_bands = [1.0]\n[[envelope.alpha.rows]]\nbelow_hours = 6.0\nalpha = [0.68]\n";
-    const auto m = rejection(text);
+    const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "operation_hours")) +
                                   ": envelope.alpha.operation_hours"));
     CHECK_THAT(m, Catch::Contains("T_R = operation_hours + contingency_hours (6 h)"));
   }
   SECTION("an alpha table with no rows") {
-    CHECK_THAT(rejection(envelope_study() + alpha + "hs_bands = [1.0]\n"),
+    CHECK_THAT(envelope_rejection(envelope_study() + alpha + "hs_bands = [1.0]\n"),
                Catch::Contains("expected at least 1 [[envelope.alpha.rows]] table"));
   }
 }
