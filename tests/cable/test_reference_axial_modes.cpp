@@ -32,8 +32,7 @@ std::vector<double> chain_frequencies(double length, double m, double ea, double
   }
   const Eigen::VectorXd d = mass.cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd A = d.asDiagonal() * K * d.asDiagonal();
-  const Eigen::VectorXd lambda =
-      seacable::testing::symmetric_eigenvalues(A);
+  const Eigen::VectorXd lambda = seacable::testing::symmetric_eigenvalues(A);
   std::vector<double> omega;
   for (int i = 0; i < count; ++i)
     omega.push_back(std::sqrt(lambda(i)));

@@ -22,8 +22,7 @@ TEST_CASE("string modes: the chain formula is the spectrum of the chain matrix",
     A(i, i) = 2.0 * tension / (l * node_mass);
     if (i + 1 < n_free) A(i, i + 1) = A(i + 1, i) = -tension / (l * node_mass);
   }
-  const Eigen::VectorXd lambda =
-      seacable::testing::symmetric_eigenvalues(A);
+  const Eigen::VectorXd lambda = seacable::testing::symmetric_eigenvalues(A);
   for (int n = 1; n <= n_free; ++n) {
     INFO("N " << segments << ", mode " << n);
     CHECK_THAT(seacable::reference::chain_frequency(n, segments, length, tension, m),

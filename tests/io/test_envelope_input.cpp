@@ -76,7 +76,8 @@ TEST_CASE("the small envelope reads as written", "[io][envelope]") {
 
 TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]") {
   SECTION("an unknown metric, with a suggestion") {
-    const auto text = edited_envelope("metric = \"payload_max_velocity\"", "metric = \"payload_max_velocty\"");
+    const auto text =
+        edited_envelope("metric = \"payload_max_velocity\"", "metric = \"payload_max_velocty\"");
     const auto m = envelope_rejection(text);
     CHECK_THAT(m, Catch::Contains("env.toml:" + std::to_string(line_of(text, "payload_max_velocty")) +
                                   ": envelope.criteria[2].metric"));
@@ -91,8 +92,9 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
   }
   SECTION("an unknown statistic") {
     const auto text = edited_envelope("statistic = \"percentile\"", "statistic = \"median\"");
-    CHECK_THAT(envelope_rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "\"median\"")) +
-                                                ": envelope.criteria[1].statistic"));
+    CHECK_THAT(envelope_rejection(text),
+               Catch::Contains("env.toml:" + std::to_string(line_of(text, "\"median\"")) +
+                               ": envelope.criteria[1].statistic"));
   }
   SECTION("a percentile without its level") {
     const auto m = envelope_rejection(edited_envelope("level = 10.0\n", ""));
@@ -101,8 +103,9 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
   }
   SECTION("an Hs range the wrong way round") {
     const auto text = edited_envelope("hs_range = [0.5, 6.5]", "hs_range = [6.5, 0.5]");
-    CHECK_THAT(envelope_rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_range")) +
-                                                ": envelope.hs_range"));
+    CHECK_THAT(
+        envelope_rejection(text),
+        Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_range")) + ": envelope.hs_range"));
   }
   SECTION("fewer maximum realisations than first ones") {
     const auto text = edited_envelope("max_realisations = 8", "max_realisations = 3");
@@ -124,7 +127,8 @@ TEST_CASE("envelope faults are reported at their line and key", "[io][envelope]"
     CHECK_THAT(m, Catch::Contains("expected one of the envelope's heading_deg"));
   }
   SECTION("a hindcast without the operation's duration, and one that cannot be read") {
-    const auto m = envelope_rejection(envelope_study() + "\n[envelope.workability]\nhindcast = \"nowhere.csv\"\n");
+    const auto m =
+        envelope_rejection(envelope_study() + "\n[envelope.workability]\nhindcast = \"nowhere.csv\"\n");
     CHECK_THAT(m, Catch::Contains("envelope.workability.operation_hours"));
     CHECK_THAT(m, Catch::Contains("envelope.workability.hindcast = \"nowhere.csv\""));
     CHECK_THAT(m, Catch::Contains("cannot read the hindcast file"));
@@ -197,9 +201,10 @@ TEST_CASE("heading distribution and alpha table faults are reported at their lin
     const auto text =
         envelope_study() + alpha +
         "hs_bands = [2.0, 1.0]\n[[envelope.alpha.rows]]\nbelow_hours = 12.0\nalpha = [0.68, 0.7]\n";
-    CHECK_THAT(envelope_rejection(text), Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_bands")) +
-                                                ": envelope.alpha.hs_bands[1] = 1: expected Hs bands in "
-                                                "increasing order"));
+    CHECK_THAT(envelope_rejection(text),
+               Catch::Contains("env.toml:" + std::to_string(line_of(text, "hs_bands")) +
+                               ": envelope.alpha.hs_bands[1] = 1: expected Hs bands in "
+                               "increasing order"));
   }
   SECTION("a reference period beyond the table: not weather-restricted by it") {
     const auto text = envelope_study() + alpha +

@@ -12,7 +12,8 @@ namespace seacable::testing {
 /// tridiagonalisation, then implicit symmetric QR; eigenvalues only).
 [[nodiscard]] Eigen::VectorXd symmetric_eigenvalues(const Eigen::MatrixXd& a);
 
-/// The eigenvalues of the real square matrix a, in no particular order (Eigen's EigenSolver: real Schur form).
+/// The eigenvalues of the real square matrix a, in no particular order (Eigen's EigenSolver: real Schur
+/// form).
 [[nodiscard]] Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& a);
 
 }  // namespace seacable::testing

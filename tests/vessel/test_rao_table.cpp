@@ -75,8 +75,10 @@ TEST_CASE("RAO interpolation: linear in frequency, periodic in heading, held at 
   const RaoTable t({1.0, 2.0}, {0.0, std::numbers::pi / 2}, {heave(1.0), heave(3.0), heave(5.0), heave(7.0)});
   CHECK_THAT(t.at(1.5, 0.0)[2].real(), WithinRel(2.0, 1e-14));
   CHECK_THAT(t.at(1.0, std::numbers::pi / 4)[2].real(), WithinRel(3.0, 1e-14));
-  CHECK_THAT(t.at(1.0, 225.0 * rad_per_degree)[2].real(), WithinRel(3.0, 1e-14));  // halfway from 90 on to 360 = 0
-  CHECK_THAT(t.at(1.0, -45.0 * rad_per_degree)[2].real(), WithinRel(5.0 / 3.0, 1e-14));  // -45 is 315, 5/6 of the way
+  CHECK_THAT(t.at(1.0, 225.0 * rad_per_degree)[2].real(),
+             WithinRel(3.0, 1e-14));  // halfway from 90 on to 360 = 0
+  CHECK_THAT(t.at(1.0, -45.0 * rad_per_degree)[2].real(),
+             WithinRel(5.0 / 3.0, 1e-14));  // -45 is 315, 5/6 of the way
   CHECK_THAT(t.at(0.2, 0.0)[2].real(), WithinRel(1.0, 1e-14));
   CHECK_THAT(t.at(9.0, std::numbers::pi / 2)[2].real(), WithinRel(7.0, 1e-14));
 }

@@ -11,7 +11,8 @@ using Catch::Matchers::WithinRel;
 using namespace seacable;
 
 TEST_CASE("power-law current: u0 at the surface, u0 (h/d)^(1/7) above the seabed, zero on it", "[waves]") {
-  model::Current c{.profile = model::CurrentProfile::power_law, .surface_speed = 1.0, .heading = std::numbers::pi / 2};
+  model::Current c{
+      .profile = model::CurrentProfile::power_law, .surface_speed = 1.0, .heading = std::numbers::pi / 2};
   const waves::CurrentField field(c, 100.0);
   CHECK_THAT(field.speed(0.0), WithinRel(1.0, 1e-15));
   CHECK_THAT(field.speed(-50.0), WithinRel(std::pow(0.5, 1.0 / 7.0), 1e-14));
@@ -23,7 +24,8 @@ TEST_CASE("power-law current: u0 at the surface, u0 (h/d)^(1/7) above the seabed
 }
 
 TEST_CASE("table current interpolates linearly in depth and holds its end values", "[waves]") {
-  model::Current c{.profile = model::CurrentProfile::table, .depths = {0, 50, 300}, .speeds = {1.0, 0.6, 0.1}};
+  model::Current c{
+      .profile = model::CurrentProfile::table, .depths = {0, 50, 300}, .speeds = {1.0, 0.6, 0.1}};
   const waves::CurrentField field(c, 300.0);
   CHECK_THAT(field.speed(-25.0), WithinRel(0.8, 1e-14));
   CHECK_THAT(field.speed(-175.0), WithinRel(0.35, 1e-14));

@@ -64,7 +64,6 @@ Reference direct_sum(const WaveComponents& sea, const Eigen::Vector3d& p, double
   return r;
 }
 
-
 }  // namespace
 
 TEST_CASE("vectorised kinematics equal the direct sum of the components", "[waves][kinematics]") {

@@ -23,7 +23,6 @@ namespace {
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-
 /// A node of a cable in waves at time t: `kind` 0 heaves across the mean surface (and above the crests) at
 /// the top of the line, 1 drifts 0.02 m/s and heaves 3 m at 60 m depth, 2 jumps 7 m sideways every 999
 /// steps (a regridded node) and moves 10 cm per step in between.

@@ -23,7 +23,6 @@ using namespace seacable::waves;
 using seacable::testing::g;
 namespace {
 
-
 WaveComponents jonswap_sea(double depth, double duration) {
   Discretisation d;
   d.components = 200;

@@ -75,7 +75,6 @@ model::Model lift(bool passive, bool active) {
   return m;
 }
 
-
 }  // namespace
 
 TEST_CASE("passive plus active compensation: less residual heave than either alone",

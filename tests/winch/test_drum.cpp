@@ -65,7 +65,6 @@ model::Winch test_winch() {
           .max_speed = 2000.0};
 }
 
-
 /// Least-squares fit of y = c0 + c1 t + c2 t^2 over the samples with t in [t0, t1]; returns c2.
 double quadratic_coefficient(const std::vector<double>& t, const std::vector<double>& y, double t0,
                              double t1) {

@@ -65,7 +65,6 @@ model::Model compensated_lift(double omega, double amplitude) {
   return m;
 }
 
-
 /// Complex amplitude Y of y ~ Re(Y e^{i w t}) + c over the last `periods` periods of the record.
 std::complex<double> harmonic(const std::vector<double>& t, const Eigen::VectorXd& y, double omega,
                               int periods) {
