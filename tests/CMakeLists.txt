@@ -17,6 +17,8 @@ set(SEACABLE_TEST_PCH_OWNER "")
 add_library(seacable_test_main OBJECT test_main.cpp support/dense_eigenvalues.cpp)
 target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen)
 seacable_target_options(seacable_test_main)
+# Two heavy files that nothing else waits on: compiled side by side, not one after the other in a batch.
+set_target_properties(seacable_test_main PROPERTIES UNITY_BUILD OFF)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
