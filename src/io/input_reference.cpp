@@ -4,6 +4,7 @@
 
 #include "envelope_schema.hpp"
 #include "model_schema.hpp"
+#include "optimize_schema.hpp"
 #include "seacable/io/load_model.hpp"
 #include "study_schema.hpp"
 
@@ -29,6 +30,7 @@ std::string input_reference_markdown() {
   detail::model_schema().document("", "file", sections);
   detail::study_schema().document("study", "optional table, study files only", sections);
   detail::envelope_schema().document("envelope", "optional table, study files only", sections);
+  detail::optimize_schema().document("optimize", "optional table, study files only", sections);
   std::ostringstream md;
   for (const auto& s : sections) {
     if (s.keys.empty()) continue;

@@ -10,6 +10,7 @@
 #include "envelope_schema.hpp"
 #include "model_override.hpp"
 #include "model_reader.hpp"
+#include "optimize_schema.hpp"
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/io/hindcast_csv.hpp"
 #include "seacable/io/run_output.hpp"
@@ -44,6 +45,12 @@ std::optional<double> CaseModels::number_at(std::span<const study::FactorValue> 
       return std::nullopt;
     }
   return detail::number_at(document, path, error);
+}
+
+CaseModels CaseModels::with_paths(const std::vector<std::string>& extra) const {
+  auto document = std::make_shared<Document>(*document_);
+  document->paths.insert(document->paths.end(), extra.begin(), extra.end());
+  return CaseModels(std::move(document));
 }
 
 std::vector<std::string> study_metric_names() {
@@ -299,6 +306,14 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
       diagnostics.add({file_name, detail::line_of(*node), "envelope", "", "expected a table [envelope]"});
     root.erase("envelope");
   }
+  std::optional<toml::table> optimize_table;
+  if (auto* node = root.get("optimize"); node != nullptr) {
+    if (auto* t = node->as_table())
+      optimize_table = std::move(*t);
+    else
+      diagnostics.add({file_name, detail::line_of(*node), "optimize", "", "expected a table [optimize]"});
+    root.erase("optimize");
+  }
 
   // The base model first: its faults are reported with the study's, in one pass.
   model::Model base;
@@ -322,6 +337,11 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
   if (envelope_table) {
     detail::envelope_schema().parse(*envelope_table, envelope_in, ctx, "envelope");
     lines.emplace("envelope", detail::line_of(*envelope_table));
+  }
+  detail::OptimizeTable optimize_in;
+  if (optimize_table) {
+    detail::optimize_schema().parse(*optimize_table, optimize_in, ctx, "optimize");
+    lines.emplace("optimize", detail::line_of(*optimize_table));
   }
   const bool study_keys_ok = diagnostics.size() == errors_before;
 
@@ -374,6 +394,12 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
     envelope = make_envelope(envelope_in, base, root, *envelope_table,
                              std::filesystem::path(file_name).parent_path().string(), reader);
   }
+  std::optional<optimize::Problem> optimize;
+  if (optimize_table && base_ok && study_keys_ok)
+    optimize = detail::make_optimize(
+        optimize_in, root,
+        [&](const std::string& k, const std::string& v, const std::string& m) { reader.error(k, v, m); },
+        [&](const std::string& k) { return reader.line(k); });
 
   auto document = std::make_shared<CaseModels::Document>();
   document->base = root;
@@ -426,7 +452,8 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
     }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
-  return {std::move(s), std::move(base), std::move(models), file_name, text, std::move(envelope)};
+  return {std::move(s), std::move(base),     std::move(models),  file_name,
+          text,         std::move(envelope), std::move(optimize)};
 }
 
 bool has_study_table(const std::string& text) {

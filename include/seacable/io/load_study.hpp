@@ -11,6 +11,7 @@
 
 #include "seacable/envelope/envelope.hpp"
 #include "seacable/model/model.hpp"
+#include "seacable/optimize/problem.hpp"
 #include "seacable/study/study.hpp"
 
 namespace seacable::io {
@@ -28,6 +29,9 @@ class CaseModels {
   /// with the reason in `error`.
   [[nodiscard]] std::optional<double> number_at(std::span<const study::FactorValue> values,
                                                 const std::string& path, std::string& error) const;
+  /// The same models with more key paths after the factors' (an optimisation's variables): model_for
+  /// then takes a value per factor, then one per extra path.
+  [[nodiscard]] CaseModels with_paths(const std::vector<std::string>& extra) const;
 
  private:
   std::shared_ptr<const Document> document_;
@@ -41,6 +45,8 @@ struct StudyInput {
   std::string text;  ///< the whole file (recorded in the results file)
   /// The [envelope] table, when the file has one (`seacable envelope` searches it).
   std::optional<envelope::Envelope> envelope;
+  /// The [optimize] table, when the file has one (`seacable optimize` runs it).
+  std::optional<optimize::Problem> optimize{};
 };
 
 /// Reads and checks a study file. Throws InputError listing every problem: of the model, of [study] (a
