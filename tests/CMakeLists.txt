@@ -74,6 +74,17 @@ foreach(study IN LISTS shipped_studies)
                COMMAND seacable_cli run "${study}" -q --threads 2 -o "${CMAKE_CURRENT_BINARY_DIR}/run_${name}.h5")
       set_tests_properties(studies.run.${name} PROPERTIES LABELS studies)
     endif()
+    # A study with an [optimize] is also optimised, and its results file read back by `info`.
+    string(FIND "${study_text}" "\n[optimize]" optimize_table)
+    if(optimize_table GREATER -1)
+      set(optimize_file "${CMAKE_CURRENT_BINARY_DIR}/optimize_${name}.h5")
+      add_test(NAME studies.optimize.${name}
+               COMMAND seacable_cli optimize "${study}" -q --threads 2 -o "${optimize_file}")
+      set_tests_properties(studies.optimize.${name} PROPERTIES LABELS studies FIXTURES_SETUP optimize_${name})
+      add_test(NAME studies.optimize_info.${name} COMMAND seacable_cli info "${optimize_file}")
+      set_tests_properties(studies.optimize_info.${name} PROPERTIES LABELS studies
+                           FIXTURES_REQUIRED optimize_${name} PASS_REGULAR_EXPRESSION "best overall")
+    endif()
     # A study with an [envelope] is also searched, and its results file read back by `info`.
     string(FIND "${study_text}" "\n[envelope]" envelope_table)
     if(envelope_table GREATER -1)
