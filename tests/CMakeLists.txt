@@ -195,4 +195,19 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
                          PASS_REGULAR_EXPRESSION
                          "mpi_envelope_check: ${ranks} ranks x ${threads} threads, 12 cells, .*: ok")
   endforeach()
+  # The optimiser: the same history on 1 x 1, 1 x 2, 2 x 1 and 3 x 1 as one process with one thread.
+  add_executable(mpi_optimize_check optimize/mpi_optimize_check.cpp)
+  target_link_libraries(mpi_optimize_check PRIVATE seacable MPI::MPI_CXX)
+  seacable_target_options(mpi_optimize_check)
+  foreach(layout IN ITEMS 1x1 1x2 2x1 3x1)
+    string(REPLACE "x" ";" parts "${layout}")
+    list(GET parts 0 ranks)
+    list(GET parts 1 threads)
+    add_test(NAME optimize.mpi_history_on_${ranks}_ranks_x_${threads}_threads
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                     $<TARGET_FILE:mpi_optimize_check> ${threads})
+    set_tests_properties(optimize.mpi_history_on_${ranks}_ranks_x_${threads}_threads PROPERTIES LABELS optimize
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                         PASS_REGULAR_EXPRESSION "mpi_optimize_check: ${ranks} ranks x ${threads} threads, .*: ok")
+  endforeach()
 endif()

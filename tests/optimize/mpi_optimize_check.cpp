@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// The optimiser under MPI (run with mpirun -np 1, 2 and 3 by ctest, threads per rank from argv): on every
+// rank the same history, bit for bit, as one process with one thread finds, and the quadratic's
+// constrained optimum. Exits 1 on any mismatch; prints what it checked.
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "analytic_problem.hpp"
+
+using namespace seacable;
+using namespace seacable::optimize;
+
+namespace {
+
+/// FNV-1a over every evaluated design and figure.
+std::uint64_t checksum(const Result& r) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto mix = [&h](const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i)
+      h = (h ^ p[i]) * 1099511628211ULL;
+  };
+  for (const auto* list : {&r.history, &r.validation})
+    for (const auto& e : *list) {
+      mix(e.x.data(), e.x.size() * sizeof(double));
+      mix(&e.objective, sizeof e.objective);
+      mix(e.constraints.data(), e.constraints.size() * sizeof(double));
+      mix(&e.start, sizeof e.start);
+      mix(&e.round, sizeof e.round);
+    }
+  mix(&r.best, sizeof r.best);
+  return h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  study::MpiSession mpi(argc, argv);
+  auto settings = testing::analytic_settings(true);
+  settings.problem.starts = 2;
+  settings.problem.stopping.max_evaluations = 200;
+  study::ExecutorOptions options;
+  options.threads = argc > 1 ? std::atoi(argv[1]) : 1;  // worker threads per rank
+  const auto result = run(mpi, settings, testing::quadratic_run, options);
+  int failures = 0;
+  const auto& best = result.history.at(static_cast<std::size_t>(result.best));
+  // The optimum of analytic_problem.hpp, to the 1e-4 of the Catch2 tests.
+  if (!(std::abs(best.x[0] - 0.5) < 1e-4 && std::abs(best.x[1] - 1.5) < 1e-4)) ++failures;
+  std::uint64_t mine = checksum(result), root = mine;
+  MPI_Bcast(&root, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  if (root != mine) ++failures;
+  if (mpi.rank() == 0) {
+    const study::MpiSession one;
+    study::ExecutorOptions single;
+    single.threads = 1;
+    if (checksum(run(one, settings, testing::quadratic_run, single)) != mine) ++failures;
+  }
+  int total = 0;
+  MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (mpi.rank() == 0)
+    std::printf("mpi_optimize_check: %d ranks x %d threads, %zu evaluations in %lld rounds, %lld runs: %s\n",
+                mpi.size(), options.threads, result.history.size(), static_cast<long long>(result.rounds),
+                static_cast<long long>(result.runs), total == 0 ? "ok" : "MISMATCH");
+  return total == 0 ? 0 : 1;
+}
