@@ -133,6 +133,22 @@ add_test(NAME analysis.plot_study_not_blank
 set_tests_properties(analysis.plot_study_not_blank PROPERTIES FIXTURES_REQUIRED study_plots LABELS analysis
                      PASS_REGULAR_EXPRESSION "images: ok")
 
+# The optimisation plots, drawn from the shipped compensator optimisation's results file: not blank.
+if(NOT SEACABLE_SANITIZE)
+  set(optimize_plots "${CMAKE_CURRENT_BINARY_DIR}/optimize_plots")
+  add_test(NAME analysis.plot_optimization
+           COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_optimization.py"
+                   "${CMAKE_CURRENT_BINARY_DIR}/optimize_optimize_compensator.h5" -o "${optimize_plots}")
+  set_tests_properties(analysis.plot_optimization PROPERTIES LABELS analysis
+                       FIXTURES_REQUIRED optimize_optimize_compensator FIXTURES_SETUP optimize_plots
+                       PASS_REGULAR_EXPRESSION "points.png")
+  add_test(NAME analysis.plot_optimization_not_blank
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                   "${optimize_plots}/history.png" "${optimize_plots}/points.png")
+  set_tests_properties(analysis.plot_optimization_not_blank PROPERTIES FIXTURES_REQUIRED optimize_plots
+                       LABELS analysis PASS_REGULAR_EXPRESSION "images: ok")
+endif()
+
 # The envelope plots, drawn from the shipped envelope study's results file, are written and not blank.
 if(NOT SEACABLE_SANITIZE)
   set(envelope_plots "${CMAKE_CURRENT_BINARY_DIR}/envelope_plots")
