@@ -44,6 +44,8 @@ std::vector<std::string> read_strings(const Object& object, std::string_view nam
   if (H5Tget_class(file_type.id()) != H5T_STRING) throw ResultsError(where + " is not a string");
   const auto n = static_cast<std::size_t>(element_count(attribute, where));
   std::vector<std::string> out;
+  // An empty list (a study without factors): HDF5 rejects a read into no buffer.
+  if (n == 0) return out;
   if (H5Tis_variable_str(file_type.id()) > 0) {
     const Handle type = detail::vlen_string_type(where);
     std::vector<char*> data(n, nullptr);
