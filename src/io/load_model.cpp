@@ -73,6 +73,7 @@ model::Model parse_model(std::string_view text, const std::string& file_name) {
   toml::table root = detail::parse_toml(text, file_name);
   root.erase("study");     // a study file's base model is a model file; its [study] is load_study's
   root.erase("envelope");  // and so is its [envelope]
+  root.erase("optimize");  // and its [optimize]
   return detail::parse_model_table(root, file_name);
 }
 
