@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// A physical optimum in closed form, through the whole path of `seacable optimize` (study file, schema,
+// model per design, statics and dynamics, metrics, statistics, NLopt): the largest buoy that keeps the
+// wire above it at a required tension, found as the design of least top tension.
+#include <catch2/catch.hpp>
+#include <numbers>
+
+#include "seacable/io/load_study.hpp"
+#include "seacable/io/optimize_runs.hpp"
+
+using namespace seacable;
+using Catch::Matchers::WithinRel;
+
+namespace {
+
+// 100 m of 47 mm wire (7.2 kg/m) hanging from a fixed top with a 2 t, 0.5 m^3 module at its end, in still
+// water; a 100 kg buoy of volume V clamped 40 m above the module. Minimise the top tension (which falls as
+// the buoy grows) with every segment's tension at least 5 kN: the constraint is active at the segment just
+// above the buoy.
+constexpr const char* study_text = R"(
+title = "buoy that unloads a hanging wire down to a required tension"
+[environment]
+water_depth = 500.0
+[[line_types]]
+name = "wire"
+diameter = 0.047
+mass_per_length = 7.2
+ea = 1.57e7
+mbl = 1.5e6
+axial_damping_ratio = 0.5
+[[points]]
+name = "top"
+kind = "fixed"
+position = [0.0, 0.0, 0.0]
+[[points]]
+name = "module"
+kind = "free"
+position = [0.0, 0.0, -100.0]
+mass = 2000.0
+volume = 0.5
+[[lines]]
+name = "wire"
+line_type = "wire"
+end_a = "module"
+end_b = "top"
+length = 100.0
+segments = 10
+[[buoys]]
+name = "buoy"
+line = "wire"
+arc_length = 40.0
+mass = 100.0
+volume = 1.0
+[simulation]
+duration = 4.0
+[study]
+name = "buoy sizing"
+realisations = 1
+[optimize]
+algorithm = "LN_COBYLA"
+max_evaluations = 60
+xtol_rel = 1e-6
+[[optimize.variables]]
+path = "buoys[buoy].volume"
+bounds = [0.2, 2.0]
+start = 0.5
+[optimize.objective]
+metric = "static_top_tension"
+statistic = "mean"
+[[optimize.constraints]]
+metric = "min_tension"
+statistic = "mean"
+require = "at_least"
+limit = 5000.0
+)";
+
+}  // namespace
+
+TEST_CASE("optimize: the buoy volume that unloads a hanging wire to its required tension", "[optimize]") {
+  const auto input = io::parse_study(study_text, "buoy_sizing.toml");
+  const study::Plan plan(input.study);
+  const auto settings = io::optimize_settings(input, plan);
+  const study::MpiSession one;
+  const auto r = optimize::run(one, settings, io::optimize_run_function(input, plan));
+  REQUIRE(r.best >= 0);
+  const auto& best = r.history[static_cast<std::size_t>(r.best)];
+  REQUIRE(best.feasible);
+  // Closed form. In still water the lumped-mass tension of segment j (from the module) at rest is the
+  // submerged weight below its midpoint: module + w s_mid (half of each end segment's weight lumped at its
+  // end node). The segment just above the buoy (the 5th, midpoint 45 m) carries module + 45 w - B, so the
+  // largest net buoyancy with every tension >= 5 kN is B = module + 45 w - 5000, B = (1025 V - 100) g.
+  const double g = 9.80665, rho = 1025.0;
+  const double w = (7.2 - rho * std::numbers::pi * 0.047 * 0.047 / 4) * g;  // N/m submerged
+  const double module = (2000.0 - rho * 0.5) * g;
+  const double buoyancy = module + 45.0 * w - 5000.0;
+  const double volume = (buoyancy / g + 100.0) / rho;
+  // Measured: within 1e-6 of it (the dynamic run from the static state stays at rest to solver precision;
+  // COBYLA stops at xtol_rel 1e-6). 1e-4 leaves that margin, well inside the issue's 0.5 %.
+  constexpr double tolerance = 1e-4;
+  CHECK_THAT(best.x[0], WithinRel(volume, tolerance));
+  CHECK_THAT(best.constraints[0], WithinRel(5000.0, tolerance));
+}
