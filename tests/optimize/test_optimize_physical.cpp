@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <numbers>
 
+#include "seacable/io/diagnostics.hpp"
 #include "seacable/io/load_study.hpp"
 #include "seacable/io/optimize_runs.hpp"
 
@@ -99,4 +100,43 @@ TEST_CASE("optimize: the buoy volume that unloads a hanging wire to its required
   constexpr double tolerance = 1e-4;
   CHECK_THAT(best.x[0], WithinRel(volume, tolerance));
   CHECK_THAT(best.constraints[0], WithinRel(5000.0, tolerance));
+}
+
+TEST_CASE("optimize: [optimize] faults are reported with their keys", "[optimize]") {
+  std::string text = study_text;
+  text.replace(text.find("bounds = [0.2, 2.0]"), 19, "bounds = [2.0, 0.2]");
+  text.replace(text.find("metric = \"min_tension\""), 22, "metric = \"min_tensoin\"");
+  text.replace(text.find("path = \"buoys[buoy].volume\""), 27, "path = \"buoys[buoy].volumes\"");
+  try {
+    (void)io::parse_study(text, "bad.toml");
+    FAIL("no InputError");
+  } catch (const io::InputError& e) {
+    const auto message = e.diagnostics().text();
+    CHECK_THAT(message,
+               Catch::Contains("optimize.variables[0].bounds") && Catch::Contains("lowest < highest"));
+    CHECK_THAT(message, Catch::Contains("optimize.constraints[0].metric") && Catch::Contains("min_tension"));
+    CHECK_THAT(message, Catch::Contains("optimize.variables[0].path"));
+  }
+}
+
+TEST_CASE("optimize: each design variant of the study is optimised on its own", "[optimize]") {
+  // Two buoy masses as the outer discrete cases: each has its own closed-form volume (as above).
+  std::string text = study_text;
+  const std::string factor = "\n[[study.factors]]\npath = \"buoys[buoy].mass\"\nvalues = [100.0, 300.0]\n";
+  text.insert(text.find("[optimize]"), factor);
+  const auto input = io::parse_study(text, "buoy_masses.toml");
+  const study::Plan plan(input.study);
+  const auto settings = io::optimize_settings(input, plan);
+  const study::MpiSession one;
+  const auto r = optimize::run(one, settings, io::optimize_run_function(input, plan));
+  REQUIRE(r.starts.size() == 2);
+  const double g = 9.80665, rho = 1025.0;
+  const double w = (7.2 - rho * std::numbers::pi * 0.047 * 0.047 / 4) * g;
+  const double buoyancy = (2000.0 - rho * 0.5) * g + 45.0 * w - 5000.0;
+  for (const auto& st : r.starts) {
+    const double mass = st.design == 0 ? 100.0 : 300.0;
+    REQUIRE(st.best >= 0);
+    CHECK_THAT(r.history[static_cast<std::size_t>(st.best)].x[0],
+               WithinRel((buoyancy / g + mass) / rho, 1e-4));
+  }
 }
