@@ -146,7 +146,7 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
   const auto history = g.open_row_table("history", evaluation_type()).read_all();
   const auto validation = g.open_row_table("validation", evaluation_type()).read_all();
   const auto starts = g.open_row_table("starts", start_type()).read_all();
-  const auto hx = g.open_row_matrix("history_x"), vx = g.open_row_matrix("validation_x");
+  const auto hx = g.open_row_matrix("history_x");
   const bool constrained = !constraints.empty();
   const auto best = g.int_attribute("best");
   out << "optimization \"" << g.string_attribute("name") << "\" (" << results.string()
@@ -188,7 +188,6 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
     line += e.feasible ? "  yes" : e.failed ? "  FAILED" : "  no";
     out << line << "\n";
   };
-  (void)vx;
   for (const auto& st : starts) {
     row(st, st.first, st.validation_first, "start");
     row(st, st.best, st.validation_best, "best ");
