@@ -22,11 +22,12 @@ using namespace cli_test;
 
 namespace {
 
-/// The shipped compensator optimisation made small: 30 s records, 4 evaluations per start.
+/// The shipped compensator optimisation made small: 20 s records after a 5 s ramp, 4 evaluations per start.
 fs::path small_study(const fs::path& directory, const std::string& extra_replace = "") {
   auto text = slurp(fs::path(SEACABLE_SOURCE_DIR) / "studies/optimize_compensator.toml");
-  text.replace(text.find("duration = 80.0"), 15, "duration = 30.0");
-  text.replace(text.find("max_evaluations = 8"), 19, "max_evaluations = 4");
+  text.replace(text.find("duration = 60.0"), 15, "duration = 20.0");
+  text.replace(text.find("ramp = 20.0"), 11, "ramp = 5.0");
+  text.replace(text.find("max_evaluations = 6"), 19, "max_evaluations = 4");
   text.replace(text.find("rao_file = \"data/"), 17,
                "rao_file = \"" + std::string(SEACABLE_SOURCE_DIR) + "/studies/data/");
   if (!extra_replace.empty()) text.replace(text.find("LN_COBYLA"), 9, extra_replace);
@@ -65,7 +66,7 @@ TEST_CASE("optimize: the plan on --dry-run, status 2 on bad input with nothing w
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("optimize: killed at any moment, it resumes to the same history; info prints the table",
+TEST_CASE("optimize: killed at any moment it resumes to the same history and info prints its table",
           "[cli][optimize][slow]") {
   ScratchDirectory scratch;
   const auto study = small_study(scratch.path);
