@@ -22,7 +22,7 @@ const Evaluation& best_of(const Result& r) {
 
 }  // namespace
 
-TEST_CASE("local algorithms find the quadratic's constrained optimum (0.5, 1.5)", "[optimize]") {
+TEST_CASE("local algorithms find the quadratic's constrained optimum (0.5, 1.5)", "[optimize][slow]") {
   const auto [algorithm, local] =
       GENERATE(table<std::string, std::string>({{"LN_COBYLA", ""}, {"AUGLAG", "LN_BOBYQA"}}));
   CAPTURE(algorithm, local);
@@ -60,7 +60,7 @@ TEST_CASE("unconstrained local algorithms find the quadratic's minimum (1, 2)", 
 // The global families within 1000 evaluations: on this function DIRECT-L, CRS2 and MLSL-LDS first come
 // within 1e-4 of the minimum after 711, 688 and 783 evaluations (measured), so 1000 leaves a margin.
 // ISRES, a stochastic ranking evolution strategy, needs tens of thousands and is left out.
-TEST_CASE("global algorithms find the multimodal function's global minimum", "[optimize]") {
+TEST_CASE("global algorithms find the multimodal function's global minimum", "[optimize][slow]") {
   const auto [algorithm, local, evaluations] = GENERATE(table<std::string, std::string, std::int64_t>(
       {{"GN_DIRECT_L", "", 1000}, {"GN_CRS2_LM", "", 1000}, {"GN_MLSL_LDS", "LN_BOBYQA", 1000}}));
   CAPTURE(algorithm, local);
