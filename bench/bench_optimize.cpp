@@ -49,13 +49,14 @@ int main(int argc, char** argv) {
   const double busy = static_cast<double>(busy_ns.load()) * 1e-9;
   std::printf("%s: %s, %lld start(s), %d thread(s)\n", file.c_str(), settings.problem.algorithm.c_str(),
               static_cast<long long>(settings.problem.starts), threads);
-  std::printf("| start | evaluations | to its best | outcome |\n|---|---|---|---|\n");
+  std::printf("| design | start | evaluations | to its best | outcome |\n|---|---|---|---|---|\n");
   for (const auto& st : r.starts) {
     std::int64_t to_best = 0;  // the best's rank among the start's own evaluations
     for (const auto& e : r.history)
       if (e.start == static_cast<std::int64_t>(&st - r.starts.data()) && e.index <= st.best) ++to_best;
-    std::printf("| %lld | %lld | %lld | %s |\n", static_cast<long long>(st.start),
-                static_cast<long long>(st.evaluations), static_cast<long long>(to_best), st.outcome.c_str());
+    std::printf("| %lld | %lld | %lld | %lld | %s |\n", static_cast<long long>(st.design),
+                static_cast<long long>(st.start), static_cast<long long>(st.evaluations),
+                static_cast<long long>(to_best), st.outcome.c_str());
   }
   std::printf(
       "\n| evaluations | rounds | runs | wall s | workers busy s | idle share "
