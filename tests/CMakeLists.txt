@@ -21,7 +21,7 @@ seacable_target_options(seacable_test_main)
 set_target_properties(seacable_test_main PROPERTIES UNITY_BUILD OFF)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
+foreach(module IN ITEMS model io waves vessel cable winch study envelope optimize cli)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp")
   if(NOT module_tests)
     continue()
@@ -79,6 +79,17 @@ foreach(study IN LISTS shipped_studies)
                COMMAND seacable_cli run "${study}" -q --threads 2 -o "${CMAKE_CURRENT_BINARY_DIR}/run_${name}.h5")
       set_tests_properties(studies.run.${name} PROPERTIES LABELS studies)
     endif()
+    # A study with an [optimize] is also optimised, and its results file read back by `info`.
+    string(FIND "${study_text}" "\n[optimize]" optimize_table)
+    if(optimize_table GREATER -1)
+      set(optimize_file "${CMAKE_CURRENT_BINARY_DIR}/optimize_${name}.h5")
+      add_test(NAME studies.optimize.${name}
+               COMMAND seacable_cli optimize "${study}" -q --threads 2 -o "${optimize_file}")
+      set_tests_properties(studies.optimize.${name} PROPERTIES LABELS studies FIXTURES_SETUP optimize_${name})
+      add_test(NAME studies.optimize_info.${name} COMMAND seacable_cli info "${optimize_file}")
+      set_tests_properties(studies.optimize_info.${name} PROPERTIES LABELS studies
+                           FIXTURES_REQUIRED optimize_${name} PASS_REGULAR_EXPRESSION "best overall")
+    endif()
     # A study with an [envelope] is also searched, and its results file read back by `info`.
     string(FIND "${study_text}" "\n[envelope]" envelope_table)
     if(envelope_table GREATER -1)
@@ -126,6 +137,22 @@ add_test(NAME analysis.plot_study_not_blank
                  "${study_plots}/series_run3.png")
 set_tests_properties(analysis.plot_study_not_blank PROPERTIES FIXTURES_REQUIRED study_plots LABELS analysis
                      PASS_REGULAR_EXPRESSION "images: ok")
+
+# The optimisation plots, drawn from the shipped compensator optimisation's results file: not blank.
+if(NOT SEACABLE_SANITIZE)
+  set(optimize_plots "${CMAKE_CURRENT_BINARY_DIR}/optimize_plots")
+  add_test(NAME analysis.plot_optimization
+           COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_optimization.py"
+                   "${CMAKE_CURRENT_BINARY_DIR}/optimize_optimize_compensator.h5" -o "${optimize_plots}")
+  set_tests_properties(analysis.plot_optimization PROPERTIES LABELS analysis
+                       FIXTURES_REQUIRED optimize_optimize_compensator FIXTURES_SETUP optimize_plots
+                       PASS_REGULAR_EXPRESSION "points.png")
+  add_test(NAME analysis.plot_optimization_not_blank
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                   "${optimize_plots}/history.png" "${optimize_plots}/points.png")
+  set_tests_properties(analysis.plot_optimization_not_blank PROPERTIES FIXTURES_REQUIRED optimize_plots
+                       LABELS analysis PASS_REGULAR_EXPRESSION "images: ok")
+endif()
 
 # The envelope plots, drawn from the shipped envelope study's results file, are written and not blank (the
 # limits with their forecast limits, the polar charts, and the weather windows by month of its hindcast).
@@ -190,5 +217,20 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
                          ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
                          PASS_REGULAR_EXPRESSION
                          "mpi_envelope_check: ${ranks} ranks x ${threads} threads, 12 cells, .*: ok")
+  endforeach()
+  # The optimiser: the same history on 1 x 1, 1 x 2, 2 x 1 and 3 x 1 as one process with one thread.
+  add_executable(mpi_optimize_check optimize/mpi_optimize_check.cpp)
+  target_link_libraries(mpi_optimize_check PRIVATE seacable MPI::MPI_CXX)
+  seacable_target_options(mpi_optimize_check)
+  foreach(layout IN ITEMS 1x1 1x2 2x1 3x1)
+    string(REPLACE "x" ";" parts "${layout}")
+    list(GET parts 0 ranks)
+    list(GET parts 1 threads)
+    add_test(NAME optimize.mpi_history_on_${ranks}_ranks_x_${threads}_threads
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                     $<TARGET_FILE:mpi_optimize_check> ${threads})
+    set_tests_properties(optimize.mpi_history_on_${ranks}_ranks_x_${threads}_threads PROPERTIES LABELS optimize
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                         PASS_REGULAR_EXPRESSION "mpi_optimize_check: ${ranks} ranks x ${threads} threads, .*: ok")
   endforeach()
 endif()
