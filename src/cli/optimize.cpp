@@ -23,6 +23,7 @@
 #include "seacable/study/parallel.hpp"
 #include "seacable/study/run_case.hpp"
 #include "stop_signal.hpp"
+#include "study_start.hpp"
 
 namespace seacable::cli {
 namespace {
@@ -58,18 +59,12 @@ void print_plan(const optimize::Settings& s, double run_cost, int ranks, int thr
 }
 
 int run_optimize(const OptimizeOptions& o, const Invocation& invocation) {
-  int argc = invocation.argc;
-  char** argv = invocation.argv;
-  const study::MpiSession mpi(argc, argv);
-  const bool lead = mpi.rank() == 0;
-  const auto start_time = io::utc_now_iso8601();
-  io::StudyInput input;
-  try {
-    input = io::load_study(o.file);
-  } catch (const io::InputError& e) {
-    if (lead) std::cerr << e.diagnostics().text();
-    return exit_input_error;
-  }
+  const StudyStart started(invocation, o.file, StudyStart::Ranks::mpi);
+  if (!started.input()) return exit_input_error;
+  const study::MpiSession& mpi = started.mpi();
+  const bool lead = started.lead();
+  const auto& start_time = started.start_time();
+  const io::StudyInput& input = *started.input();
   if (!input.optimize) {
     if (lead)
       std::cerr << o.file

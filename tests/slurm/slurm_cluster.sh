@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # The batch templates under a real, one-node Slurm (ctest label `slurm`): a 2-rank study against a serial
 # run, a job stopped by its time limit and continued by a resubmission, a job array of slices merged, and
-# a 2-rank envelope search, each ending with tables identical to the serial run's.
+# a 2-rank envelope search and a 2-rank optimisation, each ending with tables identical to the serial run's.
 #
 #   slurm_cluster.sh SEACABLE_EXECUTABLE SOURCE_DIR
 #
@@ -163,6 +163,8 @@ grep -q "^tp = \[8.0, 10.0\]" envelope.toml && grep -q "rao_file = \"$src/" enve
   { echo "FAIL: the envelope test study's tp or rao_file line changed; update this script"; exit 1; }
 "$exe" run study.toml -q --threads 1 -o serial.h5 > /dev/null
 "$exe" envelope envelope.toml -q --threads 1 -o envelope_serial.h5 > /dev/null
+# The shipped buoy optimisation (2 starts of COBYLA, runs of 0.03 s: a few seconds on one core).
+"$exe" optimize "$src/studies/optimize_buoys.toml" -q --threads 1 -o optimize_serial.h5 > /dev/null
 # The long reference runs beside the first jobs, which mostly wait; it must be done before its comparison.
 "$exe" run long.toml -q --threads 1 -o long_serial.h5 > /dev/null &
 long_reference=$!
@@ -204,13 +206,22 @@ check "study_array.sbatch, 3 slices merged: tables identical to the serial run" 
 sbatch --wait --quiet --nodes=1 --ntasks=2 --ntasks-per-node=2 --cpus-per-task=1 --time=10 \
   --output="$D/log/envelope.log" "$src/slurm/envelope.sbatch" envelope.toml envelope_ranks.h5 || true
 check "envelope.sbatch, 2 ranks x 1 thread: /envelope tables identical to the serial search" \
-  "$python" "$src/tests/slurm/same_envelope.py" envelope_serial.h5 envelope_ranks.h5
+  "$python" "$src/tests/slurm/same_group.py" envelope envelope_serial.h5 envelope_ranks.h5
 envelope_log() { grep -q "on 2 rank(s)" "$D/log/envelope.log" && grep -q "governing criterion" "$D/log/envelope.log"; }
 check "the envelope job ran 2 MPI ranks and printed its table" envelope_log
 
+# 5. optimize.sbatch on 2 ranks x 1 thread: every evaluation's runs split over the ranks.
+sbatch --wait --quiet --nodes=1 --ntasks=2 --ntasks-per-node=2 --cpus-per-task=1 --time=10 \
+  --output="$D/log/optimize.log" "$src/slurm/optimize.sbatch" "$src/studies/optimize_buoys.toml" \
+  optimize_ranks.h5 || true
+check "optimize.sbatch, 2 ranks x 1 thread: /optimization identical to the serial optimisation" \
+  "$python" "$src/tests/slurm/same_group.py" optimization optimize_serial.h5 optimize_ranks.h5
+check "the optimisation job ran 2 MPI ranks" grep -q "on 2 rank(s)" "$D/log/optimize.log"
+
 if ((failures > 0)); then
   echo "$failures check(s) failed"
-  for f in "$D"/log/ranks.log "$D"/log/limit.log "$D"/log/resume.log "$D"/log/array-*.log "$D"/log/envelope.log; do
+  for f in "$D"/log/ranks.log "$D"/log/limit.log "$D"/log/resume.log "$D"/log/array-*.log "$D"/log/envelope.log \
+    "$D"/log/optimize.log; do
     echo "---- $f" && tail -n 20 "$f"
   done
   exit 1
