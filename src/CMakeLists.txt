@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # One library target, seacable, that the CLI, the tests and the benchmarks link.
 # Sources are collected per module folder so that adding a file to a module needs no edit here.
-set(SEACABLE_MODULES model io waves vessel cable winch study envelope)
+set(SEACABLE_MODULES model io waves vessel cable winch frequency study envelope)
 set(seacable_sources "")
 foreach(module IN LISTS SEACABLE_MODULES)
   file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp")

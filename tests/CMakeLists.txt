@@ -17,7 +17,7 @@ add_library(seacable_test_main OBJECT test_main.cpp)
 target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(module IN ITEMS model io waves vessel cable winch study envelope cli)
+foreach(module IN ITEMS model io waves vessel cable winch frequency study envelope cli)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp")
   if(NOT module_tests)
     continue()

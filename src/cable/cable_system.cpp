@@ -315,7 +315,7 @@ void CableSystem::add_node_loads(bool tangent, Loads& out) {
       out.force.col(f) +=
           rho * volume *
           ((1.0 + s->ca_normal) * (pn * w.acceleration) + (1.0 + s->ca_tangential) * (pt * w.acceleration));
-      if (tangent)
+      if (tangent && drag_tangent_)
         out.damping.diagonal[static_cast<std::size_t>(f)] +=
             kn * quadratic_drag_tangent(vn, pn) + kt * quadratic_drag_tangent(vt, pt);
     }
@@ -329,7 +329,7 @@ void CableSystem::add_node_loads(bool tangent, Loads& out) {
         for (int k = 0; k < 3; ++k) {
           out.force(k, f) += node.body_drag[k] * std::abs(relative[k]) * relative[k] +
                              (rho * node.body_volume + node.body_added_mass[k]) * w.acceleration[k];
-          if (tangent)
+          if (tangent && drag_tangent_)
             out.damping.diagonal[static_cast<std::size_t>(f)](k, k) +=
                 2.0 * node.body_drag[k] * std::abs(relative[k]);
         }

@@ -37,6 +37,9 @@ class CableSystem {
 
   /// While true (statics), loads use the steady water only and nothing is cached.
   void set_static(bool value) noexcept { static_ = value; }
+  /// While false, the damping blocks leave out the tangent of the quadratic drag (of the line and of
+  /// bodies): the frequency domain replaces it by its equivalent linearisation at the response amplitude.
+  void set_drag_tangent(bool value) noexcept { drag_tangent_ = value; }
 
   [[nodiscard]] int free_count() const noexcept { return discretisation_.free_count(); }
   [[nodiscard]] const Discretisation& discretisation() const noexcept { return discretisation_; }
@@ -108,6 +111,7 @@ class CableSystem {
   const waves::WaterKinematics& water_;
   const waves::WaterKinematics* steady_;
   bool static_ = false;
+  bool drag_tangent_ = true;
   /// Water motion at each node, kept for the Newton iterations of one implicit step: they evaluate the
   /// loads at one time with positions that differ by the iteration's corrections (millimetres), and the
   /// wave kinematics, the costliest part of a run in waves, need not follow them.

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// Complex symmetric node-block systems A = K - omega^2 M + i omega C and their direct solution, one
+// factorisation per frequency: O(N) block LDL^T (no conjugation: A is symmetric, not Hermitian) where the
+// free nodes form a chain, Eigen's SparseLU where lines branch.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseLU>
+#include <complex>
+#include <memory>
+#include <vector>
+
+namespace seacable::frequency {
+
+using Complex = std::complex<double>;
+using Matrix3c = Eigen::Matrix3cd;
+using Matrix3Xc = Eigen::Matrix3Xcd;
+
+/// Diagonal blocks and one coupling block per edge (i < j) at row i, column j; the (j, i) block is its
+/// transpose (not its adjoint).
+struct ComplexBlockSystem {
+  std::vector<Matrix3c> diagonal;
+  std::vector<Matrix3c> coupling;
+  std::vector<std::pair<int, int>> edges;
+};
+
+class ComplexBlockSolver {
+ public:
+  ComplexBlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges);
+  /// Factorises and solves A x = rhs in place (3 x n, a column per node); throws std::runtime_error when
+  /// A is singular (undamped resonance at exactly omega).
+  void solve(const ComplexBlockSystem& a, Matrix3Xc& rhs);
+  [[nodiscard]] bool is_chain() const noexcept { return chain_; }
+
+ private:
+  void factorize_chain(const ComplexBlockSystem& a);
+  void solve_chain(Matrix3Xc& rhs) const;
+
+  int n_;
+  bool chain_ = true;
+  bool banded_ = false;
+  std::vector<int> edge_next_, edge_skip_;
+  std::vector<Matrix3c> lower_1_, lower_2_, inverse_pivot_;
+  std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<Complex>>> lu_;
+  Eigen::SparseMatrix<Complex> sparse_;
+};
+
+}  // namespace seacable::frequency

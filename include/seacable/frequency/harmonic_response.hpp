@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// Steady harmonic response of the linearised line to prescribed point motion at one frequency, with the
+// drag linearised to the response amplitude: complex node motion and segment tension amplitudes.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "seacable/frequency/complex_block_solver.hpp"
+#include "seacable/frequency/linear_model.hpp"
+
+namespace seacable::frequency {
+
+/// A prescribed point's motion Re{amplitude e^(i omega t)} about its static position [m, per global axis].
+struct PointExcitation {
+  int point = 0;  ///< model point index (a prescribed point)
+  Eigen::Vector3cd amplitude = Eigen::Vector3cd::Zero();
+};
+
+struct DragIteration {
+  double tolerance = 1e-6;  ///< -: converged when no term's damping changes by more than this (relative)
+  int max_iterations = 200;
+  double relaxation = 0.5;  ///< -: share of the new damping taken per iteration (damps the fixed point)
+};
+
+/// Complex amplitudes: x(t) = Re{X e^(i omega t)}.
+struct HarmonicResponse {
+  double omega = 0.0;
+  Matrix3Xc node_motion;     ///< m: every node of the discretisation (fixed: 0; prescribed: its motion)
+  Eigen::VectorXcd tension;  ///< N: effective tension of each segment
+  Complex top_tension{};     ///< N: the load cell at end B of the first line (as the time domain's)
+  std::vector<double> drag_damping;  ///< N s/m: the equivalent damping of each LinearModel::drag term
+  int iterations = 0;                ///< of the drag linearisation
+  bool converged = true;
+};
+
+/// The response at omega [rad/s] > 0 to the given point motions (points not listed stay still).
+class HarmonicSolver {
+ public:
+  explicit HarmonicSolver(const LinearModel& model);
+  [[nodiscard]] HarmonicResponse solve(double omega, const std::vector<PointExcitation>& excitation,
+                                       const DragIteration& iteration = {});
+  /// One linear solve with given drag damping per term (the stochastic iteration's step).
+  [[nodiscard]] HarmonicResponse solve_linear(double omega, const std::vector<PointExcitation>& excitation,
+                                              const std::vector<double>& drag_damping);
+  [[nodiscard]] const LinearModel& model() const noexcept { return model_; }
+
+ private:
+  const LinearModel& model_;
+  ComplexBlockSolver solver_;
+  ComplexBlockSystem a_;
+  int top_segment_ = -1;
+};
+
+/// The linearised load-cell tension at end B (or A) of `line` from the node motion and segment tensions.
+[[nodiscard]] Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b,
+                                            const Matrix3Xc& node_motion, const Eigen::VectorXcd& tension);
+
+}  // namespace seacable::frequency

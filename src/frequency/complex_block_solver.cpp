@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// Complex banded block LDL^T on chains (the real BlockSolver's elimination, cable/block_system.cpp, with
+// complex blocks), sparse LU elsewhere.
+#include "seacable/frequency/complex_block_solver.hpp"
+
+#include <Eigen/LU>
+#include <stdexcept>
+
+namespace seacable::frequency {
+
+ComplexBlockSolver::ComplexBlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges)
+    : n_(nodes),
+      edge_next_(static_cast<std::size_t>(nodes), -1),
+      edge_skip_(static_cast<std::size_t>(nodes), -1) {
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [i, j] = edges[e];
+    auto& slot = j == i + 1 ? edge_next_ : edge_skip_;
+    if ((j != i + 1 && j != i + 2) || slot[static_cast<std::size_t>(i)] != -1) {
+      chain_ = false;
+      break;
+    }
+    slot[static_cast<std::size_t>(i)] = static_cast<int>(e);
+    banded_ = banded_ || j == i + 2;
+  }
+  if (chain_) {
+    for (auto* m : {&lower_1_, &lower_2_, &inverse_pivot_})
+      m->assign(static_cast<std::size_t>(nodes), Matrix3c::Zero());
+    return;
+  }
+  std::vector<Eigen::Triplet<Complex>> pattern;
+  const auto block = [&](int r, int c) {
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q)
+        pattern.emplace_back(3 * r + p, 3 * c + q, Complex(1.0));
+  };
+  for (int i = 0; i < nodes; ++i)
+    block(i, i);
+  for (const auto& [i, j] : edges) {
+    block(i, j);
+    block(j, i);
+  }
+  sparse_.resize(3 * nodes, 3 * nodes);
+  sparse_.setFromTriplets(pattern.begin(), pattern.end());
+  lu_ = std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<Complex>>>();
+  lu_->analyzePattern(sparse_);
+}
+
+void ComplexBlockSolver::factorize_chain(const ComplexBlockSystem& a) {
+  // The recurrences of BlockSolver::factorize_chain with transposes (A symmetric): L_{i,i-2}, L_{i,i-1}, D_i.
+  for (int i = 0; i < n_; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    Matrix3c pivot = a.diagonal[u];
+    const int e2 = i >= 2 ? edge_skip_[u - 2] : -1;
+    const int e1 = i >= 1 ? edge_next_[u - 1] : -1;
+    Matrix3c g1 = e1 >= 0 ? Matrix3c(a.coupling[static_cast<std::size_t>(e1)].transpose()) : Matrix3c::Zero();
+    if (e2 >= 0) {
+      const Matrix3c c2 = a.coupling[static_cast<std::size_t>(e2)].transpose();
+      lower_2_[u].noalias() = c2 * inverse_pivot_[u - 2];
+      pivot.noalias() -= lower_2_[u] * c2.transpose();
+      g1.noalias() -= c2 * lower_1_[u - 1].transpose();
+    } else {
+      lower_2_[u].setZero();
+    }
+    if (i >= 1) {
+      lower_1_[u].noalias() = g1 * inverse_pivot_[u - 1];
+      pivot.noalias() -= lower_1_[u] * g1.transpose();
+    } else {
+      lower_1_[u].setZero();
+    }
+    const Eigen::FullPivLU<Matrix3c> lu(pivot);
+    if (!lu.isInvertible()) throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
+    inverse_pivot_[u] = lu.inverse();
+  }
+}
+
+void ComplexBlockSolver::solve_chain(Matrix3Xc& rhs) const {
+  for (int i = 1; i < n_; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    rhs.col(i).noalias() -= lower_1_[u] * rhs.col(i - 1);
+    if (banded_ && i >= 2) rhs.col(i).noalias() -= lower_2_[u] * rhs.col(i - 2);
+  }
+  for (int i = n_ - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    Eigen::Vector3cd z = inverse_pivot_[u] * rhs.col(i);
+    if (i + 1 < n_) z.noalias() -= lower_1_[u + 1].transpose() * rhs.col(i + 1);
+    if (banded_ && i + 2 < n_) z.noalias() -= lower_2_[u + 2].transpose() * rhs.col(i + 2);
+    rhs.col(i) = z;
+  }
+}
+
+void ComplexBlockSolver::solve(const ComplexBlockSystem& a, Matrix3Xc& rhs) {
+  if (chain_) {
+    factorize_chain(a);
+    solve_chain(rhs);
+    return;
+  }
+  sparse_.coeffs().setZero();
+  const auto add = [&](int r, int c, const Matrix3c& m) {
+    for (int q = 0; q < 3; ++q)
+      for (int p = 0; p < 3; ++p)
+        sparse_.coeffRef(3 * r + p, 3 * c + q) += m(p, q);
+  };
+  for (int i = 0; i < n_; ++i)
+    add(i, i, a.diagonal[static_cast<std::size_t>(i)]);
+  for (std::size_t e = 0; e < a.edges.size(); ++e) {
+    add(a.edges[e].first, a.edges[e].second, a.coupling[e]);
+    add(a.edges[e].second, a.edges[e].first, a.coupling[e].transpose());
+  }
+  lu_->factorize(sparse_);
+  if (lu_->info() != Eigen::Success)
+    throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
+  Eigen::Map<Eigen::VectorXcd> b(rhs.data(), 3 * n_);
+  const Eigen::VectorXcd x = lu_->solve(b);
+  b = x;
+}
+
+}  // namespace seacable::frequency

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+// One complex solve per drag iteration: (K - omega^2 M + i omega (C + C_drag)) X = f.
+#include "seacable/frequency/harmonic_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "seacable/frequency/drag_linearisation.hpp"
+
+namespace seacable::frequency {
+namespace {
+
+const Complex i_unit(0.0, 1.0);
+
+/// The wet half weight the lumping hangs on a segment's end node [N] (as CableSystem::end_tension).
+double half_weight(const cable::Discretisation& d, const cable::Segment& s, double za, double zb) {
+  const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
+  double wet = 1.0;
+  if (za > 0.0 && zb > 0.0)
+    wet = 0.0;
+  else if ((za > 0.0) != (zb > 0.0))
+    wet = (za < 0.0 ? -za : -zb) / std::abs(zb - za);
+  return 0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
+}
+
+}  // namespace
+
+Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b, const Matrix3Xc& node_motion,
+                              const Eigen::VectorXcd& tension) {
+  const auto& d = model.discretisation;
+  const auto& list = d.line_segments[static_cast<std::size_t>(line)];
+  const int si = end_b ? list.back() : list.front();
+  const cable::Segment& s = d.segments[static_cast<std::size_t>(si)];
+  const Eigen::Vector3d dr = model.positions.col(s.b) - model.positions.col(s.a);
+  const double l = dr.norm();
+  const Eigen::Vector3d t = dr / l;
+  const double t0 = model.statics.tension[si];
+  const double sign = end_b ? -1.0 : 1.0;
+  const Eigen::Vector3d pull =
+      sign * t0 * t -
+      half_weight(d, s, model.positions(2, s.a), model.positions(2, s.b)) * Eigen::Vector3d::UnitZ();
+  // d|p| = p^ . dp, dp = sign (dT t + T (I - t t^T) du / l): the tension's change and the segment's turn.
+  const Eigen::Vector3cd du = node_motion.col(s.b) - node_motion.col(s.a);
+  const Eigen::Vector3cd turn = (du - t * t.dot(du)) * (t0 / l);
+  const Eigen::Vector3cd dp = sign * (tension[si] * t.cast<Complex>() + turn);
+  return pull.normalized().cast<Complex>().dot(dp);  // dot() conjugates its left side, which is real
+}
+
+HarmonicSolver::HarmonicSolver(const LinearModel& model)
+    : model_(model), solver_(model.free_count(), model.stiffness.edges) {
+  const auto n = static_cast<std::size_t>(model.free_count());
+  a_.diagonal.assign(n, Matrix3c::Zero());
+  a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
+  a_.edges = model.stiffness.edges;
+}
+
+HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
+                                              const std::vector<double>& drag_damping) {
+  const LinearModel& lm = model_;
+  const int n = lm.free_count();
+  for (int f = 0; f < n; ++f) {
+    const auto u = static_cast<std::size_t>(f);
+    a_.diagonal[u] = (lm.stiffness.diagonal[u] - omega * omega * lm.mass[u]).cast<Complex>() +
+                     i_unit * omega * lm.damping.diagonal[u].cast<Complex>();
+  }
+  for (std::size_t e = 0; e < a_.coupling.size(); ++e)
+    a_.coupling[e] =
+        lm.stiffness.coupling[e].cast<Complex>() + i_unit * omega * lm.damping.coupling[e].cast<Complex>();
+  for (std::size_t j = 0; j < lm.drag.size(); ++j) {
+    const DragTerm& term = lm.drag[j];
+    a_.diagonal[static_cast<std::size_t>(term.free)] +=
+        (i_unit * omega * drag_damping[j]) * (term.direction * term.direction.transpose()).cast<Complex>();
+  }
+  HarmonicResponse r;
+  r.omega = omega;
+  r.drag_damping = drag_damping;
+  r.node_motion = Matrix3Xc::Zero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(3 * n);
+  for (const PointExcitation& x : excitation)
+    for (const PrescribedCoupling& pc : lm.prescribed) {
+      if (pc.point != x.point) continue;
+      rhs += pc.force.cast<Complex>() * x.amplitude +
+             (i_unit * omega) * (pc.damping.cast<Complex>() * x.amplitude);
+      r.node_motion.col(pc.node) = x.amplitude;
+    }
+  Matrix3Xc free_motion = Eigen::Map<Matrix3Xc>(rhs.data(), 3, n);
+  solver_.solve(a_, free_motion);
+  for (int f = 0; f < n; ++f)
+    r.node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]) = free_motion.col(f);
+
+  const auto& d = lm.discretisation;
+  r.tension.resize(static_cast<Eigen::Index>(d.segments.size()));
+  for (std::size_t si = 0; si < d.segments.size(); ++si) {
+    const cable::Segment& s = d.segments[si];
+    const Eigen::Vector3d dr = lm.positions.col(s.b) - lm.positions.col(s.a);
+    const Complex stretch =
+        (dr / dr.norm()).cast<Complex>().dot(r.node_motion.col(s.b) - r.node_motion.col(s.a));
+    const double stiffness = lm.segment_slope[si] / s.unstretched_length;
+    const double damping = lm.segment_slope[si] > 0.0 ? s.damping / s.unstretched_length : 0.0;
+    r.tension[static_cast<Eigen::Index>(si)] = (stiffness + i_unit * omega * damping) * stretch;
+  }
+  r.top_tension = end_tension_amplitude(lm, 0, true, r.node_motion, r.tension);
+  return r;
+}
+
+HarmonicResponse HarmonicSolver::solve(double omega, const std::vector<PointExcitation>& excitation,
+                                       const DragIteration& iteration) {
+  const LinearModel& lm = model_;
+  // First guess: every drag term moves at the largest prescribed velocity amplitude.
+  double speed = 0.0;
+  for (const auto& x : excitation)
+    speed = std::max(speed, omega * x.amplitude.norm());
+  std::vector<double> c(lm.drag.size());
+  for (std::size_t j = 0; j < c.size(); ++j)
+    c[j] = lm.drag[j].coefficient * harmonic_drag_damping(lm.drag[j].current, speed);
+  HarmonicResponse r = solve_linear(omega, excitation, c);
+  if (lm.drag.empty()) return r;
+  r.converged = false;
+  for (int it = 1; it <= iteration.max_iterations; ++it) {
+    double change = 0.0, scale = 0.0;
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const DragTerm& term = lm.drag[j];
+      const int node = lm.discretisation.free_nodes[static_cast<std::size_t>(term.free)];
+      // Still water apart from the current: the oscillating relative velocity is the node's own.
+      const double a = omega * std::abs(term.direction.cast<Complex>().dot(r.node_motion.col(node)));
+      const double target = term.coefficient * harmonic_drag_damping(term.current, a);
+      change = std::max(change, std::abs(target - c[j]));
+      scale = std::max(scale, target);
+      c[j] += iteration.relaxation * (target - c[j]);
+    }
+    r = solve_linear(omega, excitation, c);
+    r.iterations = it;
+    if (change <= iteration.tolerance * std::max(scale, 1e-300)) {
+      r.converged = true;
+      break;
+    }
+  }
+  return r;
+}
+
+}  // namespace seacable::frequency
