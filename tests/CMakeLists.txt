@@ -185,3 +185,26 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
                          "mpi_envelope_check: ${ranks} ranks x ${threads} threads, 12 cells, .*: ok")
   endforeach()
 endif()
+
+# Natural modes of the quickstart model: `seacable modes` writes them, `info` reads them back, and
+# analysis/plot_modes.py draws them (not blank).
+if(NOT SEACABLE_SANITIZE)
+  set(modes_file "${CMAKE_CURRENT_BINARY_DIR}/modes_quickstart.h5")
+  add_test(NAME analysis.write_modes
+           COMMAND seacable_cli modes "${PROJECT_SOURCE_DIR}/studies/quickstart.toml" -n 12 -o "${modes_file}")
+  set_tests_properties(analysis.write_modes PROPERTIES FIXTURES_SETUP modes_h5 LABELS analysis
+                       PASS_REGULAR_EXPRESSION "25 free nodes, 12 modes")
+  add_test(NAME analysis.modes_info COMMAND seacable_cli info "${modes_file}")
+  set_tests_properties(analysis.modes_info PROPERTIES FIXTURES_REQUIRED modes_h5 LABELS analysis
+                       PASS_REGULAR_EXPRESSION "12 natural modes of 25 free nodes")
+  set(modes_plots "${CMAKE_CURRENT_BINARY_DIR}/modes_plots")
+  add_test(NAME analysis.plot_modes
+           COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/analysis/plot_modes.py" "${modes_file}" -o "${modes_plots}")
+  set_tests_properties(analysis.plot_modes PROPERTIES FIXTURES_REQUIRED modes_h5 FIXTURES_SETUP modes_plots
+                       LABELS analysis PASS_REGULAR_EXPRESSION "mode_frequencies.png")
+  add_test(NAME analysis.plot_modes_not_blank
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/envelope/check_images.py"
+                   "${modes_plots}/mode_shapes.png" "${modes_plots}/mode_frequencies.png")
+  set_tests_properties(analysis.plot_modes_not_blank PROPERTIES FIXTURES_REQUIRED modes_plots LABELS analysis
+                       PASS_REGULAR_EXPRESSION "images: ok")
+endif()

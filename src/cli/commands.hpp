@@ -29,5 +29,6 @@ Action add_simulate(CLI::App& app, const Invocation& invocation);
 Action add_run(CLI::App& app, const Invocation& invocation);
 Action add_merge(CLI::App& app, const Invocation& invocation);
 Action add_envelope(CLI::App& app, const Invocation& invocation);
+Action add_modes(CLI::App& app, const Invocation& invocation);
 
 }  // namespace seacable::cli

@@ -14,6 +14,7 @@
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/io/envelope_results.hpp"
 #include "seacable/io/load_model.hpp"
+#include "seacable/io/modes_results.hpp"
 #include "seacable/io/results_file.hpp"
 #include "study_summary.hpp"
 
@@ -134,7 +135,9 @@ Action add_info(CLI::App& app, const Invocation& invocation) {
     }
     if (!options->file.empty() && is_study_results(options->file)) {
       try {
-        if (io::has_envelope(options->file))
+        if (io::has_modes(options->file))
+          io::print_modes_table(options->file, std::cout);
+        else if (io::has_envelope(options->file))
           options->csv ? io::write_envelope_csv(options->file, std::cout)
                        : io::print_envelope_table(options->file, std::cout);
         else if (options->csv)

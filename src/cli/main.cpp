@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   remember(add_run(app, invocation));
   remember(add_merge(app, invocation));
   remember(add_envelope(app, invocation));
+  remember(add_modes(app, invocation));
   remember(add_info(app, invocation));
   try {
     app.parse(argc, argv);

@@ -48,6 +48,7 @@ std::vector<Mode> natural_modes(const LinearModel& model, const ModeSelection& s
       break;
     }
     Mode mode;
+    mode.number = static_cast<int>(j) + 1;
     mode.omega = omega;
     const Eigen::VectorXd phi = solver.eigenvectors().col(j);  // phi^T M phi = 1
     mode.shape = Eigen::Map<const Eigen::Matrix3Xd>(phi.data(), 3, n);

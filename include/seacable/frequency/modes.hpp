@@ -11,6 +11,7 @@
 namespace seacable::frequency {
 
 struct Mode {
+  int number = 0;            ///< 1 for the lowest mode of the model, whatever the selection
   double omega = 0.0;        ///< rad/s
   Eigen::Matrix3Xd shape;    ///< m: free-node displacements, mass-normalised (phi^T M phi = 1 kg)
   double axial_share = 0.0;  ///< -: share of the modal kinetic energy along the nodes' mean tangents
