@@ -26,6 +26,16 @@ double half_weight(const cable::Discretisation& d, const cable::Segment& s, doub
 
 }  // namespace
 
+double static_end_tension(const LinearModel& model, int line, bool end_b) {
+  const auto& d = model.discretisation;
+  const auto& list = d.line_segments[static_cast<std::size_t>(line)];
+  const int si = end_b ? list.back() : list.front();
+  const cable::Segment& s = d.segments[static_cast<std::size_t>(si)];
+  const Eigen::Vector3d t = (model.positions.col(s.b) - model.positions.col(s.a)).normalized();
+  const double w = half_weight(d, s, model.positions(2, s.a), model.positions(2, s.b));
+  return ((end_b ? -1.0 : 1.0) * model.statics.tension[si] * t - w * Eigen::Vector3d::UnitZ()).norm();
+}
+
 Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b, const Matrix3Xc& node_motion,
                               const Eigen::VectorXcd& tension) {
   const auto& d = model.discretisation;

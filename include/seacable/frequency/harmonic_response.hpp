@@ -52,6 +52,9 @@ class HarmonicSolver {
   int top_segment_ = -1;
 };
 
+/// The static load-cell tension at end B (or A) of `line` [N], as CableSystem::end_tension measures it.
+[[nodiscard]] double static_end_tension(const LinearModel& model, int line, bool end_b);
+
 /// The linearised load-cell tension at end B (or A) of `line` from the node motion and segment tensions.
 [[nodiscard]] Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b,
                                             const Matrix3Xc& node_motion, const Eigen::VectorXcd& tension);

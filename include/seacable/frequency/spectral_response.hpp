@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Response of the linearised line to an irregular sea through a vessel's RAOs: the response spectra of the
+// top tension, the tension along the line and the payload motion, with the drag linearised stochastically
+// (Borgman) to the RMS relative velocity; sigma, Tz, the Rayleigh MPM over a duration, P(slack).
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "seacable/frequency/harmonic_response.hpp"
+#include "seacable/model/model.hpp"
+#include "seacable/waves/spectrum.hpp"
+
+namespace seacable::frequency {
+
+/// The complex motion of the excited point per metre of wave amplitude at omega [m/m].
+using PointTransfer = std::function<Eigen::Vector3cd(double omega)>;
+
+/// The transfer of the model's vessel point (model.vessel with an RAO file) for waves travelling towards
+/// `wave_heading` [rad], linear in the rotations: Rz(ship heading) (xi + theta x r). Relative file names
+/// from `base_directory`. Throws std::runtime_error for an unreadable RAO file.
+[[nodiscard]] PointTransfer vessel_point_transfer(const model::Model& model,
+                                                  const std::filesystem::path& base_directory,
+                                                  double wave_heading);
+
+struct SpectralOptions {
+  std::vector<double> omega{};   ///< rad/s ascending; empty: 256 points over the spectrum's band (1e-4 tails)
+  double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
+  DragIteration iteration{};
+};
+
+/// Statistics of one Gaussian response about its static value.
+struct ResponseStatistics {
+  double mean = 0.0;   ///< the static value
+  double sigma = 0.0;  ///< sqrt(m0)
+  double tz = 0.0;     ///< s: 2 pi sqrt(m0 / m2)
+  double mpm = 0.0;    ///< mean + sigma sqrt(2 ln(duration / tz)): the most probable maximum
+};
+
+struct SpectralResponse {
+  std::vector<double> omega;                    ///< rad/s
+  std::vector<double> wave_spectrum;            ///< m^2 s/rad
+  std::vector<double> top_tension_spectrum;     ///< N^2 s/rad
+  ResponseStatistics top_tension;               ///< N
+  Eigen::VectorXd tension_mean, tension_sigma;  ///< N: per segment
+  /// -: the largest over segments of P(T < 0) = Phi(-mean / sigma) at any instant (Gaussian tension)
+  double slack_probability = 0.0;
+  int payload_node = -1;                       ///< node of the payload (the heaviest free body), or -1
+  std::vector<double> payload_heave_spectrum;  ///< m^2 s/rad
+  Eigen::Vector3d payload_sigma = Eigen::Vector3d::Zero();  ///< m: per global axis
+  int iterations = 0;
+  bool converged = true;
+};
+
+/// The response to the sea of spectrum `spectrum` moving model point `point` by `transfer`.
+[[nodiscard]] SpectralResponse spectral_response(HarmonicSolver& solver, int point,
+                                                 const waves::Spectrum& spectrum,
+                                                 const PointTransfer& transfer,
+                                                 const SpectralOptions& options = {});
+
+/// Statistics of a response spectrum s on the grid omega (trapezoidal moments).
+[[nodiscard]] ResponseStatistics response_statistics(const std::vector<double>& omega,
+                                                     const std::vector<double>& s, double mean,
+                                                     double duration);
+
+}  // namespace seacable::frequency

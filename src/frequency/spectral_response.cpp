@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+// Response spectra by one harmonic solve per frequency, the drag linearised to the RMS relative velocity.
+#include "seacable/frequency/spectral_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "seacable/frequency/drag_linearisation.hpp"
+#include "seacable/vessel/rao_table.hpp"
+#include "seacable/waves/random_sea.hpp"
+
+namespace seacable::frequency {
+namespace {
+
+/// Trapezoidal weights of a grid.
+std::vector<double> weights(const std::vector<double>& x) {
+  std::vector<double> w(x.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < x.size(); ++k) {
+    const double h = 0.5 * (x[k + 1] - x[k]);
+    w[k] += h;
+    w[k + 1] += h;
+  }
+  return w;
+}
+
+}  // namespace
+
+PointTransfer vessel_point_transfer(const model::Model& model, const std::filesystem::path& base_directory,
+                                    double wave_heading) {
+  const model::Vessel& v = *model.vessel;
+  std::filesystem::path file = v.rao_file;
+  if (file.is_relative()) file = base_directory / file;
+  const auto rao = std::make_shared<vessel::RaoTable>(
+      vessel::read_rao_csv(file, v.rao_phase, v.rao_heading, v.rao_rotation_unit));
+  const double heading = v.heading;
+  const Eigen::Vector3d offset = v.point_offset;
+  return [rao, heading, offset, wave_heading](double omega) {
+    const vessel::Rao6 h = rao->at(omega, wave_heading - heading);
+    const Eigen::Vector3cd xi(h[0], h[1], h[2]), theta(h[3], h[4], h[5]);
+    // theta x r written out: Eigen's cross of complex vectors is not needed and its conventions vary.
+    const Eigen::Vector3cd local = xi + Eigen::Vector3cd(theta[1] * offset[2] - theta[2] * offset[1],
+                                                         theta[2] * offset[0] - theta[0] * offset[2],
+                                                         theta[0] * offset[1] - theta[1] * offset[0]);
+    const double c = std::cos(heading), s = std::sin(heading);
+    return Eigen::Vector3cd(c * local[0] - s * local[1], s * local[0] + c * local[1], local[2]);
+  };
+}
+
+ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& s,
+                                       double mean, double duration) {
+  const auto w = weights(omega);
+  double m0 = 0.0, m2 = 0.0;
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    m0 += w[k] * s[k];
+    m2 += w[k] * omega[k] * omega[k] * s[k];
+  }
+  ResponseStatistics r;
+  r.mean = mean;
+  r.sigma = std::sqrt(m0);
+  r.tz = m2 > 0.0 ? 2.0 * std::numbers::pi * std::sqrt(m0 / m2) : 0.0;
+  // Rayleigh peaks: the most probable largest of N = duration / Tz is sigma sqrt(2 ln N) above the mean.
+  const double n = r.tz > 0.0 ? duration / r.tz : 1.0;
+  r.mpm = mean + r.sigma * std::sqrt(2.0 * std::log(std::max(n, 1.0)));
+  return r;
+}
+
+SpectralResponse spectral_response(HarmonicSolver& solver, int point, const waves::Spectrum& spectrum,
+                                   const PointTransfer& transfer, const SpectralOptions& options) {
+  const LinearModel& lm = solver.model();
+  SpectralResponse out;
+  out.omega = options.omega;
+  if (out.omega.empty()) {
+    const auto [lo, hi] = waves::energy_band(spectrum, 1e-4);
+    constexpr int n = 256;
+    for (int k = 0; k < n; ++k)
+      out.omega.push_back(lo + (hi - lo) * k / (n - 1));
+  }
+  const std::size_t nw = out.omega.size();
+  const auto w = weights(out.omega);
+  out.wave_spectrum.resize(nw);
+  std::vector<PointExcitation> excitation(nw);
+  for (std::size_t k = 0; k < nw; ++k) {
+    out.wave_spectrum[k] = spectrum.density(out.omega[k]);
+    excitation[k] = {point, transfer(out.omega[k])};
+  }
+  // The payload: the heaviest free body that is a model point.
+  double heaviest = 0.0;
+  for (const int i : lm.discretisation.free_nodes) {
+    const auto& node = lm.discretisation.nodes[static_cast<std::size_t>(i)];
+    if (node.point >= 0 && node.body_mass > heaviest) heaviest = node.body_mass, out.payload_node = i;
+  }
+
+  // First guess of each drag term's RMS relative velocity: the excited point's RMS velocity.
+  double point_velocity = 0.0;
+  for (std::size_t k = 0; k < nw; ++k)
+    point_velocity +=
+        w[k] * out.omega[k] * out.omega[k] * excitation[k].amplitude.squaredNorm() * out.wave_spectrum[k];
+  std::vector<double> c(lm.drag.size());
+  for (std::size_t j = 0; j < c.size(); ++j)
+    c[j] = lm.drag[j].coefficient * stochastic_drag_damping(lm.drag[j].current, std::sqrt(point_velocity));
+
+  std::vector<HarmonicResponse> h(nw);
+  out.converged = lm.drag.empty();
+  for (int it = 0; it <= options.iteration.max_iterations; ++it) {
+    for (std::size_t k = 0; k < nw; ++k)
+      h[k] = solver.solve_linear(out.omega[k], {excitation[k]}, c);
+    out.iterations = it;
+    if (lm.drag.empty()) break;
+    double change = 0.0, scale = 0.0;
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const DragTerm& term = lm.drag[j];
+      const int node = lm.discretisation.free_nodes[static_cast<std::size_t>(term.free)];
+      double variance = 0.0;  // of the relative velocity: still water apart from the current
+      for (std::size_t k = 0; k < nw; ++k)
+        variance += w[k] * out.wave_spectrum[k] *
+                    std::norm(out.omega[k] * term.direction.cast<Complex>().dot(h[k].node_motion.col(node)));
+      const double target = term.coefficient * stochastic_drag_damping(term.current, std::sqrt(variance));
+      change = std::max(change, std::abs(target - c[j]));
+      scale = std::max(scale, target);
+      c[j] += options.iteration.relaxation * (target - c[j]);
+    }
+    if (change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
+      out.converged = true;
+      break;
+    }
+  }
+
+  out.top_tension_spectrum.resize(nw);
+  const auto segments = static_cast<Eigen::Index>(lm.discretisation.segments.size());
+  Eigen::VectorXd variance = Eigen::VectorXd::Zero(segments);
+  if (out.payload_node >= 0) out.payload_heave_spectrum.resize(nw);
+  Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < nw; ++k) {
+    out.top_tension_spectrum[k] = std::norm(h[k].top_tension) * out.wave_spectrum[k];
+    variance += w[k] * out.wave_spectrum[k] * h[k].tension.cwiseAbs2();
+    if (out.payload_node >= 0) {
+      const Eigen::Vector3cd u = h[k].node_motion.col(out.payload_node);
+      out.payload_heave_spectrum[k] = std::norm(u[2]) * out.wave_spectrum[k];
+      payload_variance += w[k] * out.wave_spectrum[k] * u.cwiseAbs2();
+    }
+  }
+  out.payload_sigma = payload_variance.cwiseSqrt();
+  // The static top tension as the time domain measures it: the load cell of end B of the first line.
+  const double static_top = static_end_tension(lm, 0, true);
+  out.top_tension = response_statistics(out.omega, out.top_tension_spectrum, static_top, options.duration);
+  out.tension_mean = lm.statics.tension;
+  out.tension_sigma = variance.cwiseSqrt();
+  for (Eigen::Index s = 0; s < segments; ++s)
+    if (out.tension_sigma[s] > 0.0)
+      out.slack_probability =
+          std::max(out.slack_probability,
+                   0.5 * std::erfc(out.tension_mean[s] / (out.tension_sigma[s] * std::numbers::sqrt2)));
+  return out;
+}
+
+}  // namespace seacable::frequency
