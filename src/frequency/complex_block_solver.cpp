@@ -4,6 +4,7 @@
 #include "seacable/frequency/complex_block_solver.hpp"
 
 #include <Eigen/LU>
+#include <cmath>
 #include <stdexcept>
 
 namespace seacable::frequency {
@@ -67,9 +68,12 @@ void ComplexBlockSolver::factorize_chain(const ComplexBlockSystem& a) {
     } else {
       lower_1_[u].setZero();
     }
-    const Eigen::FullPivLU<Matrix3c> lu(pivot);
-    if (!lu.isInvertible()) throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
-    inverse_pivot_[u] = lu.inverse();
+    // The cofactor inverse of a 3x3 block (Eigen's fixed-size path): a pivoting LU costs several times more
+    // here, and the pivots of K - w^2 M + i w C are far from singular unless undamped at resonance.
+    const Complex det = pivot.determinant();
+    if (!(std::abs(det) > 1e-300) || !std::isfinite(std::abs(det)))
+      throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
+    inverse_pivot_[u] = pivot.inverse();
   }
 }
 

@@ -18,7 +18,7 @@ struct PointExcitation {
 };
 
 struct DragIteration {
-  double tolerance = 1e-6;  ///< -: converged when no term's damping changes by more than this (relative)
+  double tolerance = 1e-4;  ///< -: converged when no term's damping changes by more than this (relative)
   int max_iterations = 200;
   double relaxation = 0.5;  ///< -: share of the new damping taken per iteration (damps the fixed point)
 };

@@ -26,7 +26,7 @@ using PointTransfer = std::function<Eigen::Vector3cd(double omega)>;
                                                   double wave_heading);
 
 struct SpectralOptions {
-  std::vector<double> omega{};   ///< rad/s ascending; empty: 256 points over the spectrum's band (1e-4 tails)
+  std::vector<double> omega{};   ///< rad/s ascending; empty: 128 points over the spectrum's band (1e-4 tails)
   double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
   DragIteration iteration{};
 };

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// Frequency domain: (1) the buoy study of Mavrakos & Chatjigeorgiou (1997), the top tension amplitude per
+// metre of fairlead motion against frequency for no buoy and 1, 2, 3 buoys of Table 2; (2) the cost of a
+// frequency-domain evaluation of one sea state against one 600 s time-domain run of the same lift, with the
+// errors of sigma and MPM beside it.
+//   build/bench/bench_frequency [--realisations N]      (default 4)
+// Prints tables. Asserts nothing.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "mavrakos_variants.hpp"
+#include "seacable/frequency/spectral_response.hpp"
+#include "seacable/io/load_model.hpp"
+#include "seacable/study/run_case.hpp"
+#include "seacable/waves/sea_from_model.hpp"
+
+using namespace seacable;
+using clock_type = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(clock_type::time_point t0) {
+  return std::chrono::duration<double>(clock_type::now() - t0).count();
+}
+
+int point_index(const model::Model& m, const std::string& name) {
+  for (std::size_t p = 0; p < m.points.size(); ++p)
+    if (m.points[p].name == name) return static_cast<int>(p);
+  return -1;
+}
+
+void buoy_study() {
+  const auto input =
+      io::load_model(std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/mavrakos_buoys_fd.toml");
+  std::vector<double> omega;
+  for (int k = 1; k <= 100; ++k)
+    omega.push_back(0.02 * k);
+  std::printf(
+      "Mavrakos & Chatjigeorgiou (1997): top tension amplitude per metre of fairlead motion [kN/m]\n");
+  std::printf("%-10s %6s %9s | %8s %8s | %8s %8s | %8s %8s | %7s %9s | %6s %7s\n", "variant", "NB %", "H MN",
+              "w_min", "T_min", "w_max", "T_max", "T@0.344", "T@1.0", "max/min", "max@0-2", "w_dip", "T_dip");
+  std::printf(
+      "(w_min, T_min, w_max, T_max over 0.1-1.2 rad/s; max@0-2 over the whole sweep; w_dip, T_dip: "
+      "the lowest amplitude over 0.3-2 rad/s)\n");
+  const int fairlead = point_index(input.model, "fairlead");
+  for (const auto& v : mavrakos::variants()) {
+    const auto lm = frequency::linearise(mavrakos::with_buoys(input.model, v));
+    const auto t0 = clock_type::now();
+    const auto amp = mavrakos::top_tension_sweep(lm, fairlead, omega);
+    const double sweep_time = seconds_since(t0);
+    // The wave band the paper's findings are about: 0.1 to 1.2 rad/s (Fig. 11's range).
+    const auto lo = std::min_element(amp.begin() + 4, amp.begin() + 60);
+    const auto hi = std::max_element(amp.begin() + 4, amp.begin() + 60);
+    const double peak = *std::max_element(amp.begin(), amp.end());
+    // The anti-resonance of the top tension (the first elastic mode's minimum, Fig. 3) over 0.3-2 rad/s.
+    const auto dip = std::min_element(amp.begin() + 14, amp.end());
+    const auto& d = lm.discretisation;
+    const auto top = static_cast<std::size_t>(d.line_segments.front().back());
+    const Eigen::Vector3d t =
+        (lm.positions.col(d.segments[top].b) - lm.positions.col(d.segments[top].a)).normalized();
+    const double h = lm.statics.tension[static_cast<Eigen::Index>(top)] * t.x();
+    const auto at = [&](double w) {
+      std::vector<double> a = mavrakos::top_tension_sweep(lm, fairlead, {w});
+      return a[0];
+    };
+    std::printf(
+        "%-10s %6.1f %9.3f | %8.2f %8.1f | %8.2f %8.1f | %8.1f %8.1f | %7.2f %9.1f | %6.2f %7.1f (%.1f ms, "
+        "%zu freqs)\n",
+        v.label.c_str(), v.total_net_buoyancy, h / 1e6, omega[static_cast<std::size_t>(lo - amp.begin())],
+        *lo / 1e3, omega[static_cast<std::size_t>(hi - amp.begin())], *hi / 1e3, at(0.344) / 1e3,
+        at(1.0) / 1e3, *hi / *lo, peak / 1e3, omega[static_cast<std::size_t>(dip - amp.begin())], *dip / 1e3,
+        1e3 * sweep_time, omega.size());
+  }
+}
+
+void cost(int realisations) {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  const model::Model& m = input.model;
+  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  const double duration = m.simulation.duration - m.simulation.metrics_start();
+  auto t0 = clock_type::now();
+  constexpr int repeats = 10;
+  frequency::SpectralResponse fd;
+  double linearise_time = 0.0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t1 = clock_type::now();
+    const auto lm = frequency::linearise(m);
+    linearise_time += seconds_since(t1) / repeats;
+    frequency::HarmonicSolver solver(lm);
+    fd = frequency::spectral_response(solver, point_index(m, m.vessel->point), *spectrum, transfer,
+                                      {.duration = duration});
+  }
+  const double fd_time = seconds_since(t0) / repeats;
+  double td_time = 0.0, sigma = 0.0, max_mean = 0.0;
+  for (int r = 0; r < realisations; ++r) {
+    const auto key = waves::realisation_key(m.sea->realisation, 0, static_cast<std::uint64_t>(r), 0);
+    t0 = clock_type::now();
+    const auto run = study::run_model(m, file.parent_path(), key, false);
+    td_time += seconds_since(t0) / realisations;
+    sigma += run.metrics.top_tension_std / realisations;
+    max_mean += run.metrics.top_tension_max / realisations;
+  }
+  std::printf(
+      "\nOne sea state of studies/lift_in_waves.toml (Hs 2.5 m, Tp 9 s; %zu frequencies, %d drag "
+      "iterations)\n",
+      fd.omega.size(), fd.iterations);
+  std::printf("%-34s %12s %12s %12s\n", "", "wall s", "sigma kN", "max kN");
+  std::printf("%-34s %12.4g %12.4g %12.4g\n", "frequency domain (statics included)", fd_time,
+              fd.top_tension.sigma / 1e3, fd.top_tension.mpm / 1e3);
+  std::printf("%-34s %12.4g %12.4g %12.4g\n",
+              ("time domain, mean of " + std::to_string(realisations) + " x 600 s").c_str(), td_time,
+              sigma / 1e3, max_mean / 1e3);
+  std::printf(
+      "(of which statics and linearisation %.3g s, %.3g ms per frequency and drag iteration)\n",
+      linearise_time,
+      1e3 * (fd_time - linearise_time) / (static_cast<double>(fd.omega.size()) * (fd.iterations + 1)));
+  std::printf("speed-up %.0f x; sigma error %+.1f %%; MPM against the mean maximum %+.1f %%\n",
+              td_time / fd_time, 100.0 * (fd.top_tension.sigma / sigma - 1.0),
+              100.0 * (fd.top_tension.mpm / max_mean - 1.0));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int realisations = 4;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--realisations") == 0) realisations = std::atoi(argv[i + 1]);
+  buoy_study();
+  cost(realisations);
+  return 0;
+}
