@@ -99,3 +99,44 @@ TEST_CASE("modes: the axial modes of a hanging line with an end mass solve beta 
     CHECK_THAT(axial[static_cast<std::size_t>(n)], WithinRel(exact[static_cast<std::size_t>(n)], 1e-3));
   }
 }
+
+TEST_CASE("modes: Irvine's first symmetric in-plane mode of a sagging cable", "[frequency]") {
+  // A 100 m span of wire in air sagging about 2.6 m (d / L = 0.026): lambda^2 near 20, between the taut
+  // string (lambda^2 -> 0, omega-bar = 3 pi) and the crossover (4 pi^2) where the symmetric mode meets the
+  // antisymmetric one. Irvine (1981) ch. 3: tan(w/2) = w/2 - (4 / lambda^2) (w/2)^3, w = omega L sqrt(m/H),
+  // lambda^2 = (m g L / H)^2 L / (H L_e / EA), L_e = L (1 + 8 (d/L)^2).
+  const double span = 100.0, g = 9.80665;
+  auto model = testing::taut_string(span, 99.96, 200);
+  model.environment.gravity = g;
+  const auto lm = frequency::linearise(model);
+  const auto& x = lm.positions;
+  const Eigen::Index mid = x.cols() / 2;
+  const double sag = x(2, 0) - x(2, mid);
+  const Eigen::Vector3d end_dir = (x.col(1) - x.col(0)).normalized();
+  const double h = lm.statics.tension[0] * end_dir.x();  // the horizontal tension, constant along the span
+  const double m =
+      testing::wire().mass_per_length * 99.96 / (span * (1.0 + 8.0 / 3.0 * std::pow(sag / span, 2)));
+  const double le = span * (1.0 + 8.0 * std::pow(sag / span, 2));
+  const double lambda2 = std::pow(m * g * span / h, 2) * span / (h * le / testing::wire().ea);
+  REQUIRE(lambda2 > 5.0);
+  REQUIRE(lambda2 < 4.0 * pi * pi);
+  const auto f = [&](double w) { return std::tan(0.5 * w) - 0.5 * w + 4.0 / lambda2 * std::pow(0.5 * w, 3); };
+  double lo = pi + 1e-9, hi = 2.0 * pi;  // f(lo) -> -inf, f(2 pi) > 0 below the crossover
+  for (int it = 0; it < 200; ++it)
+    (f(0.5 * (lo + hi)) < 0.0 ? lo : hi) = 0.5 * (lo + hi);
+  const double exact = 0.5 * (lo + hi) / span * std::sqrt(h / m);
+  // The first in-plane mode whose mid-span node moves vertically (symmetric about mid-span).
+  double found = 0.0;
+  for (const auto& md : frequency::natural_modes(lm, {.count = 12})) {
+    const bool in_plane = md.shape.row(1).squaredNorm() < 1e-6 * md.shape.squaredNorm();
+    const int f_mid = lm.discretisation.nodes[static_cast<std::size_t>(mid)].free_index;
+    if (in_plane && std::abs(md.shape(2, f_mid)) > 0.3 * md.shape.row(2).cwiseAbs().maxCoeff()) {
+      found = md.omega;
+      break;
+    }
+  }
+  INFO("lambda^2 " << lambda2 << ", sag " << sag << " m, H " << h << " N: " << found << " against " << exact);
+  // Measured 3.2e-4 at lambda^2 = 19.5 on 200 segments (the theory's own error is O((d/L)^2), 7e-4 here):
+  // 1e-3 holds it with a margin of 3, inside the issue's 0.5 %.
+  CHECK_THAT(found, WithinRel(exact, 1e-3));
+}
