@@ -90,8 +90,10 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
   for (const PointExcitation& x : excitation)
     for (const PrescribedCoupling& pc : lm.prescribed) {
       if (pc.point != x.point) continue;
-      rhs += pc.force.cast<Complex>() * x.amplitude +
-             (i_unit * omega) * (pc.damping.cast<Complex>() * x.amplitude);
+      // Real matrices times the real and imaginary parts: no complex copy of the 3n x 3 couplings.
+      const Eigen::Vector3d re = x.amplitude.real(), im = x.amplitude.imag();
+      rhs.real() += pc.force * re - omega * (pc.damping * im);
+      rhs.imag() += pc.force * im + omega * (pc.damping * re);
       r.node_motion.col(pc.node) = x.amplitude;
     }
   Matrix3Xc free_motion = Eigen::Map<Matrix3Xc>(rhs.data(), 3, n);

@@ -72,7 +72,7 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   out.omega = options.omega;
   if (out.omega.empty()) {
     const auto [lo, hi] = waves::energy_band(spectrum, 1e-4);
-    constexpr int n = 128;
+    const int n = std::max(options.frequencies, 8);
     for (int k = 0; k < n; ++k)
       out.omega.push_back(lo + (hi - lo) * k / (n - 1));
   }

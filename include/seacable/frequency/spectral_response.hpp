@@ -26,9 +26,13 @@ using PointTransfer = std::function<Eigen::Vector3cd(double omega)>;
                                                   double wave_heading);
 
 struct SpectralOptions {
-  std::vector<double> omega{};   ///< rad/s ascending; empty: 128 points over the spectrum's band (1e-4 tails)
+  std::vector<double> omega{};  ///< rad/s ascending; empty: `frequencies` points over the spectrum's band
+  /// -: points of the automatic grid, uniform over the band that leaves 1e-4 of m0 in each tail
+  int frequencies = 64;
   double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
-  DragIteration iteration{};
+  /// The stochastic fixed point converges without relaxation (the RMS velocity falls smoothly as the
+  /// damping grows); 1e-3 of the damping changes sigma by less than 1e-4.
+  DragIteration iteration{.tolerance = 1e-3, .max_iterations = 200, .relaxation = 1.0};
 };
 
 /// Statistics of one Gaussian response about its static value.
