@@ -24,9 +24,12 @@ void print_summary(const cable::RunResult& r) {
   const auto& m = r.metrics;
   std::printf("  statics: top tension %.4g kN (%d iterations)\n", r.static_top_tension / 1e3,
               r.statics.iterations);
-  std::printf("  %s integration, dt %.4g s (explicit stable step %.3g s), %lld steps, %.3g s wall\n",
-              r.integrator.c_str(), r.time_step, r.explicit_step_limit, static_cast<long long>(r.steps),
-              r.wall_time);
+  if (r.integrator == "frequency")
+    std::printf("  frequency-domain evaluation (linearised about statics), %.3g s wall\n", r.wall_time);
+  else
+    std::printf("  %s integration, dt %.4g s (explicit stable step %.3g s), %lld steps, %.3g s wall\n",
+                r.integrator.c_str(), r.time_step, r.explicit_step_limit, static_cast<long long>(r.steps),
+                r.wall_time);
   std::printf("  top tension: max %.4g kN, min %.4g kN, mean %.4g kN, std %.4g kN\n", m.top_tension_max / 1e3,
               m.top_tension_min / 1e3, m.top_tension_mean / 1e3, m.top_tension_std / 1e3);
   std::printf(

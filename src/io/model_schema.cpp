@@ -412,8 +412,9 @@ TableSchema<Winch> winch_schema(const TableSchema<HeaveController>& controller) 
             {"length", WinchControl::length},
             {"tension", WinchControl::tension},
             {"active", WinchControl::active}})
-      .doc("What the drive follows: a payout speed profile, a target length, a constant tension, or the "
-           "active heave compensation of [lines.winch.controller]")
+      .doc(
+          "What the drive follows: a payout speed profile, a target length, a constant tension, or the "
+          "active heave compensation of [lines.winch.controller]")
       .example("\"tension\"");
   s.key("speed", &Winch::speed)
       .unit("m/s")
@@ -619,6 +620,12 @@ TableSchema<SimulationSettings> simulation_schema() {
            {{"explicit", Integrator::explicit_}, {"implicit", Integrator::implicit}})
       .doc("Time integration scheme")
       .example("\"explicit\"");
+  s.choice("analysis", &SimulationSettings::analysis,
+           {{"time", Analysis::time}, {"frequency", Analysis::frequency}})
+      .doc(
+          "How each run is evaluated: \"time\" simulates; \"frequency\" linearises about statics and gives "
+          "the metrics from the response spectra (docs/frequency-domain.md lists which)")
+      .example("\"frequency\"");
   s.key("ramp", &SimulationSettings::ramp)
       .unit("s")
       .at_least(0)
@@ -639,8 +646,9 @@ TableSchema<SimulationSettings> simulation_schema() {
           "cannot resolve, 1 is free of numerical damping")
       .example("0.5");
   s.key("heave_reference", &SimulationSettings::heave_reference)
-      .doc("Also run the model without heave compensation in the same water, for heave_reduction_factor "
-           "(twice the cost)")
+      .doc(
+          "Also run the model without heave compensation in the same water, for heave_reduction_factor "
+          "(twice the cost)")
       .example("true");
   s.key("statistics_start", &SimulationSettings::statistics_start)
       .unit("s")

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "seacable/cable/line_properties.hpp"
+#include "seacable/frequency/frequency_run.hpp"
 #include "seacable/study/statistics.hpp"
 #include "seacable/vessel/vessel_from_model.hpp"
 #include "seacable/waves/current.hpp"
@@ -19,6 +20,9 @@ namespace {
 cable::RunResult run_with(const model::Model& m, const std::filesystem::path& base_directory,
                           const waves::RealisationKey& key, bool record_series, cable::SeriesSink* sink,
                           const std::atomic<bool>* cancel) {
+  // The frequency domain needs no realisation: every run of a sea state gives its spectral estimate.
+  if (m.simulation.analysis == model::Analysis::frequency)
+    return frequency::evaluate_frequency_run(m, base_directory);
   const waves::CurrentField current(m.environment.current, m.environment.water_depth);
   std::shared_ptr<const waves::WaterKinematics> water =
       std::make_shared<waves::CurrentField>(m.environment.current, m.environment.water_depth);

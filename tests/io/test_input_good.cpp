@@ -57,6 +57,7 @@ TEST_CASE("a file with every key is read value for value", "[io][input]") {
   CHECK(m.buoys[0].added_mass == 73694.0);
   CHECK(m.simulation.time_step == 0.005);
   CHECK(m.simulation.integrator == model::Integrator::explicit_);
+  CHECK(m.simulation.analysis == model::Analysis::frequency);
   CHECK(m.simulation.output_interval == 0.2);
   CHECK(input.text.find("every key") != std::string::npos);
 }

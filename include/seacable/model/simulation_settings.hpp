@@ -8,10 +8,14 @@ namespace seacable::model {
 
 enum class Integrator { explicit_, implicit };
 
+/// How a run is evaluated: in the time domain, or linearised about statics in the frequency domain.
+enum class Analysis { time, frequency };
+
 struct SimulationSettings {
   double duration = 0.0;              ///< s: simulated time after statics
   std::optional<double> time_step{};  ///< s: none = chosen from the stiffest segment (explicit) or accuracy
   Integrator integrator = Integrator::implicit;
+  Analysis analysis = Analysis::time;
   double ramp = 0.0;             ///< s: time over which the excitation is ramped in
   double output_interval = 0.1;  ///< s: sampling interval of recorded time series
   /// -: spectral radius at infinite frequency of the implicit scheme (generalised-alpha): 0 removes the
