@@ -22,7 +22,8 @@ int point_index(const model::Model& m, const std::string& name) {
 }
 
 /// Metrics of a Gaussian response (the spectral case): extremes at the Rayleigh MPM over the duration.
-void spectral_metrics(const SpectralResponse& r, double duration, cable::RunMetrics& out) {
+void spectral_metrics(const SpectralResponse& r, double duration, double output_interval,
+                      cable::RunMetrics& out) {
   const double n = r.top_tension.tz > 0.0 ? duration / r.top_tension.tz : 1.0;
   const double k = std::sqrt(2.0 * std::log(std::max(n, 1.0)));
   out.top_tension_mean = r.top_tension.mean;
@@ -32,7 +33,10 @@ void spectral_metrics(const SpectralResponse& r, double duration, cable::RunMetr
   out.top_tension_tz = r.top_tension.tz;
   out.max_tension = (r.tension_mean + k * r.tension_sigma).maxCoeff();
   out.min_tension = std::max(0.0, (r.tension_mean - k * r.tension_sigma).minCoeff());
-  out.slack_time_fraction = r.slack_probability;
+  // A time share the time domain could not see (below half an output sample over the duration) is none:
+  // a study counts a run with any slack as slack, and the Gaussian tail is never exactly 0.
+  out.slack_time_fraction =
+      r.slack_probability * duration / output_interval >= 0.5 ? r.slack_probability : 0.0;
   if (r.payload_node >= 0) {
     out.payload_heave_std = r.payload_sigma.z();
     out.payload_heave_max = k * r.payload_sigma.z();
@@ -93,7 +97,7 @@ cable::RunResult evaluate_frequency_run(const model::Model& m, const std::filesy
                                        vessel_point_transfer(m, base_directory, m.sea->spectrum->heading),
                                        {.duration = duration});
       if (!r.converged) throw std::runtime_error("frequency domain: the drag linearisation did not converge");
-      spectral_metrics(r, duration, result.metrics);
+      spectral_metrics(r, duration, m.simulation.output_interval, result.metrics);
     } else if (rao && m.sea->regular_wave) {
       const auto& w = *m.sea->regular_wave;
       const double omega = 2.0 * pi / w.period;
