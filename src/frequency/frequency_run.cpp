@@ -41,6 +41,10 @@ void spectral_metrics(const SpectralResponse& r, double duration, double output_
     out.payload_heave_std = r.payload_sigma.z();
     out.payload_heave_max = k * r.payload_sigma.z();
     out.payload_max_displacement = k * r.payload_sigma.norm();
+    // The velocity and acceleration peak faster than the top tension; the MPM factor of its Tz is kept,
+    // which errs low by a few per cent at most (sqrt(2 ln N) grows slowly with N).
+    out.payload_max_velocity = k * r.payload_velocity_sigma.norm();
+    out.payload_max_acceleration = k * r.payload_acceleration_sigma.norm();
   }
 }
 

@@ -130,7 +130,8 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   const auto segments = static_cast<Eigen::Index>(lm.discretisation.segments.size());
   Eigen::VectorXd variance = Eigen::VectorXd::Zero(segments);
   if (out.payload_node >= 0) out.payload_heave_spectrum.resize(nw);
-  Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero();
+  Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero(), velocity_variance = Eigen::Vector3d::Zero(),
+                  acceleration_variance = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < nw; ++k) {
     out.top_tension_spectrum[k] = std::norm(h[k].top_tension) * out.wave_spectrum[k];
     variance += w[k] * out.wave_spectrum[k] * h[k].tension.cwiseAbs2();
@@ -138,9 +139,14 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       const Eigen::Vector3cd u = h[k].node_motion.col(out.payload_node);
       out.payload_heave_spectrum[k] = std::norm(u[2]) * out.wave_spectrum[k];
       payload_variance += w[k] * out.wave_spectrum[k] * u.cwiseAbs2();
+      const double w2 = out.omega[k] * out.omega[k];
+      velocity_variance += w[k] * out.wave_spectrum[k] * w2 * u.cwiseAbs2();
+      acceleration_variance += w[k] * out.wave_spectrum[k] * w2 * w2 * u.cwiseAbs2();
     }
   }
   out.payload_sigma = payload_variance.cwiseSqrt();
+  out.payload_velocity_sigma = velocity_variance.cwiseSqrt();
+  out.payload_acceleration_sigma = acceleration_variance.cwiseSqrt();
   // The static top tension as the time domain measures it: the load cell of end B of the first line.
   const double static_top = static_end_tension(lm, 0, true);
   out.top_tension = response_statistics(out.omega, out.top_tension_spectrum, static_top, options.duration);

@@ -34,5 +34,13 @@ TEST_CASE("analysis = frequency: a lift in waves, the metrics against the time d
   CHECK_THAT(fd.metrics.top_tension_std, WithinRel(td.metrics.top_tension_std, 0.08));
   CHECK_THAT(fd.metrics.top_tension_max, WithinRel(td.metrics.top_tension_max, 0.03));
   CHECK_THAT(fd.metrics.payload_max_displacement, WithinRel(td.metrics.payload_max_displacement, 0.15));
-  CHECK(fd.metrics.slack_time_fraction < 1e-6);
+  INFO("payload velocity " << fd.metrics.payload_max_velocity << " against "
+                           << td.metrics.payload_max_velocity << ", acceleration "
+                           << fd.metrics.payload_max_acceleration << " against "
+                           << td.metrics.payload_max_acceleration);
+  // Measured +9.5 % (velocity) and -11.7 % (acceleration): MPMs of a norm against one run's largest value,
+  // held at 20 % and 25 %.
+  CHECK_THAT(fd.metrics.payload_max_velocity, WithinRel(td.metrics.payload_max_velocity, 0.2));
+  CHECK_THAT(fd.metrics.payload_max_acceleration, WithinRel(td.metrics.payload_max_acceleration, 0.25));
+  CHECK(fd.metrics.slack_time_fraction == 0.0);
 }

@@ -12,8 +12,8 @@ namespace seacable::frequency {
 
 /// Linearises the model about statics and evaluates its excitation: an irregular sea through the vessel's
 /// RAOs (spectral response; every realisation gives the same result), a regular wave through them, or the
-/// prescribed points' regular motion (harmonic response). The metrics without an estimate (snaps, payload
-/// velocity and acceleration, winch and compensator) are 0 (docs/frequency-domain.md). A model with
+/// prescribed points' regular motion (harmonic response). The metrics without an estimate (snaps, winch and
+/// compensator) are 0 (docs/frequency-domain.md). A model with
 /// nothing that moves gives its statics. Never throws for a failed evaluation: status diverged and a
 /// message, as the time domain's simulate().
 [[nodiscard]] cable::RunResult evaluate_frequency_run(const model::Model& model,

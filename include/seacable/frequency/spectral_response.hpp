@@ -53,7 +53,9 @@ struct SpectralResponse {
   double slack_probability = 0.0;
   int payload_node = -1;                       ///< node of the payload (the heaviest free body), or -1
   std::vector<double> payload_heave_spectrum;  ///< m^2 s/rad
-  Eigen::Vector3d payload_sigma = Eigen::Vector3d::Zero();  ///< m: per global axis
+  Eigen::Vector3d payload_sigma = Eigen::Vector3d::Zero();               ///< m: per global axis
+  Eigen::Vector3d payload_velocity_sigma = Eigen::Vector3d::Zero();      ///< m/s: per global axis
+  Eigen::Vector3d payload_acceleration_sigma = Eigen::Vector3d::Zero();  ///< m/s^2: per global axis
   int iterations = 0;
   bool converged = true;
 };
