@@ -30,5 +30,6 @@ Action add_run(CLI::App& app, const Invocation& invocation);
 Action add_merge(CLI::App& app, const Invocation& invocation);
 Action add_envelope(CLI::App& app, const Invocation& invocation);
 Action add_optimize(CLI::App& app, const Invocation& invocation);
+Action add_modes(CLI::App& app, const Invocation& invocation);
 
 }  // namespace seacable::cli
