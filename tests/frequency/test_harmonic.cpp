@@ -19,7 +19,7 @@ using namespace seacable;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 /// A payload lifted on 100 m of wire from a crane tip heaving with `amplitude` at `period`.
 model::Model heaved_lift(double amplitude, double period, double drag_area) {

@@ -15,7 +15,7 @@ using namespace seacable;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 /// The modes of `m` whose axial share is below (transverse) or above (axial) one half, in order.
 std::vector<double> omegas(const std::vector<frequency::Mode>& modes, bool axial) {
