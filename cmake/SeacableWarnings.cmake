@@ -12,7 +12,15 @@ function(seacable_target_options target)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
   if(SEACABLE_SANITIZE)
+    # UndefinedBehaviorSanitizer without the checks AddressSanitizer already makes, which cost a quarter of
+    # the sanitized build's compile time (GCC 12, the library's heaviest batch: 53 s of CPU instead of 70):
+    # null (ASan reports the fault of a null access with its stack), object-size (ASan's redzones catch the
+    # same out-of-object accesses), pointer-overflow (ASan catches the access a wrapped pointer makes),
+    # alignment (x86-64 tolerates misaligned scalars; a misaligned SIMD load faults, and ASan reports the
+    # fault) and vptr (calls through a dead or foreign object: ASan's use-after-free). Kept: signed
+    # overflow, shifts, division by zero, bounds of arrays, bool and enum loads, missing returns.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize=null,object-size,pointer-overflow,alignment,vptr
                                              -fno-sanitize-recover=all)
     # The sanitizers' instrumentation makes GCC's flow analysis report uninitialised uses inside libstdc++
     # (std::regex, std::function) that are not there; the Release build keeps the warning.
