@@ -17,8 +17,9 @@ function(seacable_target_options target)
     # null (ASan reports the fault of a null access with its stack), object-size (ASan's redzones catch the
     # same out-of-object accesses), pointer-overflow (ASan catches the access a wrapped pointer makes),
     # alignment (x86-64 tolerates misaligned scalars; a misaligned SIMD load faults, and ASan reports the
-    # fault) and vptr (calls through a dead or foreign object: ASan's use-after-free). Kept: signed
-    # overflow, shifts, division by zero, bounds of arrays, bool and enum loads, missing returns.
+    # fault) and vptr (a member call on an object of another dynamic type: seacable never downcasts; on a
+    # dead object it is ASan's use-after-free). Kept: signed overflow, shifts, division by zero, bounds
+    # of arrays, bool and enum loads, missing returns.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize=null,object-size,pointer-overflow,alignment,vptr
                                              -fno-sanitize-recover=all)
