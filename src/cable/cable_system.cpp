@@ -36,6 +36,8 @@ CableSystem::CableSystem(Discretisation discretisation, const model::Environment
   const double a = environment.seabed.slope, h = environment.seabed.slope_heading;
   // The seabed deepens along the heading, so its upward normal leans back against it.
   seabed_normal_ = Eigen::Vector3d(std::sin(a) * std::cos(h), std::sin(a) * std::sin(h), std::cos(a));
+  for (const auto& b : discretisation_.bodies)
+    body_states_.push_back(b.initial_state());
   rebuild();
 }
 
@@ -52,6 +54,9 @@ void CableSystem::rebuild() {
     edges_.emplace_back(std::min(fa, fb), std::max(fa, fb));
   }
   add_hinge_edges(d, edges_, pattern_);
+  body_nodes_.clear();
+  for (std::size_t i = 0; i < d.nodes.size(); ++i)
+    if (d.nodes[i].kind == NodeKind::body) body_nodes_.push_back(static_cast<int>(i));
   adjacent_segment_.assign(d.nodes.size(), -1);
   for (std::size_t si = d.segments.size(); si-- > 0;) {
     adjacent_segment_[static_cast<std::size_t>(d.segments[si].a)] = static_cast<int>(si);
@@ -115,6 +120,8 @@ Loads CableSystem::make_loads() const {
   l.tension.resize(static_cast<Eigen::Index>(discretisation_.segments.size()));
   l.stiffness.resize(free_count(), edges_);
   l.damping.resize(free_count(), edges_);
+  l.connection_force = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(discretisation_.nodes.size()));
+  l.body_load.assign(discretisation_.bodies.size(), Vector6::Zero());
   return l;
 }
 
@@ -143,8 +150,33 @@ std::pair<double, double> CableSystem::tension(const Segment& s, double strain, 
   return {total, slope};
 }
 
+void CableSystem::set_bodies(const std::vector<RigidBodyState>& states) {
+  for (std::size_t b = 0; b < body_states_.size(); ++b)
+    if (discretisation_.bodies[b].is_free()) body_states_[b] = states[b];
+}
+
+bool CableSystem::has_free_bodies() const noexcept {
+  return std::any_of(discretisation_.bodies.begin(), discretisation_.bodies.end(),
+                     [](const RigidBody& b) { return b.is_free(); });
+}
+
 void CableSystem::place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale) {
   const auto& d = discretisation_;
+  if (!d.bodies.empty()) {
+    const double de = ramp_ > 0.0 && t > 0.0 && t < ramp_
+                          ? 0.5 * std::numbers::pi / ramp_ * std::sin(std::numbers::pi * t / ramp_)
+                          : 0.0;
+    for (std::size_t b = 0; b < d.bodies.size(); ++b)
+      if (!d.bodies[b].is_free()) body_states_[b] = d.bodies[b].prescribed_state(t, scale, de);
+    for (const int i : body_nodes_) {
+      const Node& node = d.nodes[static_cast<std::size_t>(i)];
+      const RigidBodyState& s = body_states_[static_cast<std::size_t>(node.body)];
+      const Eigen::Vector3d& p = d.bodies[static_cast<std::size_t>(node.body)]
+                                     .connections()[static_cast<std::size_t>(node.connection)];
+      position_.col(i) = s.point(p);
+      velocity_.col(i) = s.point_velocity(p);
+    }
+  }
   for (std::size_t i = 0; i < d.nodes.size(); ++i) {
     const Node& node = d.nodes[i];
     const auto col = static_cast<Eigen::Index>(i);
@@ -184,6 +216,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   }
   node_tangent_.setZero();
   contact_length_.setZero();
+  out.connection_force.setZero();
   const auto& d = discretisation_;
   const double rho = d.water_density, g = d.gravity;
 
@@ -218,7 +251,14 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
       node_tangent_.col(end) += t_hat;
       contact_length_[end] += 0.5 * s.unstretched_length;
       const int f = d.nodes[static_cast<std::size_t>(end)].free_index;
-      if (f < 0) continue;
+      if (f < 0) {
+        // A body connection takes what a free node would: the pull of the segment and its half weight.
+        if (d.nodes[static_cast<std::size_t>(end)].kind == NodeKind::body) {
+          out.connection_force.col(end) += (end == s.a ? axial : Eigen::Vector3d(-axial));
+          out.connection_force(2, end) -= half_weight;
+        }
+        continue;
+      }
       out.force.col(f) += (end == s.a ? axial : Eigen::Vector3d(-axial));
       out.force(2, f) -= half_weight;
       out.mass[static_cast<std::size_t>(f)] += half_mass;
@@ -234,6 +274,40 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   }
   add_bending(d, position_, pattern_, tangent, out);
   add_node_loads(tangent, out);
+  add_body_loads(out);
+}
+
+waves::WaterMotion CableSystem::body_water(const Eigen::Vector3d& r) const {
+  if (static_) return steady_ != nullptr ? steady_->at(r, 0.0) : water_.at(r, 0.0);
+  waves::WaterMotion w = water_.at(r, time_);
+  const double e = excitation(time_);
+  if (steady_ != nullptr && e < 1.0) {  // the waves ramp in as at the nodes (water_at)
+    const waves::WaterMotion c = steady_->at(r, time_);
+    w.velocity = c.velocity + e * (w.velocity - c.velocity);
+    w.acceleration = c.acceleration + e * (w.acceleration - c.acceleration);
+  }
+  return w;
+}
+
+void CableSystem::add_body_loads(Loads& out) {
+  const auto& d = discretisation_;
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    const RigidBody& body = d.bodies[b];
+    const RigidBodyState& s = body_states_[b];
+    // Fixed and prescribed bodies carry their line loads into whatever holds them: nothing to add up.
+    if (!body.is_free()) continue;
+    const bool wet = body.submerged(s);
+    Vector6 tau = body.own_load(s, wet ? body_water(s.position) : waves::WaterMotion{});
+    const Eigen::Matrix3d rt = s.rotation().transpose();
+    for (const int i : body_nodes_) {
+      const Node& node = d.nodes[static_cast<std::size_t>(i)];
+      if (node.body != static_cast<int>(b)) continue;
+      const Eigen::Vector3d f = rt * out.connection_force.col(i);
+      tau.head<3>() += f;
+      tau.tail<3>() += body.connections()[static_cast<std::size_t>(node.connection)].cross(f);
+    }
+    out.body_load[b] = tau;
+  }
 }
 
 void CableSystem::tensions(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
@@ -402,6 +476,14 @@ double CableSystem::energy(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v)
     e += (n.body_mass - (position_(2, i) <= 0.0 ? rho * n.body_volume : 0.0)) * g * position_(2, i);
   }
   e += bending_energy(d, position_);
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    const RigidBody& body = d.bodies[b];
+    if (!body.is_free()) continue;
+    const RigidBodyState& s = body_states_[b];
+    // Kinetic energy, the weight's potential at the CoG and the buoyancy's at the CoB while submerged.
+    e += body.kinetic_energy(s) + body.mass() * g * s.position.z();
+    if (body.submerged(s)) e -= rho * body.volume() * g * s.point(body.buoyancy_centre()).z();
+  }
   return e;
 }
 

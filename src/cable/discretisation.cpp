@@ -30,7 +30,17 @@ Discretisation discretise(const model::Model& model) {
   auto node_of_point = [&](const std::string& name) {
     if (const auto it = point_node.find(name); it != point_node.end()) return it->second;
     const auto* p = model.find_point(name);
-    if (p == nullptr) throw std::invalid_argument("unknown point " + name);
+    if (p == nullptr) {
+      const auto [body, connection] = model.find_connection(name);
+      if (connection == nullptr) throw std::invalid_argument("unknown point " + name);
+      Node n;
+      n.kind = NodeKind::body;
+      n.body = static_cast<int>(body - model.bodies.data());
+      n.connection = static_cast<int>(connection - body->connections.data());
+      n.initial_position = *model.end_position(name);
+      d.nodes.push_back(n);
+      return point_node[name] = static_cast<int>(d.nodes.size()) - 1;
+    }
     Node n;
     n.point = static_cast<int>(p - model.points.data());
     n.initial_position = p->position;
@@ -47,13 +57,15 @@ Discretisation discretise(const model::Model& model) {
     return point_node[name] = static_cast<int>(d.nodes.size()) - 1;
   };
 
+  for (const auto& b : model.bodies)
+    d.bodies.emplace_back(b, d.water_density, d.gravity);
   d.line_segments.resize(model.lines.size());
   for (std::size_t li = 0; li < model.lines.size(); ++li) {
     const model::Line& line = model.lines[li];
     const model::LineType& type = *model.find_line_type(line.line_type);
     const int a = node_of_point(line.end_a);
     const Eigen::Vector3d pa = d.nodes[a].initial_position;
-    const Eigen::Vector3d pb = model.find_point(line.end_b)->position;
+    const Eigen::Vector3d pb = *model.end_position(line.end_b);
 
     // Break points along the line: its buoys, in arc-length order.
     std::vector<std::pair<double, int>> breaks;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The implicit scheme: generalised-alpha with Newton iterations.
 #include <cmath>
+#include <stdexcept>
 
 #include "seacable/cable/integrator.hpp"
 
@@ -22,6 +23,10 @@ GeneralisedAlpha::GeneralisedAlpha(const CableSystem& system, double rho_infinit
 }
 
 void GeneralisedAlpha::step(CableSystem& system, MotionState& s, double dt, Loads& loads) {
+  // model::check refuses a free body with the implicit scheme; this guards models built in code.
+  if (system.has_free_bodies())
+    throw std::invalid_argument(
+        "implicit scheme: free rigid bodies are not coupled yet; use the explicit one");
   const int n = system.free_count();
   const double t_mid = s.t + (1.0 - alpha_f_) * dt;
   a_next_ = s.a;  // predictor: constant acceleration

@@ -9,7 +9,11 @@
 namespace seacable::cable {
 
 PayoutSchedule::PayoutSchedule(const model::Payout& payout, double initial_length)
-    : payout_(payout), initial_(initial_length) {}
+    : payout_(payout), initial_(initial_length) {
+  payout_.speed *= payout_.speed_scale;
+  for (auto& point : payout_.speed_history)
+    point[1] *= payout_.speed_scale;
+}
 
 double PayoutSchedule::raw_speed(double t) const {
   if (t < payout_.start_time) return 0.0;

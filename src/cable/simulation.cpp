@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "seacable/cable/body_metrics.hpp"
 #include "seacable/cable/integrator.hpp"
 #include "seacable/cable/line_properties.hpp"
 #include "seacable/cable/payout.hpp"
@@ -214,7 +215,13 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
                         system.end_tension(compensator_line, true, result.statics.tension),
                         model.environment.gravity);
   MotionState state{0.0, result.statics.x, Eigen::Matrix3Xd::Zero(3, system.free_count()),
-                    Eigen::Matrix3Xd::Zero(3, system.free_count())};
+                    Eigen::Matrix3Xd::Zero(3, system.free_count()), system.body_states()};
+  // The first free body's motion metrics, from its static pose.
+  int metric_body = -1;
+  for (std::size_t b = 0; b < d.bodies.size() && metric_body < 0; ++b)
+    if (d.bodies[b].is_free()) metric_body = static_cast<int>(b);
+  std::optional<BodyMotionRecorder> body_recorder;
+  if (metric_body >= 0) body_recorder.emplace(state.bodies[static_cast<std::size_t>(metric_body)]);
   const Eigen::Vector3d payload_static =
       payload >= 0 ? Eigen::Vector3d(state.x.col(d.nodes[static_cast<std::size_t>(payload)].free_index))
                    : Eigen::Vector3d::Zero();
@@ -328,6 +335,8 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       state.t = static_cast<double>(k) * dt;  // no drift of the clock over millions of steps
       if (explicit_scheme) system.tensions(state.t, state.x, state.v, loads.tension);
       const bool counted = state.t >= settings.metrics_start();
+      if (body_recorder && counted)
+        body_recorder->record(state.bodies[static_cast<std::size_t>(metric_body)], dt);
       if (payload >= 0 && counted) {
         const int f = d.nodes[static_cast<std::size_t>(payload)].free_index;
         const double heave = state.x(2, f) - payload_static.z();
@@ -411,6 +420,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   result.metrics.compensator_end_stop_hits = end_stop_hits;
   if (stroke_max >= stroke_min) result.metrics.compensator_stroke_used = stroke_max - stroke_min;
   result.metrics.payload_heave_max = heave_max;
+  if (body_recorder) body_recorder->finish(result.metrics);
   if (heave_time > 0.0) {
     const double mean = heave_sum / heave_time;
     result.metrics.payload_heave_std = std::sqrt(std::max(0.0, heave_squares / heave_time - mean * mean));

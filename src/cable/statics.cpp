@@ -9,10 +9,13 @@
 #include <utility>
 #include <vector>
 
+#include "body_statics.hpp"
 #include "seacable/cable/integrator.hpp"
 
 namespace seacable::cable {
 namespace {
+
+StaticsResult lines_from_straight_guess(CableSystem& system, const StaticsOptions& options);
 
 /// Pseudo-transient Newton iterations from `start` to the equilibrium of the system as it is.
 StaticsResult relax(CableSystem& system, const Eigen::Matrix3Xd& start, const StaticsOptions& options) {
@@ -103,6 +106,11 @@ bool buckled_guess(CableSystem& system, const Eigen::Matrix3Xd& x) {
 
 }  // namespace
 
+StaticsResult solve_line_statics(CableSystem& system, const Eigen::Matrix3Xd& start,
+                                 const StaticsOptions& options) {
+  return relax(system, start, options);
+}
+
 StaticsResult solve_statics(CableSystem& system, const StaticsOptions& options) {
   // The equilibrium is that of the mean environment: current, no waves.
   struct StaticScope {
@@ -110,6 +118,16 @@ StaticsResult solve_statics(CableSystem& system, const StaticsOptions& options) 
     explicit StaticScope(CableSystem& system) : s(system) { s.set_static(true); }
     ~StaticScope() { s.set_static(false); }
   } scope(system);
+  const auto lines = [&] { return lines_from_straight_guess(system, options); };
+  if (system.has_free_bodies()) return solve_body_statics(system, options, lines);
+  StaticsResult result = lines();
+  result.bodies = system.body_states();
+  return result;
+}
+
+namespace {
+
+StaticsResult lines_from_straight_guess(CableSystem& system, const StaticsOptions& options) {
   const Eigen::Matrix3Xd start = system.initial_positions();
   if (!buckled_guess(system, start)) return relax(system, start, options);
 
@@ -142,5 +160,7 @@ StaticsResult solve_statics(CableSystem& system, const StaticsOptions& options) 
   beam.iterations += cable.iterations;
   return beam;
 }
+
+}  // namespace
 
 }  // namespace seacable::cable

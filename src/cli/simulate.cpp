@@ -35,6 +35,16 @@ void print_summary(const cable::RunResult& r) {
       static_cast<long long>(m.snap_count), m.peak_snap_load / 1e3);
   std::printf("  payload: max displacement %.3g m, velocity %.3g m/s, acceleration %.3g m/s^2\n",
               m.payload_max_displacement, m.payload_max_velocity, m.payload_max_acceleration);
+  if (m.body_max_acceleration > 0.0) {
+    constexpr double deg = 180.0 / 3.14159265358979323846;
+    std::printf(
+        "  body: max surge %.3g m, sway %.3g m, heave %.3g m; roll %.3g deg, pitch %.3g deg, yaw %.3g deg\n",
+        m.body_surge_max, m.body_sway_max, m.body_heave_max, deg * m.body_roll_max, deg * m.body_pitch_max,
+        deg * m.body_yaw_max);
+    std::printf("  body: std heave %.3g m, yaw %.3g deg; max acceleration %.3g m/s^2, angular %.3g rad/s^2\n",
+                m.body_heave_std, deg * m.body_yaw_std, m.body_max_acceleration,
+                m.body_max_angular_acceleration);
+  }
   if (m.winch_max_drum_speed > 0.0 || m.winch_payout != 0.0)
     std::printf("  winch: payout %.4g m, max drum speed %.3g rad/s, motor torque %.4g N m, power %.4g kW\n",
                 m.winch_payout, m.winch_max_drum_speed, m.winch_max_motor_torque, m.winch_max_power / 1e3);

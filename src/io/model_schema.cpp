@@ -264,6 +264,12 @@ TableSchema<Payout> payout_schema() {
       .default_text("none")
       .doc("Length at which the winch stops")
       .example("500");
+  s.key("speed_scale", &Payout::speed_scale)
+      .unit("-")
+      .greater_than(0)
+      .at_most(10)
+      .doc("Factor on speed and speed_history: one drum's law on a line wound at another radius")
+      .example("1.035");
   return s;
 }
 
@@ -412,8 +418,9 @@ TableSchema<Winch> winch_schema(const TableSchema<HeaveController>& controller) 
             {"length", WinchControl::length},
             {"tension", WinchControl::tension},
             {"active", WinchControl::active}})
-      .doc("What the drive follows: a payout speed profile, a target length, a constant tension, or the "
-           "active heave compensation of [lines.winch.controller]")
+      .doc(
+          "What the drive follows: a payout speed profile, a target length, a constant tension, or the "
+          "active heave compensation of [lines.winch.controller]")
       .example("\"tension\"");
   s.key("speed", &Winch::speed)
       .unit("m/s")
@@ -531,11 +538,15 @@ TableSchema<Line> line_schema(const TableSchema<Payout>& payout, const TableSche
       .nonempty()
       .doc("Name of a [[line_types]] entry")
       .example("\"wire\"");
-  s.key("end_a", &Line::end_a).required().nonempty().doc("Name of the point at end A").example("\"payload\"");
+  s.key("end_a", &Line::end_a)
+      .required()
+      .nonempty()
+      .doc("Name of the point at end A, or \"body.connection\" of a body's connection")
+      .example("\"payload\"");
   s.key("end_b", &Line::end_b)
       .required()
       .nonempty()
-      .doc("Name of the point at end B")
+      .doc("Name of the point at end B, or \"body.connection\"")
       .example("\"crane_tip\"");
   s.key("length", &Line::length)
       .unit("m")
@@ -574,6 +585,103 @@ TableSchema<Buoy> buoy_schema() {
       .at_most(10)
       .doc("Drag coefficient on drag_area")
       .example("0.5");
+  return s;
+}
+
+TableSchema<Connection> connection_schema() {
+  TableSchema<Connection> s(
+      "A point fixed in a body that lines attach to: end_a or end_b = \"body.connection\".");
+  s.key("name", &Connection::name)
+      .required()
+      .nonempty()
+      .doc("Name after the body's and a dot")
+      .example("\"corner_1\"");
+  s.key("position", &Connection::position)
+      .unit("m")
+      .required()
+      .doc("Position in body axes from the body origin")
+      .example("[1.5, 1.5, 0.5]");
+  return s;
+}
+
+TableSchema<Body> body_schema(const TableSchema<RegularMotion>& motion,
+                              const TableSchema<Connection>& connection) {
+  TableSchema<Body> s(
+      "A rigid body in six degrees of freedom (docs/bodies.md): fixed, prescribed (its origin follows "
+      "[bodies.motion]) or free (Newton-Euler in body axes). Orientation R = Rz(yaw) Ry(pitch) Rx(roll), "
+      "body to "
+      "global; body-axis positions are from the body origin.");
+  s.key("name", &Body::name)
+      .required()
+      .nonempty()
+      .doc("Name that line ends refer to, before the dot")
+      .example("\"platform\"");
+  s.choice("kind", &Body::kind,
+           {{"fixed", BodyKind::fixed}, {"prescribed", BodyKind::prescribed}, {"free", BodyKind::free}})
+      .doc("How the body moves")
+      .example("\"free\"");
+  s.key("position", &Body::position)
+      .unit("m")
+      .required()
+      .doc("Initial global position of the body origin; z up from the mean water level")
+      .example("[0, 0, -7.2]");
+  s.key("orientation_deg", &Body::orientation)
+      .degrees()
+      .at_least(-360)
+      .at_most(360)
+      .doc("Initial roll, pitch and yaw about x, y and z, applied as Rz(yaw) Ry(pitch) Rx(roll)")
+      .example("[0, 5, 0]");
+  s.key("mass", &Body::mass)
+      .unit("kg")
+      .greater_than(0)
+      .default_text("required for free bodies")
+      .doc("Mass in air")
+      .example("12000");
+  s.key("centre_of_gravity", &Body::centre_of_gravity)
+      .unit("m")
+      .doc("Centre of gravity in body axes")
+      .example("[0, 0, 0.2]");
+  s.key("inertia", &Body::inertia)
+      .unit("kg m^2")
+      .default_text("required for free bodies")
+      .doc("Inertia tensor about the CoG in body axes: [Ixx, Iyy, Izz], or 9 values row by row")
+      .example("[1.4e4, 1.4e4, 0.8e4]");
+  s.key("volume", &Body::volume).unit("m^3").at_least(0).doc("Displaced volume").example("3.2");
+  s.key("centre_of_buoyancy", &Body::centre_of_buoyancy)
+      .unit("m")
+      .default_text("the centre of gravity")
+      .doc("Centre of buoyancy in body axes; the body meets the water while it is below z = 0")
+      .example("[0, 0, 0.5]");
+  s.key("added_mass", &Body::added_mass)
+      .unit("kg, kg m, kg m^2")
+      .default_text("none")
+      .doc(
+          "Added mass about the CoG in body axes (surge, sway, heave, roll, pitch, yaw): 6 values (the "
+          "diagonal) or 36 (row by row, symmetric)")
+      .example("[3000, 3000, 6000, 800, 800, 500]");
+  s.key("linear_damping", &Body::linear_damping)
+      .unit("N s/m, N m s")
+      .default_text("none")
+      .doc("Linear damping per body axis (surge .. yaw), on the velocity relative to the water")
+      .example("[0, 0, 0, 100, 100, 100]");
+  s.key("quadratic_damping", &Body::quadratic_damping)
+      .unit("N s^2/m^2, N m s^2")
+      .default_text("none")
+      .doc("Quadratic damping per body axis (surge .. yaw), on |v| v relative to the water")
+      .example("[0, 0, 0, 50, 50, 50]");
+  s.key("drag_area", &Body::drag_area)
+      .unit("m^2")
+      .at_least(0)
+      .doc("Projected area normal to each body axis, for Morison drag at the CoG")
+      .example("[4, 4, 9]");
+  s.key("cd", &Body::cd)
+      .unit("-")
+      .at_least(0)
+      .at_most(10)
+      .doc("Drag coefficient per body axis")
+      .example("[1, 1, 1.2]");
+  s.array("connections", &Body::connections, connection, 0);
+  s.optional_table("motion", &Body::motion, motion);
   return s;
 }
 
@@ -639,8 +747,9 @@ TableSchema<SimulationSettings> simulation_schema() {
           "cannot resolve, 1 is free of numerical damping")
       .example("0.5");
   s.key("heave_reference", &SimulationSettings::heave_reference)
-      .doc("Also run the model without heave compensation in the same water, for heave_reduction_factor "
-           "(twice the cost)")
+      .doc(
+          "Also run the model without heave compensation in the same water, for heave_reduction_factor "
+          "(twice the cost)")
       .example("true");
   s.key("statistics_start", &SimulationSettings::statistics_start)
       .unit("s")
@@ -665,6 +774,8 @@ struct ModelSchemas {
   TableSchema<Compensator> compensator = compensator_schema();
   TableSchema<Line> line = line_schema(payout, winch);
   TableSchema<Buoy> buoy = buoy_schema();
+  TableSchema<Connection> connection = connection_schema();
+  TableSchema<Body> body = body_schema(motion, connection);
   TableSchema<SimulationSettings> simulation = simulation_schema();
   TableSchema<Model> model{"The top level of a model file."};
 
@@ -679,6 +790,7 @@ struct ModelSchemas {
     model.array("points", &Model::points, point, 2);
     model.array("lines", &Model::lines, line, 1);
     model.array("buoys", &Model::buoys, buoy, 0);
+    model.array("bodies", &Model::bodies, body, 0);
     model.table("simulation", &Model::simulation, simulation, true);
     model.optional_table("sea", &Model::sea, sea_schema());
     model.optional_table("vessel", &Model::vessel, vessel_schema());

@@ -47,7 +47,21 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("payload_heave_std", &M::payload_heave_std, "m")
       .add("payload_heave_max", &M::payload_heave_max, "m")
       .add("winch_speed_rms", &M::winch_speed_rms, "m/s")
-      .add("heave_reduction_factor", &M::heave_reduction_factor, "1");
+      .add("heave_reduction_factor", &M::heave_reduction_factor, "1")
+      .add("body_surge_max", &M::body_surge_max, "m")
+      .add("body_sway_max", &M::body_sway_max, "m")
+      .add("body_heave_max", &M::body_heave_max, "m")
+      .add("body_roll_max", &M::body_roll_max, "rad")
+      .add("body_pitch_max", &M::body_pitch_max, "rad")
+      .add("body_yaw_max", &M::body_yaw_max, "rad")
+      .add("body_surge_std", &M::body_surge_std, "m")
+      .add("body_sway_std", &M::body_sway_std, "m")
+      .add("body_heave_std", &M::body_heave_std, "m")
+      .add("body_roll_std", &M::body_roll_std, "rad")
+      .add("body_pitch_std", &M::body_pitch_std, "rad")
+      .add("body_yaw_std", &M::body_yaw_std, "rad")
+      .add("body_max_acceleration", &M::body_max_acceleration, "m/s^2")
+      .add("body_max_angular_acceleration", &M::body_max_angular_acceleration, "rad/s^2");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {

@@ -2,6 +2,7 @@
 // Cross-key physical consistency checks of a model.
 #include "seacable/model/check.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -51,6 +52,7 @@ class Checker {
     points();
     lines();
     buoys();
+    bodies();
     current();
     simulation();
     sea_and_vessel();
@@ -79,6 +81,24 @@ class Checker {
     unique_in(model_.points, "points");
     unique_in(model_.lines, "lines");
     unique_in(model_.buoys, "buoys");
+    unique_in(model_.bodies, "bodies");
+    for (std::size_t i = 0; i < model_.bodies.size(); ++i)
+      unique_in(model_.bodies[i].connections, "bodies[" + std::to_string(i) + "].connections");
+  }
+
+  /// A line end: a point's name, or "body.connection".
+  void end_reference(const std::string& key, const std::string& name) {
+    if (name.empty() || model_.end_position(name)) return;
+    std::vector<std::string> names;
+    for (const auto& p : model_.points)
+      names.push_back(p.name);
+    for (const auto& b : model_.bodies)
+      for (const auto& c : b.connections)
+        names.push_back(b.name + "." + c.name);
+    std::string expected =
+        "the name of one of the points defined in the file, or \"body.connection\" of a body's connection";
+    if (const auto guess = nearest(name, names)) expected += " (did you mean " + quoted(*guess) + "?)";
+    add(key, quoted(name), expected);
   }
 
   template <class T>
@@ -157,7 +177,8 @@ class Checker {
   /// meant for would be reported a second time as unattached.
   [[nodiscard]] bool connected(const std::string& point) const {
     for (const auto& l : model_.lines)
-      if (l.end_a == point || l.end_b == point || !model_.find_point(l.end_a) || !model_.find_point(l.end_b))
+      if (l.end_a == point || l.end_b == point || !model_.end_position(l.end_a) ||
+          !model_.end_position(l.end_b))
         return true;
     return false;
   }
@@ -167,17 +188,17 @@ class Checker {
       const Line& l = model_.lines[i];
       const auto key = [&](const char* k) { return indexed("lines", i, k); };
       reference(key("line_type"), l.line_type, model_.line_types, "line types");
-      reference(key("end_a"), l.end_a, model_.points, "points");
-      reference(key("end_b"), l.end_b, model_.points, "points");
+      end_reference(key("end_a"), l.end_a);
+      end_reference(key("end_b"), l.end_b);
       if (!l.end_a.empty() && l.end_a == l.end_b)
         add(key("end_b"), quoted(l.end_b), "a point other than end_a");
       if (l.payout) payout(l, i);
       if (l.winch) winch(l, i);
       const LineType* type = model_.find_line_type(l.line_type);
-      const Point* a = model_.find_point(l.end_a);
-      const Point* b = model_.find_point(l.end_b);
-      if (type == nullptr || a == nullptr || b == nullptr || !(l.length > 0.0)) continue;
-      const double span = (b->position - a->position).norm();
+      const auto a = model_.end_position(l.end_a);
+      const auto b = model_.end_position(l.end_b);
+      if (type == nullptr || !a || !b || !(l.length > 0.0)) continue;
+      const double span = (*b - *a).norm();
       const double strain = type->breaking_strain();
       if (strain > 0.0 && span > l.length * (1.0 + strain))
         add(key("length"), number_text(l.length),
@@ -193,6 +214,10 @@ class Checker {
       add(key("end_b"), quoted(l.end_b),
           "a fixed or prescribed point at end B, where the winch of lines[" + std::to_string(i) +
               "].payout is");
+    if (model_.find_connection(l.end_b).second != nullptr)
+      add(key("end_b"), quoted(l.end_b),
+          "a fixed or prescribed point at end B, where the winch of lines[" + std::to_string(i) +
+              "].payout is (a body connection goes at end A)");
     for (std::size_t j = 1; j < p.speed_history.size(); ++j)
       if (!(p.speed_history[j][0] > p.speed_history[j - 1][0]))
         add(key("payout.speed_history") + "[" + std::to_string(j) + "]", number_text(p.speed_history[j][0]),
@@ -210,6 +235,10 @@ class Checker {
       add(key("end_b"), quoted(l.end_b),
           "a fixed or prescribed point at end B, where the winch of lines[" + std::to_string(i) +
               "].winch is");
+    if (model_.find_connection(l.end_b).second != nullptr)
+      add(key("end_b"), quoted(l.end_b),
+          "a fixed or prescribed point at end B, where the winch of lines[" + std::to_string(i) +
+              "].winch is (a body connection goes at end A)");
     if (w.control == WinchControl::length && !w.target_length)
       add(key("winch.target_length"), "", "a target length for control = \"length\"");
     if (w.control == WinchControl::tension && !w.tension)
@@ -252,6 +281,79 @@ class Checker {
         add(indexed("buoys", i, "arc_length"), number_text(b.arc_length),
             "< " + number_text(l->length) + " m, the length of line " + quoted(l->name));
     }
+  }
+
+  void bodies() {
+    for (std::size_t i = 0; i < model_.bodies.size(); ++i) {
+      const Body& b = model_.bodies[i];
+      const auto key = [&](const char* k) { return indexed("bodies", i, k); };
+      if (b.name.find('.') != std::string::npos)
+        add(key("name"), quoted(b.name), "a name without \".\" (it separates body and connection)");
+      for (std::size_t j = 0; j < b.connections.size(); ++j)
+        if (b.connections[j].name.find('.') != std::string::npos)
+          add(key("connections") + "[" + std::to_string(j) + "].name", quoted(b.connections[j].name),
+              "a name without \".\"");
+      if (b.motion && b.kind != BodyKind::prescribed)
+        add(key("motion"), "", "motion only on a body of kind = \"prescribed\"");
+      if (b.kind != BodyKind::free) continue;
+      if (!(b.mass > 0.0))
+        add(key("mass"), b.mass == 0.0 ? "" : number_text(b.mass), "a mass > 0 kg for a free body");
+      inertia(b, key("inertia"));
+      symmetric_list(b.added_mass, key("added_mass"), 6, "6 values (the diagonal) or 36 (row by row)", true);
+      for (const auto* list : {&b.linear_damping, &b.quadratic_damping}) {
+        const char* name = list == &b.linear_damping ? "linear_damping" : "quadratic_damping";
+        if (!list->empty() && list->size() != 6)
+          add(key(name), list_text(*list), "6 values, one per body axis");
+        for (const double v : *list)
+          if (!(v >= 0.0)) add(key(name), list_text(*list), "values >= 0 (damping takes energy out)");
+      }
+      if (model_.simulation.integrator == Integrator::implicit)
+        add("simulation.integrator", "\"implicit\"",
+            "\"explicit\" for a model with a free body (" + quoted(b.name) +
+                "): the implicit scheme does not yet couple rigid bodies");
+      bool attached = false;
+      for (const auto& l : model_.lines)
+        for (const auto* end : {&l.end_a, &l.end_b})
+          attached |= model_.find_connection(*end).first == &b;
+      if (!attached)
+        add(key("name"), quoted(b.name),
+            "a free body attached to at least one line (it would fall unrestrained)");
+    }
+  }
+
+  /// 3 (diagonal) or 9 values of a symmetric positive definite inertia tensor.
+  void inertia(const Body& b, const std::string& key) {
+    const auto& v = b.inertia;
+    if (v.size() != 3 && v.size() != 9) {
+      add(key, list_text(v), "3 values (the diagonal) or 9 (row by row) of the inertia tensor about the CoG");
+      return;
+    }
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    if (v.size() == 3)
+      m.diagonal() << v[0], v[1], v[2];
+    else
+      m = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(v.data());
+    if (!m.isApprox(m.transpose(), 1e-12) || !(m.eigenvalues().real().minCoeff() > 0.0))
+      add(key, list_text(v), "a symmetric positive definite tensor (kg m^2)");
+  }
+
+  /// A symmetric matrix given as its diagonal (n values) or in full (n x n), positive semi-definite.
+  void symmetric_list(const std::vector<double>& v, const std::string& key, std::size_t n,
+                      const std::string& sizes, bool semi_definite) {
+    if (v.empty()) return;
+    if (v.size() != n && v.size() != n * n) {
+      add(key, list_text(v), sizes);
+      return;
+    }
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t c = 0; c < n; ++c)
+        if (v.size() == n * n || r == c)
+          m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = v.size() == n ? v[r] : v[r * n + c];
+    const double floor = semi_definite ? -1e-9 * m.cwiseAbs().maxCoeff() : 0.0;
+    if (!m.isApprox(m.transpose(), 1e-12) ||
+        !(m.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff() >= floor))
+      add(key, list_text(v), "a symmetric positive semi-definite matrix");
   }
 
   void current() {

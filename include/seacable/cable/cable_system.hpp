@@ -12,6 +12,7 @@
 #include "seacable/cable/block_system.hpp"
 #include "seacable/cable/discretisation.hpp"
 #include "seacable/cable/payout.hpp"
+#include "seacable/cable/rigid_body.hpp"
 #include "seacable/model/environment.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 
@@ -24,6 +25,12 @@ struct Loads {
   Eigen::VectorXd tension;    ///< N: effective tension of each segment (< 0 only with bending stiffness)
   BlockSystem stiffness;      ///< N/m: -dF/dx (only when asked for)
   BlockSystem damping;        ///< N s/m: -dF/dv (only when asked for)
+  /// N: per discretisation node that is a body connection (a column per node, zero elsewhere), the force
+  /// the lines exert on the body there (global axes): the reaction to the load on the line's end.
+  Eigen::Matrix3Xd connection_force;
+  /// [N; N m]: per body, its total load in body axes about its CoG: its own loads (weight, buoyancy, fluid)
+  /// and the connection forces; the Newton-Euler right-hand side without the gyroscopic terms.
+  std::vector<Vector6> body_load;
 };
 
 /// The second-order system M(x) a = F(t, x, v) on the free nodes. Integrators see only this interface.
@@ -34,6 +41,14 @@ class CableSystem {
   /// current): statics sees only that, and the unsteady part is ramped in with the excitation.
   CableSystem(Discretisation discretisation, const model::Environment& environment,
               const waves::WaterKinematics& water, const waves::WaterKinematics* steady = nullptr);
+
+  /// The poses of the free bodies for the next evaluations (those of fixed and prescribed bodies follow
+  /// from the time); one state per body of the discretisation.
+  void set_bodies(const std::vector<RigidBodyState>& states);
+  /// Every body's pose as of the last evaluation (prescribed ones at its time).
+  [[nodiscard]] const std::vector<RigidBodyState>& body_states() const noexcept { return body_states_; }
+  [[nodiscard]] const std::vector<RigidBody>& bodies() const noexcept { return discretisation_.bodies; }
+  [[nodiscard]] bool has_free_bodies() const noexcept;
 
   /// While true (statics), loads use the steady water only and nothing is cached.
   void set_static(bool value) noexcept { static_ = value; }
@@ -98,6 +113,8 @@ class CableSystem {
  private:
   void apply_winches(double t);
   void place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale);
+  void add_body_loads(Loads& out);
+  [[nodiscard]] waves::WaterMotion body_water(const Eigen::Vector3d& r) const;
   void add_node_loads(bool tangent, Loads& out);
   [[nodiscard]] waves::WaterMotion water_at(int node, const Eigen::Vector3d& r);
   void add_seabed(int node, int f, const Eigen::Vector3d& tangent_dir, double contact_length, bool tangent,
@@ -123,6 +140,8 @@ class CableSystem {
   double ramp_ = 0.0;
   std::vector<Winch> winches_;
   Eigen::Matrix3Xd position_, velocity_;  ///< all nodes
+  std::vector<RigidBodyState> body_states_;
+  std::vector<int> body_nodes_;  ///< the nodes that are body connections
   // Per-node accumulators filled by the segment pass.
   Eigen::Matrix3Xd node_tangent_;   ///< sum of adjacent unit tangents
   Eigen::VectorXd contact_length_;  ///< half lengths of adjacent segments [m]

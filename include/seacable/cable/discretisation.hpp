@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "seacable/cable/rigid_body.hpp"
 #include "seacable/model/model.hpp"
 #include "seacable/vessel/point_motion.hpp"
 
@@ -27,13 +28,16 @@ struct Segment {
   int line = 0;            ///< index of the model line it belongs to
 };
 
-enum class NodeKind { free, fixed, prescribed };
+/// body: a connection point of a rigid body, placed by the body's pose.
+enum class NodeKind { free, fixed, prescribed, body };
 
 /// A node: a line node, or a point of the model (anchor, crane tip, payload, buoy).
 struct Node {
   NodeKind kind = NodeKind::free;
-  int point = -1;  ///< index in model.points, or -1 for interior line nodes
-  int buoy = -1;   ///< index in model.buoys when the node is a buoy
+  int point = -1;       ///< index in model.points, or -1 for interior line nodes
+  int buoy = -1;        ///< index in model.buoys when the node is a buoy
+  int body = -1;        ///< index in Discretisation::bodies for a body connection node
+  int connection = -1;  ///< index in that body's connections
   Eigen::Vector3d initial_position = Eigen::Vector3d::Zero();
   double body_mass = 0;    ///< kg: lumped body mass (payload, buoy), without line mass
   double body_volume = 0;  ///< m^3
@@ -49,7 +53,8 @@ struct Discretisation {
   std::vector<Segment> segments;
   std::vector<int> free_nodes;  ///< node index of each free node, in unknown order
   std::vector<std::shared_ptr<const vessel::PointMotion>> motions;  ///< per node; set for prescribed nodes
-  std::vector<std::vector<int>> line_segments;                ///< segment indices of each model line, A to B
+  std::vector<std::vector<int>> line_segments;  ///< segment indices of each model line, A to B
+  std::vector<RigidBody> bodies;                ///< the model's bodies, in its order
   double water_density = 1025, gravity = 9.80665;
 
   [[nodiscard]] int free_count() const { return static_cast<int>(free_nodes.size()); }

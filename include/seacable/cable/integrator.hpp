@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "seacable/cable/cable_system.hpp"
 
@@ -15,7 +16,8 @@ namespace seacable::cable {
 /// The state of the free nodes at time t.
 struct MotionState {
   double t = 0.0;
-  Eigen::Matrix3Xd x, v, a;  ///< m, m/s, m/s^2; a column per free node
+  Eigen::Matrix3Xd x, v, a;              ///< m, m/s, m/s^2; a column per free node
+  std::vector<RigidBodyState> bodies{};  ///< one per body of the discretisation (only free ones evolve)
 };
 
 /// A step that could not be completed (Newton did not converge, the state is no longer finite); carries
@@ -39,7 +41,8 @@ class Integrator {
   [[nodiscard]] virtual const char* name() const noexcept = 0;
 };
 
-/// Semi-implicit (symplectic) Euler: v += dt M^-1 F(x, v); x += dt v, the damping at the old velocity. One
+/// Semi-implicit (symplectic) Euler: v += dt M^-1 F(x, v); x += dt v, the damping at the old velocity; free
+/// rigid bodies alike from the same evaluation (advance_body: Newton-Euler, then the pose). One
 /// force evaluation per step, stable below 2 (sqrt(1 + zeta^2) - zeta) / omega_max with zeta the damping
 /// ratio at the chain's highest frequency omega_max (2 / omega_max undamped); energy bounded (no drift)
 /// in conservative systems.

@@ -28,7 +28,7 @@ struct RunMetrics {
   double winch_max_motor_torque = 0;  ///< N m: largest motor torque, either way
   double winch_max_power = 0;         ///< W: largest motor shaft power, driving or braking
   double winch_payout = 0;  ///< m: change of the winch line's unstretched length (< 0 hauled in); also payout
-  double compensator_stroke_used = 0;         ///< m: range of the compensator's stroke after the ramp
+  double compensator_stroke_used = 0;          ///< m: range of the compensator's stroke after the ramp
   std::int64_t compensator_end_stop_hits = 0;  ///< contacts with either end stop after the ramp
   double payload_heave_std = 0;  ///< m: standard deviation of the payload's heave after the ramp
   double payload_heave_max = 0;  ///< m: largest heave of the payload from its static position after the ramp
@@ -36,6 +36,14 @@ struct RunMetrics {
   /// -: payload heave std without compensation over that with it, in the same water (with
   /// simulation.heave_reference; 0 otherwise)
   double heave_reduction_factor = 0;
+  // The first free rigid body (0 without one), after the ramp, from its static pose: translations of its
+  // CoG in global axes [m], changes of roll, pitch and yaw [rad].
+  double body_surge_max = 0, body_sway_max = 0, body_heave_max = 0;  ///< m: largest excursion
+  double body_roll_max = 0, body_pitch_max = 0, body_yaw_max = 0;    ///< rad: largest excursion
+  double body_surge_std = 0, body_sway_std = 0, body_heave_std = 0;  ///< m: standard deviation
+  double body_roll_std = 0, body_pitch_std = 0, body_yaw_std = 0;    ///< rad: standard deviation
+  double body_max_acceleration = 0;          ///< m/s^2: largest acceleration of the CoG
+  double body_max_angular_acceleration = 0;  ///< rad/s^2
 };
 
 /// Accumulates RunMetrics step by step, without allocating.

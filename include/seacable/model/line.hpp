@@ -19,6 +19,9 @@ struct Payout {
   std::vector<std::array<double, 2>> speed_history{};  ///< (time s, speed m/s), piecewise linear, held after
   double start_time = 0.0;                             ///< s
   std::optional<double> final_length{};                ///< m: the winch stops when the length reaches it
+  /// -: multiplies the speed and the speed history: one drum's law on lines wound at different radii (the
+  /// asynchronous drums of seed 004), and a study factor.
+  double speed_scale = 1.0;
 };
 
 struct Line {

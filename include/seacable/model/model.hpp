@@ -4,8 +4,10 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "seacable/model/body.hpp"
 #include "seacable/model/compensator.hpp"
 #include "seacable/model/environment.hpp"
 #include "seacable/model/line.hpp"
@@ -24,14 +26,20 @@ struct Model {
   std::vector<Point> points{};
   std::vector<Line> lines{};
   std::vector<Buoy> buoys{};
+  std::vector<Body> bodies{};  ///< rigid bodies; lines attach to their connections as "body.connection"
   SimulationSettings simulation{};
-  std::optional<Sea> sea{};        ///< [sea]: waves; none = still water (the current still applies)
-  std::optional<Vessel> vessel{};  ///< [vessel]: what moves a prescribed point
+  std::optional<Sea> sea{};                  ///< [sea]: waves; none = still water (the current still applies)
+  std::optional<Vessel> vessel{};            ///< [vessel]: what moves a prescribed point
   std::optional<Compensator> compensator{};  ///< [compensator]: passive heave compensator at a line's end B
 
   [[nodiscard]] const LineType* find_line_type(const std::string& name) const;
   [[nodiscard]] const Point* find_point(const std::string& name) const;
   [[nodiscard]] const Line* find_line(const std::string& name) const;
+  [[nodiscard]] const Body* find_body(const std::string& name) const;
+  /// A line end written "body.connection": the body and the connection, or nulls when it names none.
+  [[nodiscard]] std::pair<const Body*, const Connection*> find_connection(const std::string& end) const;
+  /// Initial global position of a line end: a point, or a body connection at the body's initial pose.
+  [[nodiscard]] std::optional<Eigen::Vector3d> end_position(const std::string& end) const;
 };
 
 }  // namespace seacable::model
