@@ -70,8 +70,23 @@ StaticsResult solve_body_statics(CableSystem& system, const StaticsOptions& opti
   // Finite-difference steps: a micrometre and a microradian, well above the inner solve's round-off and
   // well within the linear range of the stiffest cable.
   constexpr double dx = 1e-6, dtheta = 1e-6;
-  constexpr int max_iterations = 60;
+  constexpr int max_iterations = 200;
+  // Pseudo-transient continuation as in the line statics: (M / h^2 - J) dq = residual, M the bodies' dry
+  // mass matrices, h grown as the residual falls (switched evolution relaxation). Far from equilibrium
+  // (slack lines: J vanishes where the guess leaves them unstretched) the steps are those of damped motion
+  // under the residual; near it they are Newton steps.
+  Eigen::VectorXd inertia(unknowns);
+  {
+    Eigen::Index k = 0;
+    for (const auto& b : bodies) {
+      if (!b.is_free()) continue;
+      inertia.segment<6>(k) = b.mass_matrix(false).diagonal();
+      k += 6;
+    }
+  }
+  double h = 0.1, previous = -1.0;  // s
   for (int it = 1; it <= max_iterations; ++it) {
+    const double residual = now.residual.norm();
     if (now.residual.cwiseAbs().maxCoeff() < options.force_tolerance * weight) {
       StaticsResult result = now.lines;
       system.set_bodies(poses);
@@ -79,6 +94,8 @@ StaticsResult solve_body_statics(CableSystem& system, const StaticsOptions& opti
       result.body_iterations = it - 1;
       return result;
     }
+    if (previous > 0.0) h = std::clamp(h * std::sqrt(previous / residual), 1e-3, 1e4);
+    previous = residual;
     Eigen::MatrixXd jacobian(unknowns, unknowns);
     for (Eigen::Index j = 0; j < unknowns; ++j) {
       Eigen::VectorXd e = Eigen::VectorXd::Zero(unknowns);
@@ -86,21 +103,21 @@ StaticsResult solve_body_statics(CableSystem& system, const StaticsOptions& opti
       const Balance probe = balance(system, moved(system, poses, e), now.lines.x, options, unknowns);
       jacobian.col(j) = (probe.residual - now.residual) / e[j];
     }
-    // A direction without stiffness (yaw of a body hanging on one line at its CoG) is left where it is:
-    // the least-squares step of the complete orthogonal decomposition does not move it.
-    Eigen::VectorXd step = -jacobian.completeOrthogonalDecomposition().solve(now.residual);
-    // No more than 0.5 m or 0.2 rad per iteration, then halve until the residual falls.
-    double largest = 0.0;
-    for (Eigen::Index j = 0; j < unknowns; ++j)
-      largest = std::max(largest, std::abs(step[j]) / (j % 6 < 3 ? 0.5 : 0.2));
-    if (largest > 1.0) step /= largest;
-    bool accepted = false;
-    for (int halving = 0; halving < 12 && !accepted; ++halving, step *= 0.5) {
+    // A step that multiplies the residual tenfold overshot onto a stiff cable: shorter pseudo-time.
+    for (int attempt = 0;; ++attempt, h *= 0.25) {
+      const Eigen::MatrixXd shifted = Eigen::MatrixXd(inertia.asDiagonal()) / (h * h) - jacobian;
+      // The complete orthogonal decomposition leaves a direction without stiffness where it is, once h has
+      // grown so far that its pseudo-mass no longer holds it (the yaw of a body hung at its CoG).
+      Eigen::VectorXd step = shifted.completeOrthogonalDecomposition().solve(now.residual);
+      double largest = 0.0;  // no more than 0.5 m or 0.2 rad per iteration
+      for (Eigen::Index j = 0; j < unknowns; ++j)
+        largest = std::max(largest, std::abs(step[j]) / (j % 6 < 3 ? 0.5 : 0.2));
+      if (largest > 1.0) step /= largest;
       Balance trial = balance(system, moved(system, poses, step), now.lines.x, options, unknowns);
-      if (trial.residual.norm() < now.residual.norm() || halving == 11) {
+      if (trial.residual.norm() < 10.0 * residual || attempt == 12) {
         poses = moved(system, poses, step);
         now = std::move(trial);
-        accepted = true;
+        break;
       }
     }
   }

@@ -223,7 +223,10 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   for (std::size_t si = 0; si < d.segments.size(); ++si) {
     const Segment& s = d.segments[si];
     const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
-    const double l = dr.norm();
+    // A segment collapsed to a point (a slack vertical line held at both ends piles its nodes up, as
+    // statics with a body held does from a guess at exactly the unstretched length) has no direction: it
+    // carries nothing, and its tangent must not be NaN.
+    const double l = std::max(dr.norm(), 1e-300);
     const Eigen::Vector3d t_hat = dr / l;
     const double strain = l / s.unstretched_length - 1.0;
     // d/dt (l / l0): the winch's change of l0 is not a stretching of the line.
@@ -317,7 +320,7 @@ void CableSystem::tensions(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   for (std::size_t si = 0; si < segments.size(); ++si) {
     const Segment& s = segments[si];
     const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
-    const double l = dr.norm();
+    const double l = std::max(dr.norm(), 1e-300);  // a collapsed segment: see evaluate()
     const double rate =
         (dr.dot(velocity_.col(s.b) - velocity_.col(s.a)) / l - (l / s.unstretched_length) * s.length_rate) /
         s.unstretched_length;

@@ -787,7 +787,7 @@ struct ModelSchemas {
     model.table(
         "current", [](Model& m) -> Current& { return m.environment.current; }, current, false);
     model.array("line_types", &Model::line_types, line_type, 1);
-    model.array("points", &Model::points, point, 2);
+    model.array("points", &Model::points, point, 1);  // the other end may be a body's connection
     model.array("lines", &Model::lines, line, 1);
     model.array("buoys", &Model::buoys, buoy, 0);
     model.array("bodies", &Model::bodies, body, 0);

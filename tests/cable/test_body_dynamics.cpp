@@ -68,10 +68,11 @@ TEST_CASE("seed 004's platform swings at sqrt(g/L)/2pi and bounces at sqrt(4 EA/
   heave[2] = 0.01;
   const auto swing = free_decay(m, surge, 0.0, 16.5, 2e-4);
   const auto bob = free_decay(m, heave, 0.0, 2.0, 2e-4);
-  // Measured: ... tolerances ...
-  CHECK_THAT(hertz(swing.t, swing.surge), WithinRel(pendulum, 5e-3));
+  // Measured 0.185852 Hz (-0.028 %, the cables' stretch and mass) and 5.32076 Hz (-0.025 %); tolerances
+  // 0.1 %. Against the paper's 0.186 Hz, given to 3 digits (+-0.27 %), the issue's 0.5 % (measured -0.08 %).
+  CHECK_THAT(hertz(swing.t, swing.surge), WithinRel(pendulum, 1e-3));
   CHECK_THAT(hertz(swing.t, swing.surge), WithinRel(0.186, 5e-3));
-  CHECK_THAT(hertz(bob.t, bob.heave), WithinRel(bounce, 5e-3));
+  CHECK_THAT(hertz(bob.t, bob.heave), WithinRel(bounce, 1e-3));
 }
 
 TEST_CASE("a submerged body pitches at 2 pi sqrt((I + Ia) / (B GB))", "[cable][body]") {
@@ -100,8 +101,9 @@ TEST_CASE("a submerged body pitches at 2 pi sqrt((I + Ia) / (B GB))", "[cable][b
   const double b = m.environment.water_density * m.environment.gravity * 1.0;
   const double period = 2.0 * std::numbers::pi * std::sqrt((500.0 + 200.0) / (b * 0.3));
   const auto d = free_decay(m, cable::Vector6::Zero(), 3.0 * std::numbers::pi / 180.0, 4.2 * period, 5e-4);
-  // Measured: ...
-  CHECK_THAT(1.0 / hertz(d.t, d.pitch), WithinRel(period, 1e-2));
+  // Measured 3.02775 s against 3.02723 s (+0.017 %: the 3 degree amplitude, + 0.017 % by theta^2 / 16);
+  // tolerance 0.1 %.
+  CHECK_THAT(1.0 / hertz(d.t, d.pitch), WithinRel(period, 1e-3));
 }
 
 TEST_CASE("a body on two cables at offsets: static tensions and tilt against the closed form",

@@ -137,7 +137,7 @@ TEST_CASE("body keys are study factors by path: mass, CoG, inertia, connection p
                "[[study.factors]]\npath = \"bodies[platform].centre_of_gravity[2]\"\nvalues = [0.0, -0.3]\n"
                "[[study.factors]]\npath = \"bodies[platform].inertia[2]\"\nvalues = [0.8e4, 1.0e4]\n"
                "[[study.factors]]\npath = \"bodies[platform].connections[corner_1].position[0]\"\n"
-               "values = [1.0, 1.2]");
+               "values = [2.0, 2.05]");
   const auto input = io::parse_study(text, "platform.toml");
   const study::Plan plan(input.study);
   REQUIRE(plan.designs() == 16);
@@ -146,6 +146,6 @@ TEST_CASE("body keys are study factors by path: mass, CoG, inertia, connection p
   CHECK(b.mass == 1.5e4);
   CHECK(b.centre_of_gravity.z() == -0.3);
   CHECK(b.inertia[2] == 1.0e4);
-  CHECK(b.connections[0].position.x() == 1.2);
+  CHECK(b.connections[0].position.x() == 2.05);
   CHECK(input.base.bodies[0].mass == 1.2e4);
 }
