@@ -146,14 +146,15 @@ TEST_CASE("a body on two cables at offsets: static tensions and tilt against the
   const double weight = mass * g;
   const double t1 = system.end_tension(0, false, loads.tension),
                t2 = system.end_tension(1, false, loads.tension);
-  // The statics' force tolerance is 1e-6 of the weight.
+  // The statics' force tolerance, 1e-6 of the weight, is 3e-6 of T2; measured 4e-9 and 5e-8.
   CHECK_THAT(t1, WithinRel(weight * bb / (a + bb), 1e-5));
   CHECK_THAT(t2, WithinRel(weight * a / (a + bb), 1e-5));
   const double s1 = (t1 + 0.5 * w_line * length * g) * length / ea,
                s2 = (t2 + 0.5 * w_line * length * g) * length / ea;
   const double pitch = cable::angles_from_orientation(statics.bodies[0].orientation).y();
-  // Measured ...
-  CHECK_THAT(std::sin(pitch), WithinRel((s2 - s1) / (a + bb), 1e-3));
+  // The closed form leaves out the cables' lean, (a + b)(1 - cos theta) / L = 1e-5 rad, and the tension's
+  // change along a segment; measured within 1e-6; tolerance 1e-4.
+  CHECK_THAT(std::sin(pitch), WithinRel((s2 - s1) / (a + bb), 1e-4));
 }
 
 TEST_CASE("at every connection the body's force is the line's end force", "[cable][body]") {
