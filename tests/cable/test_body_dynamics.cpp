@@ -19,6 +19,7 @@ namespace {
 
 struct Decay {
   std::vector<double> t, surge, heave, pitch;
+  double energy_start = 0, energy_end = 0, energy_spread = 0;  ///< J: CableSystem::energy, bodies included
 };
 
 /// Free decay from statics after the body's velocity (body axes) is kicked and its pitch tilted.
@@ -37,6 +38,9 @@ Decay free_decay(const model::Model& m, const cable::Vector6& kick, double pitch
   cable::SymplecticEuler integrator;
   cable::Loads loads = system.make_loads();
   Decay d;
+  system.set_bodies(s.bodies);
+  d.energy_start = system.energy(s.x, s.v);
+  double low = d.energy_start, high = d.energy_start;
   const auto steps = static_cast<int>(std::lround(duration / dt));
   for (int k = 0; k < steps; ++k) {
     integrator.step(system, s, dt, loads);
@@ -44,7 +48,15 @@ Decay free_decay(const model::Model& m, const cable::Vector6& kick, double pitch
     d.surge.push_back(body.position.x() - x0.x());
     d.heave.push_back(body.position.z() - x0.z());
     d.pitch.push_back(cable::angles_from_orientation(body.orientation).y());
+    if (k % 100 == 99) {
+      system.set_bodies(s.bodies);
+      const double e = system.energy(s.x, s.v);
+      low = std::min(low, e), high = std::max(high, e);
+    }
   }
+  system.set_bodies(s.bodies);
+  d.energy_end = system.energy(s.x, s.v);
+  d.energy_spread = high - low;
   return d;
 }
 
@@ -73,6 +85,12 @@ TEST_CASE("seed 004's platform swings at sqrt(g/L)/2pi and bounces at sqrt(4 EA/
   CHECK_THAT(hertz(swing.t, swing.surge), WithinRel(pendulum, 1e-3));
   CHECK_THAT(hertz(swing.t, swing.surge), WithinRel(0.186, 5e-3));
   CHECK_THAT(hertz(bob.t, bob.heave), WithinRel(bounce, 1e-3));
+  // Without damping the energy of lines and body (CableSystem::energy) stays put: the coupling neither
+  // makes nor loses work. Measured over 16.5 s: spread 9.2e-4 J, end minus start 8.9e-5 J, against the
+  // kick's 1/2 m v^2 = 2.4 J; tolerances twice those.
+  const double kick = 0.5 * mass * 0.02 * 0.02;
+  CHECK(swing.energy_spread < 8e-4 * kick);
+  CHECK(std::abs(swing.energy_end - swing.energy_start) < 8e-5 * kick);
 }
 
 TEST_CASE("a submerged body pitches at 2 pi sqrt((I + Ia) / (B GB))", "[cable][body]") {
