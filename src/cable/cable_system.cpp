@@ -217,6 +217,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   node_tangent_.setZero();
   contact_length_.setZero();
   out.connection_force.setZero();
+  out.body_segments.clear();  // keeps its capacity: no allocation after the first evaluation
   const auto& d = discretisation_;
   const double rho = d.water_density, g = d.gravity;
 
@@ -256,9 +257,14 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
       const int f = d.nodes[static_cast<std::size_t>(end)].free_index;
       if (f < 0) {
         // A body connection takes what a free node would: the pull of the segment and its half weight.
-        if (d.nodes[static_cast<std::size_t>(end)].kind == NodeKind::body) {
+        if (const Node& n = d.nodes[static_cast<std::size_t>(end)]; n.kind == NodeKind::body) {
           out.connection_force.col(end) += (end == s.a ? axial : Eigen::Vector3d(-axial));
           out.connection_force(2, end) -= half_weight;
+          if (tangent) {
+            const int other = end == s.a ? s.b : s.a;
+            out.body_segments.push_back(
+                {d.nodes[static_cast<std::size_t>(other)].free_index, n.body, n.connection, k_seg, c_seg});
+          }
         }
         continue;
       }

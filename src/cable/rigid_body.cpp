@@ -98,15 +98,17 @@ Vector6 RigidBody::own_load(const RigidBodyState& s, const waves::WaterMotion& w
   return tau;
 }
 
-Vector6 RigidBody::acceleration(const RigidBodyState& s, const Vector6& tau) const {
-  const bool wet = submerged(s);
-  const Matrix6& m = mass_matrix(wet);
-  const Vector6 p = m * s.velocity;  // generalised momentum in body axes
+Vector6 RigidBody::coriolis(const RigidBodyState& s) const {
+  const Vector6 p = mass_matrix(submerged(s)) * s.velocity;  // generalised momentum in body axes
   const Eigen::Vector3d u = s.velocity.head<3>(), w = s.velocity.tail<3>();
-  Vector6 coriolis;
-  coriolis.head<3>() = w.cross(p.head<3>());
-  coriolis.tail<3>() = u.cross(p.head<3>()) + w.cross(p.tail<3>());
-  return (wet ? wet_inverse_ : dry_inverse_) * (tau - coriolis);
+  Vector6 c;
+  c.head<3>() = w.cross(p.head<3>());
+  c.tail<3>() = u.cross(p.head<3>()) + w.cross(p.tail<3>());
+  return c;
+}
+
+Vector6 RigidBody::acceleration(const RigidBodyState& s, const Vector6& tau) const {
+  return (submerged(s) ? wet_inverse_ : dry_inverse_) * (tau - coriolis(s));
 }
 
 double RigidBody::kinetic_energy(const RigidBodyState& s) const {
@@ -121,6 +123,16 @@ void advance_body(RigidBodyState& s, const Vector6& acceleration, double dt) {
   const double angle = turn.norm();
   if (angle > 0.0) s.orientation = s.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, turn / angle));
   s.orientation.normalize();
+}
+
+RigidBodyState moved_in_body_axes(const RigidBodyState& s, const Vector6& dq) {
+  RigidBodyState out = s;
+  out.position += s.rotation() * dq.head<3>();
+  const Eigen::Vector3d turn = dq.tail<3>();
+  if (const double angle = turn.norm(); angle > 0.0)
+    out.orientation = s.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, turn / angle));
+  out.orientation.normalize();
+  return out;
 }
 
 }  // namespace seacable::cable

@@ -307,10 +307,6 @@ class Checker {
         for (const double v : *list)
           if (!(v >= 0.0)) add(key(name), list_text(*list), "values >= 0 (damping takes energy out)");
       }
-      if (model_.simulation.integrator == Integrator::implicit)
-        add("simulation.integrator", "\"implicit\"",
-            "\"explicit\" for a model with a free body (" + quoted(b.name) +
-                "): the implicit scheme does not yet couple rigid bodies");
       bool attached = false;
       for (const auto& l : model_.lines)
         for (const auto* end : {&l.end_a, &l.end_b})

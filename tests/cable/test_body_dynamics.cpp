@@ -22,9 +22,10 @@ struct Decay {
   double energy_start = 0, energy_end = 0, energy_spread = 0;  ///< J: CableSystem::energy, bodies included
 };
 
-/// Free decay from statics after the body's velocity (body axes) is kicked and its pitch tilted.
-Decay free_decay(const model::Model& m, const cable::Vector6& kick, double pitch, double duration,
-                 double dt) {
+/// Free decay from statics after the body's velocity (body axes) is kicked and its pitch tilted; implicit:
+/// generalised-alpha at rho_inf = 0.8 (the scheme's default), else symplectic Euler.
+Decay free_decay(const model::Model& m, const cable::Vector6& kick, double pitch, double duration, double dt,
+                 bool implicit = false) {
   const waves::StillWater water;
   cable::CableSystem system(cable::discretise(m), m.environment, water);
   const auto statics = cable::solve_statics(system);
@@ -35,7 +36,10 @@ Decay free_decay(const model::Model& m, const cable::Vector6& kick, double pitch
   body.velocity = kick;
   body.orientation =
       body.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()));
-  cable::SymplecticEuler integrator;
+  cable::SymplecticEuler explicit_scheme;
+  cable::GeneralisedAlpha implicit_scheme(system);
+  cable::Integrator& integrator =
+      implicit ? static_cast<cable::Integrator&>(implicit_scheme) : explicit_scheme;
   cable::Loads loads = system.make_loads();
   Decay d;
   system.set_bodies(s.bodies);
@@ -48,7 +52,7 @@ Decay free_decay(const model::Model& m, const cable::Vector6& kick, double pitch
     d.surge.push_back(body.position.x() - x0.x());
     d.heave.push_back(body.position.z() - x0.z());
     d.pitch.push_back(cable::angles_from_orientation(body.orientation).y());
-    if (k % 100 == 99) {
+    if (k % (implicit ? 10 : 100) == 9) {
       system.set_bodies(s.bodies);
       const double e = system.energy(s.x, s.v);
       low = std::min(low, e), high = std::max(high, e);
@@ -212,4 +216,25 @@ TEST_CASE("at every connection the body's force is the line's end force", "[cabl
   system.set_bodies(statics.bodies);
   system.evaluate(0.0, statics.x, Eigen::Matrix3Xd::Zero(3, system.free_count()), false, loads);
   CHECK(loads.body_load[0].cwiseAbs().maxCoeff() < 1e-6 * weight.norm());  // the statics tolerance
+}
+
+TEST_CASE("the implicit scheme couples the body: the same frequencies at steps 50-200 times longer",
+          "[cable][body]") {
+  // The body's 6 x 6 block bordered onto its lines' node blocks (Schur complement), the same references
+  // as the explicit tests above; generalised-alpha's period error at these steps is (omega dt)^2 / 12 <
+  // 1e-4.
+  const auto m = testing::seed004_platform();
+  const double pendulum = std::sqrt(9.81 / 7.19) / (2.0 * std::numbers::pi);
+  const double bounce = std::sqrt(4.0 * 1.2e11 * 2.01e-4 / (7.19 * 1.2e4)) / (2.0 * std::numbers::pi);
+  cable::Vector6 surge = cable::Vector6::Zero(), heave = cable::Vector6::Zero();
+  surge[0] = 0.02;
+  heave[2] = 0.01;
+  const auto swing = free_decay(m, surge, 0.0, 16.5, 0.01, true);
+  const auto bob = free_decay(m, heave, 0.0, 2.0, 0.001, true);
+  // Measured 0.185850 Hz (-0.030 %) and 5.32022 Hz (-0.035 %); tolerances 0.1 %.
+  CHECK_THAT(hertz(swing.t, swing.surge), WithinRel(pendulum, 1e-3));
+  CHECK_THAT(hertz(bob.t, bob.heave), WithinRel(bounce, 1e-3));
+  // Still water, no damping: rho_inf = 0.8 damps only what the step does not resolve. Measured 7.8e-4 J
+  // lost over 16.5 s of the kick's 2.4 J; tolerance twice that.
+  CHECK(std::abs(swing.energy_end - swing.energy_start) < 1.6e-3);
 }

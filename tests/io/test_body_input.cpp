@@ -114,15 +114,14 @@ TEST_CASE("a [[bodies]] table is read key for key", "[io][input][body]") {
 }
 
 TEST_CASE("faulty bodies are named by line and key", "[io][input][body]") {
-  // Line numbers count from the top of `platform`: inertia on 24, end_a on 40, integrator on 47.
+  // Line numbers count from the top of `platform`: inertia on 24, end_a on 40.
   rejected(with(platform, "[500, 600]", "unit.lift", "explicit"), 24, "bodies[0].inertia",
            "3 values (the diagonal) or 9");
   rejected(with(platform, "[500, -600, 700]", "unit.lift", "explicit"), 24, "bodies[0].inertia",
            "symmetric positive definite");
   rejected(with(platform, "[500, 600, 700]", "unit.lfit", "explicit"), 40, "lines[0].end_a",
            "did you mean \"unit.lift\"?");
-  rejected(with(platform, "[500, 600, 700]", "unit.lift", "implicit"), 47, "simulation.integrator",
-           "\"explicit\" for a model with a free body");
+  CHECK_NOTHROW(io::parse_model(with(platform, "[500, 600, 700]", "unit.lift", "implicit"), "body.toml"));
 }
 
 TEST_CASE("body keys are study factors by path: mass, CoG, inertia, connection points", "[io][study][body]") {

@@ -31,6 +31,14 @@ struct Loads {
   /// [N; N m]: per body, its total load in body axes about its CoG: its own loads (weight, buoyancy, fluid)
   /// and the connection forces; the Newton-Euler right-hand side without the gyroscopic terms.
   std::vector<Vector6> body_load;
+  /// The stiffness and damping (-dF/dx, -dF/dv, global axes) of each segment that ends at a body
+  /// connection, with the free node at its other end (-1: none): what the implicit scheme borders onto the
+  /// node blocks (only when the tangent is asked for).
+  struct BodySegment {
+    int free_node, body, connection;
+    Matrix3 stiffness, damping;
+  };
+  std::vector<BodySegment> body_segments;
 };
 
 /// The second-order system M(x) a = F(t, x, v) on the free nodes. Integrators see only this interface.

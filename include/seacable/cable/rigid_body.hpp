@@ -70,6 +70,9 @@ class RigidBody {
   /// the added mass's Munk moments): nu' for the total load `tau`.
   [[nodiscard]] Vector6 acceleration(const RigidBodyState& s, const Vector6& tau) const;
 
+  /// The Coriolis-centripetal load C(nu) nu of acceleration() [N; N m].
+  [[nodiscard]] Vector6 coriolis(const RigidBodyState& s) const;
+
   /// Kinetic energy 1/2 nu^T M nu [J].
   [[nodiscard]] double kinetic_energy(const RigidBodyState& s) const;
 
@@ -87,5 +90,9 @@ class RigidBody {
 /// Symplectic Euler on a body: nu += dt nu'; x += dt R u; q <- q exp(dt omega / 2) (the exact rotation of
 /// the new body-axis angular velocity over the step, then renormalised).
 void advance_body(RigidBodyState& s, const Vector6& acceleration, double dt);
+
+/// The pose `s` moved by an increment in its body axes: the CoG by R dq.head, then turned by the rotation
+/// vector dq.tail (q <- q exp(dq.tail / 2)); velocities untouched.
+[[nodiscard]] RigidBodyState moved_in_body_axes(const RigidBodyState& s, const Vector6& dq);
 
 }  // namespace seacable::cable
