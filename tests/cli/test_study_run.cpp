@@ -111,24 +111,44 @@ TEST_CASE("a study killed at any moment resumes to the tables of an uninterrupte
   ScratchDirectory scratch;
   const auto study = study_copy(scratch.path, "600.0");  // about 0.1 s per run: 24 runs take a few seconds
   const auto reference = scratch.path / "reference.h5";
+  const auto started = std::chrono::steady_clock::now();
   REQUIRE(
       run("run '" + study.string() + "' -q --threads 1 -o '" + reference.string() + "'", scratch).status ==
       0);
+  // The time of one run, start-up included: an upper bound.
+  const auto per_run = (std::chrono::steady_clock::now() - started) / 24;
 
   const auto out = scratch.path / "killed.h5";
   const auto log = scratch.path / "log.txt";
   const std::vector<std::string> args{"run", study.string(), "--resume",  "--threads",
                                       "1",   "-o",           out.string()};
-  // At start-up (maybe before the file exists), early, in the middle, and late.
+  // The first kill comes at start-up (maybe before the file exists); each next one once that process has
+  // delivered its first run (a progress line follows a delivered run's row), then after the time of 0, 2
+  // and 4 more runs: kills early and in the middle on any machine, and at most about 10 of the 24 runs done
+  // before the last (fixed delays let an idle machine finish the study before the kills).
+  const auto progress_lines = [&] {
+    const auto text = slurp(log);
+    std::size_t n = 0;
+    for (auto at = text.find("runs done"); at != std::string::npos; at = text.find("runs done", at + 1))
+      ++n;
+    return n;
+  };
   int kills = 0;
-  for (const int ms : {30, 400, 900, 900, 900}) {
+  std::size_t seen = 0;
+  for (int attempt = 0; attempt < 4 && !fs::exists(out); ++attempt) {
     const pid_t pid = spawn(args, log);
-    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    if (attempt == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    } else {
+      for (int i = 0; i < 6000 && progress_lines() <= seen && !fs::exists(out); ++i)  // 60 s at most
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::this_thread::sleep_for(per_run * (2 * (attempt - 1)));
+    }
     if (::kill(pid, SIGKILL) == 0) ++kills;
     wait_status(pid);
-    if (fs::exists(out)) break;  // it finished before the kill
+    seen = progress_lines();
   }
-  CHECK(kills >= 3);
+  CHECK(kills == 4);
   CHECK(!fs::exists(out));
   const auto finish =
       run("run '" + study.string() + "' -q --resume --threads 2 -o '" + out.string() + "'", scratch);

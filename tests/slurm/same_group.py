@@ -7,6 +7,7 @@ Usage: same_group.py GROUP EXPECTED.h5 ACTUAL.h5"""
 import sys
 
 import h5py
+import numpy as np
 
 
 def tables(path, group):
@@ -18,7 +19,7 @@ def tables(path, group):
 
         def take(name, item):
             if isinstance(item, h5py.Dataset):
-                data = item[()]
+                data = np.asarray(item[()])  # a scalar (a string) as a 0-d array
                 if data.dtype.names and "wall_time" in data.dtype.names:
                     data["wall_time"] = 0.0
                 out[name] = data
@@ -36,6 +37,10 @@ def main():
         raise SystemExit(f"/{group} datasets differ: {sorted(expected)} / {sorted(actual)}")
     for name, a in expected.items():
         b = actual[name]
+        if a.dtype.kind == "O":  # variable-length strings: by value (their bytes are pointers)
+            if a.shape != b.shape or a.tolist() != b.tolist():
+                raise SystemExit(f"/{group}/{name} differs: {a.tolist()} / {b.tolist()}")
+            continue
         # Bytes, not values: NaN (a limit below the range, no alpha) must match NaN.
         if a.dtype != b.dtype or a.shape != b.shape or a.tobytes() != b.tobytes():
             rows = [i for i in range(min(len(a), len(b))) if a[i].tobytes() != b[i].tobytes()]
