@@ -58,21 +58,55 @@ std::filesystem::path ResultsFile::partial_path_for(const std::filesystem::path&
   return partial;
 }
 
+std::filesystem::path ResultsFile::staged_path_for(const std::filesystem::path& final_path) {
+  std::filesystem::path staged = partial_path_for(final_path);
+  staged += ".new";
+  return staged;
+}
+
 ResultsFile::ResultsFile(std::filesystem::path final_path, const Provenance& provenance)
-    : final_path_(std::move(final_path)), partial_path_(partial_path_for(final_path_)) {
+    : final_path_(std::move(final_path)),
+      partial_path_(partial_path_for(final_path_)),
+      disk_path_(partial_path_) {
   if (final_path_.filename().empty()) {
     throw ResultsError("cannot create results file '" + final_path_.string() + "': the path names no file");
   }
   check_provenance(provenance, final_path_);
-  file_.emplace(hdf5::File::create(partial_path_));
+  file_.emplace(hdf5::File::create(disk_path_));
   write_provenance(*file_, provenance);
   file_->flush();
+}
+
+ResultsFile::ResultsFile(std::filesystem::path final_path, const Provenance& provenance, Staged)
+    : final_path_(std::move(final_path)),
+      partial_path_(partial_path_for(final_path_)),
+      disk_path_(staged_path_for(final_path_)) {
+  if (final_path_.filename().empty()) {
+    throw ResultsError("cannot create results file '" + final_path_.string() + "': the path names no file");
+  }
+  check_provenance(provenance, final_path_);
+  file_.emplace(hdf5::File::create(disk_path_));
+  write_provenance(*file_, provenance);
+}
+
+void ResultsFile::publish() {
+  if (disk_path_ == partial_path_) return;
+  root().flush();
+  sync_path(disk_path_, O_RDONLY, true);
+  std::error_code error;
+  std::filesystem::rename(disk_path_, partial_path_, error);  // the open file follows its name
+  if (error) {
+    throw ResultsError("cannot rename '" + disk_path_.string() + "' to '" + partial_path_.string() +
+                       "': " + error.message());
+  }
+  disk_path_ = partial_path_;
 }
 
 ResultsFile ResultsFile::reopen(std::filesystem::path final_path) {
   ResultsFile results;
   results.final_path_ = std::move(final_path);
   results.partial_path_ = partial_path_for(results.final_path_);
+  results.disk_path_ = results.partial_path_;
   results.file_.emplace(hdf5::File::open(results.partial_path_, hdf5::File::Access::read_write));
   return results;
 }
@@ -94,11 +128,11 @@ void ResultsFile::commit() {
   file.set_attribute("end_time_utc", utc_now_iso8601());
   file.close();
   file_.reset();
-  sync_path(partial_path_, O_RDONLY, true);
+  sync_path(disk_path_, O_RDONLY, true);
   std::error_code error;
-  std::filesystem::rename(partial_path_, final_path_, error);
+  std::filesystem::rename(disk_path_, final_path_, error);
   if (error) {
-    throw ResultsError("cannot rename '" + partial_path_.string() + "' to '" + final_path_.string() +
+    throw ResultsError("cannot rename '" + disk_path_.string() + "' to '" + final_path_.string() +
                        "': " + error.message());
   }
   const std::filesystem::path directory = final_path_.parent_path().empty() ? "." : final_path_.parent_path();

@@ -145,7 +145,8 @@ StudyResults::StudyResults(ResultsFile file) : file_(std::move(file)), last_flus
 StudyResults StudyResults::create(const std::filesystem::path& output, const Provenance& provenance,
                                   const StudyInput& input, const study::Plan& plan,
                                   std::optional<study::Slice> slice) {
-  ResultsFile file(output, provenance);
+  // Staged: a resume finds a .partial only once everything below, which it reads, is on disk.
+  ResultsFile file(output, provenance, ResultsFile::Staged{});
   auto group = file.root().create_group("study");
   const study::Study& s = input.study;
   group.set_attribute("name", s.name);
@@ -210,7 +211,7 @@ StudyResults StudyResults::create(const std::filesystem::path& output, const Pro
                                       s.percentiles.size());
     p.set_attribute("levels", std::span<const double>(s.percentiles));
   }
-  file.flush();
+  file.publish();
   StudyResults results(std::move(file));
   results.progress_.runs = plan.runs();
   const std::int64_t first = slice ? slice->first(plan.runs()) : 0;

@@ -26,6 +26,15 @@ class ResultsFile {
   /// Creates `final_path` + ".partial" (replacing a stale one) and writes the provenance attributes.
   /// The directory must exist; mpi_ranks and threads must be >= 1. Throws ResultsError.
   ResultsFile(std::filesystem::path final_path, const Provenance& provenance);
+  /// Staged creation, for a file that is resumed from its `.partial`: the file is created as
+  /// `NAME.partial.new`, and only publish() (after the caller has laid out what a resume reads) flushes it
+  /// and renames it to `NAME.partial`. A kill before that leaves no `.partial` that a resume would find
+  /// half laid out (HDF5 flushes its metadata in no fixed order), only a `.partial.new` that the next
+  /// creation replaces.
+  struct Staged {};
+  ResultsFile(std::filesystem::path final_path, const Provenance& provenance, Staged);
+  /// Makes a staged file the `NAME.partial` (flushed, then renamed; a no-op otherwise). Throws ResultsError.
+  void publish();
   /// Reopens the NAME.partial that an interrupted study left, to go on writing it. Throws ResultsError.
   [[nodiscard]] static ResultsFile reopen(std::filesystem::path final_path);
   ResultsFile(ResultsFile&&) noexcept = default;
@@ -46,6 +55,8 @@ class ResultsFile {
   [[nodiscard]] const std::filesystem::path& partial_path() const noexcept { return partial_path_; }
   /// NAME + ".partial", e.g. "results.h5" -> "results.h5.partial".
   static std::filesystem::path partial_path_for(const std::filesystem::path& final_path);
+  /// NAME.partial.new: where a staged file is laid out before publish().
+  static std::filesystem::path staged_path_for(const std::filesystem::path& final_path);
 
   /// The value of the root attribute `format`, and its version, raised when the layout changes incompatibly.
   static constexpr const char* format_name = "seacable-results";
@@ -55,6 +66,7 @@ class ResultsFile {
   ResultsFile() = default;
   std::filesystem::path final_path_;
   std::filesystem::path partial_path_;
+  std::filesystem::path disk_path_;  ///< where the file is now: partial_path_, or the staged name
   std::optional<hdf5::File> file_;
   bool committed_ = false;
 };
