@@ -109,44 +109,40 @@ TEST_CASE("the run table is identical on 1x1, 1x2, 2x1 and 3 ranks", "[cli][stud
 TEST_CASE("a study killed at any moment resumes to the tables of an uninterrupted run",
           "[cli][study][slow]") {
   ScratchDirectory scratch;
-  const auto study = study_copy(scratch.path, "600.0");  // about 0.1 s per run: 24 runs take a few seconds
+  // 3600 s records: about 0.18 s per run here, 4 s for the 24 (600 s records took 0.9 s for all).
+  const auto study = study_copy(scratch.path, "3600.0");
   const auto reference = scratch.path / "reference.h5";
-  const auto started = std::chrono::steady_clock::now();
   REQUIRE(
       run("run '" + study.string() + "' -q --threads 1 -o '" + reference.string() + "'", scratch).status ==
       0);
-  // The time of one run, start-up included: an upper bound.
-  const auto per_run = (std::chrono::steady_clock::now() - started) / 24;
 
   const auto out = scratch.path / "killed.h5";
+  const auto partial = io::ResultsFile::partial_path_for(out);
   const auto log = scratch.path / "log.txt";
   const std::vector<std::string> args{"run", study.string(), "--resume",  "--threads",
                                       "1",   "-o",           out.string()};
-  // The first kill comes at start-up (maybe before the file exists); each next one once that process has
-  // delivered its first run (a progress line follows a delivered run's row), then after the time of 0, 2
-  // and 4 more runs: kills early and in the middle on any machine, and at most about 10 of the 24 runs done
-  // before the last (fixed delays let an idle machine finish the study before the kills).
-  const auto progress_lines = [&] {
-    const auto text = slurp(log);
-    std::size_t n = 0;
-    for (auto at = text.find("runs done"); at != std::string::npos; at = text.find("runs done", at + 1))
-      ++n;
-    return n;
+  // The first kill comes at start-up (maybe before the .partial exists); the next once the process has
+  // written its .partial once (laid out: the start-up done), the last two once it has written it twice
+  // (rows flushed too: run rows go to disk at least every StudyResults::flush_interval, 1 s), so the
+  // kills land at start-up and in the middle on any machine, with about half the runs done before the
+  // last. Fixed delays let an idle machine finish the study before its kills.
+  const auto written = [&] {
+    std::error_code error;
+    const auto t = fs::last_write_time(partial, error);
+    return error ? fs::file_time_type::min() : t;
   };
   int kills = 0;
-  std::size_t seen = 0;
-  for (int attempt = 0; attempt < 4 && !fs::exists(out); ++attempt) {
+  for (const int writes : {0, 1, 2, 2}) {
+    if (fs::exists(out)) break;
     const pid_t pid = spawn(args, log);
-    if (attempt == 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(30));
-    } else {
-      for (int i = 0; i < 6000 && progress_lines() <= seen && !fs::exists(out); ++i)  // 60 s at most
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      std::this_thread::sleep_for(per_run * (2 * (attempt - 1)));
+    if (writes == 0) std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    auto last = written();
+    for (int i = 0, seen = 0; i < 6000 && seen < writes && !fs::exists(out); ++i) {  // 60 s at most
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (const auto t = written(); t != last) ++seen, last = t;
     }
     if (::kill(pid, SIGKILL) == 0) ++kills;
     wait_status(pid);
-    seen = progress_lines();
   }
   CHECK(kills == 4);
   CHECK(!fs::exists(out));
