@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "journal_start.hpp"
 #include "seacable/io/diagnostics.hpp"
 #include "seacable/io/envelope_journal.hpp"
 #include "seacable/io/load_study.hpp"
@@ -81,51 +82,24 @@ int run_optimize(const OptimizeOptions& o, const Invocation& invocation) {
   }
   if (o.dry_run) return exit_ok;
 
-  // Rank 0 keeps the journal (the run rows, as the envelope's); every rank learns what it holds.
+  // Rank 0 keeps the journal (the run rows, as the envelope's); every rank learns what it holds. An
+  // envelope's journal must not be replayed here, nor the other way round: the last hex digit of the
+  // digest becomes a letter no digest has.
+  std::string digest = io::study_digest(input, plan);
+  digest.back() = 'o';
   std::optional<io::EnvelopeJournal> journal;
-  std::int64_t opened = 1;
-  std::vector<std::int64_t> words;
-  static_assert(sizeof(study::RunRow) % sizeof(std::int64_t) == 0, "rows travel as 64-bit words");
-  if (lead) {
-    const std::filesystem::path output(o.output);
-    if (o.resume && std::filesystem::exists(output) &&
-        !std::filesystem::exists(io::EnvelopeJournal::path_for(output))) {
-      opened = 2;
-    } else {
-      try {
-        // An envelope's journal must not be replayed here, nor the other way round: the last hex digit
-        // becomes a letter no digest has.
-        std::string digest = io::study_digest(input, plan);
-        digest.back() = 'o';
-        journal.emplace(output, digest, o.resume);
-        const auto& rows = journal->recovered();
-        words.resize(rows.size() * sizeof(study::RunRow) / sizeof(std::int64_t));
-        if (!rows.empty()) std::memcpy(words.data(), rows.data(), rows.size() * sizeof(study::RunRow));
-        if (o.resume)
-          std::printf("  resuming: %zu runs in %s\n", rows.size(),
-                      io::EnvelopeJournal::path_for(output).c_str());
-      } catch (const io::ResultsError& e) {
-        std::cerr << "seacable: error: " << e.what() << "\n";
-        opened = 0;
-      }
-    }
-  }
-  opened = mpi.broadcast(opened);
-  if (opened == 0) return o.resume ? exit_input_error : exit_failure;
-  if (opened == 2) {
+  const auto opened = start_journal(mpi, o.output, digest, o.resume, journal);
+  if (opened.outcome == JournalStart::Outcome::failed) return o.resume ? exit_input_error : exit_failure;
+  if (opened.outcome == JournalStart::Outcome::complete) {
     if (lead) {
       std::printf("  %s is complete already; nothing to resume\n\n", o.output.c_str());
       io::print_optimization_table(o.output, std::cout);
     }
     return exit_ok;
   }
-  words = mpi.broadcast(std::move(words));
   std::map<std::int64_t, study::RunRow> journalled;
-  for (std::size_t i = 0; i < words.size() * sizeof(std::int64_t) / sizeof(study::RunRow); ++i) {
-    study::RunRow row;
-    std::memcpy(&row, reinterpret_cast<const char*>(words.data()) + i * sizeof(study::RunRow), sizeof row);
+  for (const auto& row : opened.rows)
     journalled[row.run_id] = row;
-  }
 
   catch_stop_signals();
   study::ExecutorOptions options;
