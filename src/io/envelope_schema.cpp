@@ -2,11 +2,12 @@
 // The input keys of a study file's [envelope] table, each declared once (reading, validation, docs).
 #include "envelope_schema.hpp"
 
+#include "statistic_schema.hpp"
+
 namespace seacable::io::detail {
 namespace {
 
 using envelope::Requirement;
-using envelope::Statistic;
 
 TableSchema<CriterionInput> criterion_schema() {
   TableSchema<CriterionInput> s(
@@ -14,31 +15,9 @@ TableSchema<CriterionInput> criterion_schema() {
       "probability of an event), against a limit. A sea state passes a criterion when the bound of the "
       "statistic's interval at the study's `confidence` facing the limit is on the safe side of it, fails "
       "when the other bound is beyond it, and is undecided in between (docs/envelope.md).");
-  s.key("metric", &CriterionInput::metric)
-      .doc("Run metric (names as in the run table); not used by probability")
-      .example("\"top_tension_max\"");
-  s.choice("statistic", &CriterionInput::statistic,
-           {{"mpm", Statistic::mpm},
-            {"p90", Statistic::p90},
-            {"mean", Statistic::mean},
-            {"max", Statistic::max},
-            {"percentile", Statistic::percentile},
-            {"probability", Statistic::probability}})
-      .doc(
-          "Gumbel MPM or P90 (bootstrap interval), mean (Student t), max or percentile (on the value), or "
-          "the probability of `event` (Clopper-Pearson)")
-      .example("\"p90\"");
-  s.key("level", &CriterionInput::level)
-      .at_least(0)
-      .at_most(100)
-      .doc("Level of a percentile statistic")
-      .example("95.0");
-  s.choice("event", &CriterionInput::event,
-           {{"slack", envelope::Event::slack},
-            {"snap", envelope::Event::snap},
-            {"end_stop", envelope::Event::end_stop}})
-      .doc("For probability: some segment slack, a snap load, or a compensator end-stop hit")
-      .example("\"slack\"");
+  statistic_keys(s, {"Gumbel MPM or P90 (bootstrap interval), mean (Student t), max or percentile (on the "
+                     "value), or the probability of `event` (Clopper-Pearson)",
+                     "\"p90\"", "Level of a percentile statistic", "\"slack\""});
   s.choice("require", &CriterionInput::requirement,
            {{"at_most", Requirement::at_most}, {"at_least", Requirement::at_least}})
       .doc(

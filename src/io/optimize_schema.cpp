@@ -2,35 +2,17 @@
 // The input keys of a study file's [optimize] table, each declared once (reading, validation, docs).
 #include "optimize_schema.hpp"
 
+#include "statistic_schema.hpp"
+
 namespace seacable::io::detail {
 namespace {
-
-using envelope::Statistic;
 
 /// The keys an objective and a constraint share: what is measured, and over which sea states.
 template <class M>
 void measure_keys(TableSchema<M>& s) {
-  s.key("metric", &M::metric)
-      .doc("Run metric (names as in the run table); not used by probability")
-      .example("\"top_tension_max\"");
-  s.choice("statistic", &M::statistic,
-           {{"mpm", Statistic::mpm},
-            {"p90", Statistic::p90},
-            {"mean", Statistic::mean},
-            {"max", Statistic::max},
-            {"percentile", Statistic::percentile},
-            {"probability", Statistic::probability}})
-      .doc(
-          "Of the realisations of each sea state, as in the envelope's criteria: Gumbel MPM or P90, mean, "
-          "max, percentile at `level`, or the probability of `event`")
-      .example("\"mean\"");
-  s.key("level", &M::level).at_least(0).at_most(100).doc("Level of a percentile").example("95.0");
-  s.choice("event", &M::event,
-           {{"slack", envelope::Event::slack},
-            {"snap", envelope::Event::snap},
-            {"end_stop", envelope::Event::end_stop}})
-      .doc("For probability: some segment slack, a snap load, or a compensator end-stop hit")
-      .example("\"end_stop\"");
+  statistic_keys(s, {"Of the realisations of each sea state, as in the envelope's criteria: Gumbel MPM or "
+                     "P90, mean, max, percentile at `level`, or the probability of `event`",
+                     "\"mean\"", "Level of a percentile", "\"end_stop\""});
   s.choice("over", &M::over,
            {{"weighted", optimize::Aggregate::weighted}, {"worst", optimize::Aggregate::worst}})
       .doc(
