@@ -47,6 +47,11 @@ std::function<double(const study::RunRow&)> event_reader(envelope::Event event) 
 
 }  // namespace
 
+std::function<double(const study::RunRow&)> criterion_reader(const envelope::Criterion& c) {
+  return c.statistic == envelope::Statistic::probability ? event_reader(c.event)
+                                                         : run_metric_reader(c.metric);
+}
+
 envelope::SearchSettings envelope_settings(const StudyInput& input, const study::Plan& plan) {
   if (!input.envelope) throw std::invalid_argument("the study has no [envelope]");
   envelope::SearchSettings s;
@@ -58,8 +63,7 @@ envelope::SearchSettings envelope_settings(const StudyInput& input, const study:
   for (const auto& c : s.envelope.criteria) {
     envelope::CriterionRule rule;
     rule.criterion = c;
-    rule.value =
-        c.statistic == envelope::Statistic::probability ? event_reader(c.event) : run_metric_reader(c.metric);
+    rule.value = criterion_reader(c);
     for (std::int64_t d = 0; d < plan.designs(); ++d) {
       double scale = 1.0;
       if (!c.of.empty()) {

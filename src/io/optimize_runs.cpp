@@ -25,20 +25,6 @@ std::vector<study::FactorValue> values_of(const study::Plan& plan, std::int64_t 
   return values;
 }
 
-/// A figure of a run row: the metric, or 1/0 for whether the event happened (as the envelope's rules).
-optimize::RowValue reader(const envelope::Criterion& c) {
-  if (c.statistic != envelope::Statistic::probability) return run_metric_reader(c.metric);
-  switch (c.event) {
-    case envelope::Event::slack:
-      return [](const study::RunRow& r) { return r.metrics.slack_time_fraction > 0 ? 1.0 : 0.0; };
-    case envelope::Event::snap:
-      return [](const study::RunRow& r) { return r.metrics.snap_count > 0 ? 1.0 : 0.0; };
-    case envelope::Event::end_stop:
-      return [](const study::RunRow& r) { return r.metrics.compensator_end_stop_hits > 0 ? 1.0 : 0.0; };
-  }
-  throw std::logic_error("unknown event");
-}
-
 }  // namespace
 
 optimize::Settings optimize_settings(const StudyInput& input, const study::Plan& plan) {
@@ -53,10 +39,10 @@ optimize::Settings optimize_settings(const StudyInput& input, const study::Plan&
   s.confidence = input.study.confidence;
   s.bootstrap_resamples = static_cast<int>(input.study.bootstrap_resamples);
   s.seed = input.study.seed;
-  s.objective_value = reader(s.problem.objective.criterion);
+  s.objective_value = criterion_reader(s.problem.objective.criterion);
   const auto models = input.models.with_paths(variable_paths(s.problem));
   for (const auto& c : s.problem.constraints) {
-    s.constraint_values.push_back(c.sum.empty() ? reader(c.criterion) : optimize::RowValue{});
+    s.constraint_values.push_back(c.sum.empty() ? criterion_reader(c.criterion) : optimize::RowValue{});
     std::vector<double> limits;
     for (std::int64_t d = 0; d < plan.designs(); ++d) {
       double scale = 1.0;

@@ -15,6 +15,10 @@ namespace seacable::io {
 /// The value of a run-table metric column of a row, by name (as in study_metric_names()).
 [[nodiscard]] std::function<double(const study::RunRow&)> run_metric_reader(const std::string& name);
 
+/// The figure of a run row that a criterion judges: its metric, or 1/0 for whether its event happened
+/// (the envelope's criteria and the optimiser's objective and constraints alike).
+[[nodiscard]] std::function<double(const study::RunRow&)> criterion_reader(const envelope::Criterion& c);
+
 /// The search settings of the study's [envelope]: criteria with absolute limits per design variant (a
 /// limit `of` a model value is that fraction of each variant's value), the study's confidence, resamples
 /// and seed. The input must have an envelope.
