@@ -19,6 +19,10 @@ target_link_libraries(seacable_test_main PUBLIC Catch2::Catch2 Eigen3::Eigen)
 seacable_target_options(seacable_test_main)
 # Two heavy files that nothing else waits on: compiled side by side, not one after the other in a batch.
 set_target_properties(seacable_test_main PROPERTIES UNITY_BUILD OFF)
+# The runner is Catch2's whole implementation, about 25 s of CPU to optimise at -O2 for code that is a
+# negligible share of any test's run time: unoptimised it compiles in a fraction of that (-O0 comes after
+# the build type's -O2 or -O1 on the command line, and the last -O wins).
+set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(module IN ITEMS model io waves vessel cable winch frequency study envelope optimize cli)
