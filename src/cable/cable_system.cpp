@@ -350,7 +350,7 @@ waves::WaterMotion CableSystem::water_at(int node, const Eigen::Vector3d& r) {
   return cached = w;
 }
 
-double CableSystem::end_tension(int line, bool end_b, const Eigen::VectorXd& tension) const {
+Eigen::Vector3d CableSystem::end_force(int line, bool end_b, const Eigen::VectorXd& tension) const {
   const auto& d = discretisation_;
   const auto& list = d.line_segments[static_cast<std::size_t>(line)];
   const int si = end_b ? list.back() : list.front();
@@ -362,9 +362,17 @@ double CableSystem::end_tension(int line, bool end_b, const Eigen::VectorXd& ten
   const double half_weight =
       0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
   // At end B the line pulls towards A and the half segment hangs on the node; at end A the reverse.
-  const Eigen::Vector3d pull =
-      (end_b ? -1.0 : 1.0) * tension[si] * t_hat - half_weight * Eigen::Vector3d::UnitZ();
-  return pull.norm();
+  return (end_b ? -1.0 : 1.0) * tension[si] * t_hat - half_weight * Eigen::Vector3d::UnitZ();
+}
+
+double CableSystem::seabed_clearance() const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const int i : discretisation_.free_nodes) {
+    const Eigen::Vector3d r = position_.col(i);
+    // As the contact measures its penetration: along the normal of the (planar) seabed.
+    least = std::min(least, (r.z() - environment_.seabed_z(r.x(), r.y())) * seabed_normal_.z());
+  }
+  return least;
 }
 
 void CableSystem::add_node_loads(bool tangent, Loads& out) {

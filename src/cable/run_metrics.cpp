@@ -61,6 +61,23 @@ void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension
   m_.payload_max_acceleration = std::max(m_.payload_max_acceleration, payload_acceleration);
 }
 
+void MetricsRecorder::record_anchor_and_seabed(double t, double dt, const Eigen::Vector3d& anchor_force,
+                                               double seabed_clearance) {
+  if (t < start_) return;
+  const double horizontal = anchor_force.head<2>().norm(), vertical = anchor_force.z();
+  if (!anchor_recorded_) {
+    m_.anchor_vertical_force_max = -std::numeric_limits<double>::infinity();
+    m_.anchor_vertical_force_min = m_.seabed_clearance_min = std::numeric_limits<double>::infinity();
+    anchor_recorded_ = true;
+  }
+  m_.anchor_horizontal_force_max = std::max(m_.anchor_horizontal_force_max, horizontal);
+  m_.anchor_vertical_force_max = std::max(m_.anchor_vertical_force_max, vertical);
+  m_.anchor_vertical_force_min = std::min(m_.anchor_vertical_force_min, vertical);
+  anchor_horizontal_sum_ += horizontal * dt;
+  anchor_vertical_sum_ += vertical * dt;
+  m_.seabed_clearance_min = std::min(m_.seabed_clearance_min, seabed_clearance);
+}
+
 void MetricsRecorder::record_winch(double drum_speed, double motor_torque, double motor_power) {
   m_.winch_max_drum_speed = std::max(m_.winch_max_drum_speed, std::abs(drum_speed));
   m_.winch_max_motor_torque = std::max(m_.winch_max_motor_torque, std::abs(motor_torque));
@@ -76,6 +93,11 @@ RunMetrics MetricsRecorder::finish() const {
   m.slack_time_fraction = slack_time_ / time_;
   const double rate_std = std::sqrt(rate_squares_ / time_);
   m.top_tension_tz = rate_std > 0.0 ? 2.0 * std::numbers::pi * m.top_tension_std / rate_std : 0.0;
+  m.anchor_horizontal_force_mean = anchor_horizontal_sum_ / time_;
+  m.anchor_vertical_force_mean = anchor_vertical_sum_ / time_;
+  if (!anchor_recorded_)
+    m.anchor_vertical_force_max = m.anchor_vertical_force_min = m.seabed_clearance_min = 0;
+  if (!std::isfinite(m.seabed_clearance_min)) m.seabed_clearance_min = 0;  // no free node to measure
   return m;
 }
 

@@ -62,6 +62,18 @@ int point_index(const model::Model& m, const std::string& name) {
   return -1;
 }
 
+/// The line whose end A is the anchor of the anchor metrics: the first with a fixed point there, or -1.
+/// (Lines run from end A at the anchor or the lower end to end B at the top, whose tension is the top
+/// tension.)
+int anchor_line(const model::Model& m) {
+  for (std::size_t li = 0; li < m.lines.size(); ++li) {
+    const int p = point_index(m, m.lines[li].end_a);
+    if (p >= 0 && m.points[static_cast<std::size_t>(p)].kind == model::PointKind::fixed)
+      return static_cast<int>(li);
+  }
+  return -1;
+}
+
 /// The model with its heave compensation (active winch control, passive compensator) taken out: the
 /// reference of the heave reduction factor.
 model::Model without_compensation(model::Model m) {
@@ -185,6 +197,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   std::unique_ptr<Integrator> integrator = make_integrator();
   result.integrator = integrator->name();
 
+  const int anchor = anchor_line(model);
   int payload = payload_node(d);  // a node index: renewed when a winch end is regridded
   const auto segment_lines = [&] {
     std::vector<int> lines;
@@ -278,6 +291,9 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       acc = state.a.col(f).norm();
     }
     recorder.record(t, dt, loads.tension, top, disp, vel, acc);
+    recorder.record_anchor_and_seabed(
+        t, dt, anchor >= 0 ? system.end_force(anchor, false, loads.tension) : Eigen::Vector3d::Zero(),
+        system.seabed_clearance());
     return top;
   };
   auto store = [&](double t, double top) {

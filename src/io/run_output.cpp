@@ -61,7 +61,13 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("body_pitch_std", &M::body_pitch_std, "rad")
       .add("body_yaw_std", &M::body_yaw_std, "rad")
       .add("body_max_acceleration", &M::body_max_acceleration, "m/s^2")
-      .add("body_max_angular_acceleration", &M::body_max_angular_acceleration, "rad/s^2");
+      .add("body_max_angular_acceleration", &M::body_max_angular_acceleration, "rad/s^2")
+      .add("anchor_horizontal_force_max", &M::anchor_horizontal_force_max, "N")
+      .add("anchor_horizontal_force_mean", &M::anchor_horizontal_force_mean, "N")
+      .add("anchor_vertical_force_max", &M::anchor_vertical_force_max, "N")
+      .add("anchor_vertical_force_min", &M::anchor_vertical_force_min, "N")
+      .add("anchor_vertical_force_mean", &M::anchor_vertical_force_mean, "N")
+      .add("seabed_clearance_min", &M::seabed_clearance_min, "m");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {

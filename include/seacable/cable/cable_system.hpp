@@ -104,7 +104,14 @@ class CableSystem {
   /// Effective tension at an end of a line, as a load cell there would measure it: the end segment's tension
   /// plus the half segment's wet weight that the lumping puts on the end node (the segment tension itself
   /// is that of the segment's middle). Uses the node positions of the last evaluation.
-  [[nodiscard]] double end_tension(int line, bool end_b, const Eigen::VectorXd& tension) const;
+  [[nodiscard]] double end_tension(int line, bool end_b, const Eigen::VectorXd& tension) const {
+    return end_force(line, end_b, tension).norm();
+  }
+  /// The force vector of end_tension: what the line exerts on its end's node (global axes) [N].
+  [[nodiscard]] Eigen::Vector3d end_force(int line, bool end_b, const Eigen::VectorXd& tension) const;
+  /// The least distance of a free node above the seabed, along the seabed's normal, at the node positions
+  /// of the last evaluation [m]; < 0 is a penetration. +infinity without free nodes.
+  [[nodiscard]] double seabed_clearance() const;
 
   /// Loads storage of the right shape.
   [[nodiscard]] Loads make_loads() const;

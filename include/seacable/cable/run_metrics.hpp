@@ -44,6 +44,16 @@ struct RunMetrics {
   double body_roll_std = 0, body_pitch_std = 0, body_yaw_std = 0;    ///< rad: standard deviation
   double body_max_acceleration = 0;          ///< m/s^2: largest acceleration of the CoG
   double body_max_angular_acceleration = 0;  ///< rad/s^2
+  // The anchor: end A of the first line whose end A is a fixed point (0 without one), after the ramp. The
+  // force the line exerts on it, as a load cell there would measure it: the end segment's tension plus the
+  // half segment's wet weight that the lumping puts on the anchor node. Vertical > 0 pulls the anchor up
+  // (uplift); < 0 the line leaves it downwards, onto the seabed or sagging below it.
+  double anchor_horizontal_force_max = 0, anchor_horizontal_force_mean = 0;  ///< N
+  double anchor_vertical_force_max = 0, anchor_vertical_force_min = 0;       ///< N
+  double anchor_vertical_force_mean = 0;                                     ///< N
+  /// m: the least distance of a free node (line nodes between the ends, buoys, free bodies) above the
+  /// seabed, along its normal, after the ramp; < 0 where the line rests on it (the contact's penetration).
+  double seabed_clearance_min = 0;
 };
 
 /// Accumulates RunMetrics step by step, without allocating.
@@ -60,6 +70,10 @@ class MetricsRecorder {
 
   void record(double t, double dt, const Eigen::VectorXd& tension, double top_tension,
               double payload_displacement, double payload_velocity, double payload_acceleration);
+  /// The line's force on the anchor [N] and the least seabed clearance of the free nodes [m] at time t
+  /// (call with the same t and dt as record(), after it).
+  void record_anchor_and_seabed(double t, double dt, const Eigen::Vector3d& anchor_force,
+                                double seabed_clearance);
   /// A drum winch's state after a step (whole run, not only after the ramp).
   void record_winch(double drum_speed, double motor_torque, double motor_power);
   [[nodiscard]] RunMetrics finish() const;
@@ -70,6 +84,8 @@ class MetricsRecorder {
   double time_ = 0, slack_time_ = 0, sum_ = 0, sum_squares_ = 0;
   double rate_squares_ = 0, previous_top_ = 0;  ///< of dT/dt, for top_tension_tz
   std::int64_t samples_ = 0;
+  double anchor_horizontal_sum_ = 0, anchor_vertical_sum_ = 0;  ///< time integrals [N s]
+  bool anchor_recorded_ = false;
   RunMetrics m_;
   std::vector<char> line_slack_;      ///< per line: slack at the previous step
   std::vector<double> snap_until_;    ///< per line: end of the open snap window, or -1
