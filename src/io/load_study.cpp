@@ -55,6 +55,20 @@ CaseModels CaseModels::with_paths(const std::vector<std::string>& extra) const {
   return CaseModels(std::move(document));
 }
 
+CaseModels CaseModels::with_changes(const std::vector<std::string>& removed_buoys,
+                                    const std::vector<std::string>& paths,
+                                    const std::vector<study::FactorValue>& values) const {
+  auto document = std::make_shared<Document>(*document_);
+  detail::remove_buoys(document->base, removed_buoys);
+  for (std::size_t i = 0; i < paths.size() && i < values.size(); ++i)
+    if (const auto error = detail::set_key(document->base, paths[i], values[i])) {
+      Diagnostics d;
+      d.add({document_->file_name, 0, paths[i], "", *error});
+      throw InputError(std::move(d));
+    }
+  return CaseModels(std::move(document));
+}
+
 std::vector<std::string> study_metric_names() {
   std::vector<std::string> names{"static_top_tension", "dynamic_amplification", "top_tension_rayleigh_mpm"};
   const auto type = run_metrics_type();  // the range below views it: it must outlive the loop
@@ -504,6 +518,21 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
                              (x ? std::string("not a finite number") : error));
         }
     }
+    // Every discrete case of an optimisation, in every design variant, is read now too.
+    if (optimize)
+      for (std::size_t c = 0; c < optimize->cases.size(); ++c) {
+        const auto& oc = optimize->cases[c];
+        try {
+          const auto case_models = models.with_changes(oc.removed_buoys, oc.paths, oc.values);
+          for (std::int64_t d = 0; d < plan.designs(); ++d)
+            (void)case_models.model_for(plan.design_point(d));
+        } catch (const InputError& e) {
+          const auto line = reader.line(detail::index_key("optimize.cases", c) + ".name");
+          for (const auto& d2 : e.diagnostics().sorted())
+            diagnostics.add(
+                {file_name, line, d2.key, d2.value, "in case \"" + oc.name + "\": " + d2.message});
+        }
+      }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
   return {std::move(s), std::move(base),     std::move(models),  file_name,

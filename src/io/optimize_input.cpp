@@ -12,8 +12,6 @@
 namespace seacable::io::detail {
 namespace {
 
-using Error = std::function<void(const std::string&, const std::string&, const std::string&)>;
-
 envelope::Criterion criterion(const std::string& key, const std::string& metric,
                               envelope::Statistic statistic, std::optional<double> level,
                               envelope::Event event, const Error& error) {
@@ -92,6 +90,7 @@ optimize::Problem make_optimize(const OptimizeTable& in, const toml::table& root
     out.over = c.over, out.bound = c.bound, out.sum = c.sum;
     p.constraints.push_back(out);
   }
+  p.cases = make_cases(in, p.variables, root, error);
   if (const auto why = optimize::check_algorithm(p); !why.empty())
     error("optimize.algorithm", "\"" + p.algorithm + "\"", why);
   return p;

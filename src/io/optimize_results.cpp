@@ -2,6 +2,7 @@
 // The /optimization group: written once the optimisation is done, read back for the table.
 #include "seacable/io/optimize_results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -49,6 +50,19 @@ hdf5::CompoundType<StartRow> start_type() {
       .add("evaluations", &R::evaluations)
       .add("validation_first", &R::validation_first)
       .add("validation_best", &R::validation_best);
+}
+
+struct DesignRow {
+  std::int64_t design, case_index, variant, best;
+};
+
+hdf5::CompoundType<DesignRow> design_type() {
+  using R = DesignRow;
+  return hdf5::CompoundType<R>{}
+      .add("design", &R::design)
+      .add("case", &R::case_index)
+      .add("variant", &R::variant)
+      .add("best", &R::best);
 }
 
 /// One table of evaluations with its matrices (x, constraint figures), and the runs appended to `runs`.
@@ -109,6 +123,12 @@ void write_optimize_results(const std::filesystem::path& output, const Provenanc
   g.set_attribute("goal", p.objective.goal == optimize::Goal::minimise ? "minimise" : "maximise");
   if (!constraints.empty()) g.set_attribute("constraints", std::span<const std::string>(constraints));
   if (!factors.empty()) g.set_attribute("factors", std::span<const std::string>(factors));
+  if (!p.cases.empty()) {
+    std::vector<std::string> cases;
+    for (const auto& c : p.cases)
+      cases.push_back(c.name);
+    g.set_attribute("cases", std::span<const std::string>(cases));
+  }
   g.set_attribute("rounds", r.rounds);
   g.set_attribute("runs", r.runs);
   g.set_attribute("best", r.best);
@@ -127,6 +147,16 @@ void write_optimize_results(const std::filesystem::path& output, const Provenanc
     x0.insert(x0.end(), st.x0.begin(), st.x0.end());
   }
   g.write_table("starts", start_type(), std::span<const StartRow>(starts));
+  // Designs are the cases (or one) x the study's design variants, the case slowest.
+  const std::int64_t cases = std::max<std::int64_t>(1, static_cast<std::int64_t>(p.cases.size()));
+  const std::int64_t variants = s.designs / cases;
+  std::vector<DesignRow> designs;
+  for (std::int64_t d = 0; d < s.designs; ++d)
+    designs.push_back({d, d / variants, d % variants,
+                       static_cast<std::size_t>(d) < r.design_best.size()
+                           ? r.design_best[static_cast<std::size_t>(d)]
+                           : -1});
+  g.write_table("designs", design_type(), std::span<const DesignRow>(designs));
   g.write_strings("start_outcomes", outcomes);
   g.write_dataset("start_x", x0, {starts.size(), paths.size()});
   file.commit();
@@ -160,6 +190,18 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
       << (g.int_attribute("complete") ? "" : " (INCOMPLETE: stopped)") << "\n";
   for (std::size_t k = 0; k < constraints.size(); ++k)
     out << "  constraint " << static_cast<char>('a' + k) << ": " << constraints[k] << "\n";
+  // Designs are the cases x the study's design variants, the case slowest.
+  const auto cases = g.has_attribute("cases") ? g.strings_attribute("cases") : std::vector<std::string>{};
+  const std::int64_t designs = g.int_attribute("designs");
+  const std::int64_t variants =
+      cases.empty() ? designs : std::max<std::int64_t>(1, designs / static_cast<std::int64_t>(cases.size()));
+  const auto design_text = [&](std::int64_t d) {
+    std::string text = "design " + std::to_string(d);
+    if (!cases.empty())
+      text += " (case \"" + cases[static_cast<std::size_t>(d / variants)] + "\"" +
+              (variants > 1 ? ", variant " + std::to_string(d % variants) : "") + ")";
+    return text;
+  };
   out << "\n  "
       << "start design  which    ";
   for (const auto& p : paths)
@@ -192,9 +234,19 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
     row(st, st.first, st.validation_first, "start");
     row(st, st.best, st.validation_best, "best ");
   }
+  // The best of each design (over its starts) when there are several: a discrete case's figure.
+  if (designs > 1 && g.contains("designs")) {
+    out << "\n";
+    for (const auto& dr : g.open_row_table("designs", design_type()).read_all()) {
+      if (dr.best < 0) continue;
+      const auto& e = history[static_cast<std::size_t>(dr.best)];
+      out << "  best of " << design_text(dr.design) << ": evaluation " << dr.best << ", objective "
+          << number(e.objective) << (e.feasible ? "" : " (INFEASIBLE)") << "\n";
+    }
+  }
   if (best >= 0) {
     const auto& e = history[static_cast<std::size_t>(best)];
-    out << "\n  best overall: evaluation " << best << " (start " << e.start << ", design " << e.design
+    out << "\n  best overall: evaluation " << best << " (start " << e.start << ", " << design_text(e.design)
         << "):";
     const auto x = hx.read(static_cast<std::uint64_t>(best), 1);
     for (std::size_t i = 0; i < paths.size(); ++i)

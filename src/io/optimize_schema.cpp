@@ -63,8 +63,8 @@ TableSchema<ConstraintInput> constraint_schema() {
 TableSchema<VariableInput> variable_schema() {
   TableSchema<VariableInput> s(
       "A continuous design variable: a number of the model at a key path, within bounds. A discrete "
-      "choice (a number of buoys, a line type) is a [study] factor instead: each design variant is "
-      "optimised on its own.");
+      "choice (a number of buoys, a line type) is an [[optimize.cases]] entry or a [study] factor: each "
+      "case and design variant is optimised on its own.");
   s.key("path", &VariableInput::path)
       .required()
       .doc("Key path of a number in the model, as for a study factor")
@@ -84,9 +84,31 @@ TableSchema<VariableInput> variable_schema() {
   return s;
 }
 
+TableSchema<CaseInput> case_schema() {
+  TableSchema<CaseInput> s(
+      "A discrete case (a number of buoys, a line type), optimised on its own in the continuous variables: "
+      "the buoys it keeps and the model keys it sets. The cases are an outer loop around the study's design "
+      "variants; the best of each and of all are reported.");
+  s.key("name", &CaseInput::name).required().nonempty().doc("Its name in tables").example("\"two buoys\"");
+  s.key("buoys", &CaseInput::buoys)
+      .default_text("every buoy of the model")
+      .doc(
+          "Names of the model's buoys the case keeps; the others are left out, and the variables that are "
+          "their numbers are not optimised in this case (an empty list: no buoy)")
+      .example("[\"buoy_1\", \"buoy_3\"]");
+  s.key("paths", &CaseInput::paths)
+      .doc("Key paths of model values the case sets, as for a study factor")
+      .example("[\"buoys[buoy_1].arc_length\", \"lines[mooring].line_type\"]");
+  s.key("values", &CaseInput::values)
+      .doc("One value per path, a number or a word (written into the model as if typed there)")
+      .example("[2450.0, \"chain\"]");
+  return s;
+}
+
 TableSchema<OptimizeTable> make_schema(const TableSchema<VariableInput>& variables,
                                        const TableSchema<ObjectiveInput>& objective,
-                                       const TableSchema<ConstraintInput>& constraints) {
+                                       const TableSchema<ConstraintInput>& constraints,
+                                       const TableSchema<CaseInput>& cases) {
   TableSchema<OptimizeTable> s(
       "A design optimisation, run by `seacable optimize`: NLopt over the variables, each evaluation all "
       "the study's sea states x realisations as one batch, several starts at once; the starting and best "
@@ -129,6 +151,7 @@ TableSchema<OptimizeTable> make_schema(const TableSchema<VariableInput>& variabl
   s.array("variables", &OptimizeTable::variables, variables, 1);
   s.table("objective", &OptimizeTable::objective, objective, true);
   s.array("constraints", &OptimizeTable::constraints, constraints, 0);
+  s.array("cases", &OptimizeTable::cases, cases, 0);
   return s;
 }
 
@@ -136,7 +159,8 @@ struct OptimizeSchemas {
   TableSchema<VariableInput> variable = variable_schema();
   TableSchema<ObjectiveInput> objective = objective_schema();
   TableSchema<ConstraintInput> constraint = constraint_schema();
-  TableSchema<OptimizeTable> optimize = make_schema(variable, objective, constraint);
+  TableSchema<CaseInput> cases = case_schema();
+  TableSchema<OptimizeTable> optimize = make_schema(variable, objective, constraint, cases);
 };
 
 }  // namespace

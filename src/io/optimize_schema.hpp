@@ -42,6 +42,14 @@ struct ConstraintInput {
   std::vector<std::string> sum;
 };
 
+/// A discrete case: model keys it sets, and the buoys it keeps.
+struct CaseInput {
+  std::string name;
+  std::optional<std::vector<std::string>> buoys;
+  std::vector<std::string> paths;
+  std::vector<study::FactorValue> values;
+};
+
 struct OptimizeTable {
   std::string algorithm = "LN_COBYLA";
   std::string local_algorithm;
@@ -54,10 +62,24 @@ struct OptimizeTable {
   std::vector<VariableInput> variables;
   ObjectiveInput objective;
   std::vector<ConstraintInput> constraints;
+  std::vector<CaseInput> cases;
 };
 
 /// Every key of [optimize]; built once, on first use.
 const TableSchema<OptimizeTable>& optimize_schema();
+
+using Error = std::function<void(const std::string&, const std::string&, const std::string&)>;
+
+/// The cases of [optimize] checked against the model (`root`): the buoys they keep exist, their paths
+/// fit the model without the buoys they leave out; each with the variables it optimises.
+std::vector<optimize::Case> make_cases(const OptimizeTable& in,
+                                       const std::vector<optimize::Variable>& variables,
+                                       const toml::table& root, const Error& error);
+/// Whether a key path is a number of buoy `buoy` (`buoys[NAME]...`), or of one of `removed`.
+bool names_buoy(const std::string& path, const std::string& buoy);
+bool names_removed_buoy(const std::string& path, const std::vector<std::string>& removed);
+/// Takes the named buoys out of a model document.
+void remove_buoys(toml::table& root, const std::vector<std::string>& removed);
 
 /// The problem of [optimize]: variables with bounds checked, metrics known, key paths in the model
 /// (`root`, the file without [study]), the algorithm able to take the problem. Faults go to `error`

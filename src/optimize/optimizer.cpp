@@ -79,15 +79,37 @@ class Optimisation {
 
   Result run(const RoundReport& report) {
     const auto x0 = start_points(s_.problem);
+    // Each design's problem in the variables it optimises (a case without some buoy has fewer).
+    designs_.clear();
+    for (std::int64_t d = 0; d < s_.designs; ++d) {
+      DesignProblem dp;
+      dp.problem = s_.problem;
+      dp.problem.variables.clear();
+      const auto* active = static_cast<std::size_t>(d) < s_.active_variables.size()
+                               ? &s_.active_variables[static_cast<std::size_t>(d)]
+                               : nullptr;
+      for (std::size_t i = 0; i < s_.problem.variables.size(); ++i)
+        if (active == nullptr || active->empty() || (*active)[i]) {
+          dp.problem.variables.push_back(s_.problem.variables[i]);
+          dp.variables.push_back(i);
+        }
+      designs_.push_back(std::move(dp));
+    }
     std::vector<detail::Optimise> tasks;
     for (std::int64_t d = 0; d < s_.designs; ++d)
       for (std::size_t k = 0; k < x0.size(); ++k) {
+        const auto& dp = designs_[static_cast<std::size_t>(d)];
         StartResult sr;
-        sr.design = d, sr.start = static_cast<std::int64_t>(k), sr.x0 = x0[k];
+        sr.design = d, sr.start = static_cast<std::int64_t>(k), sr.x0 = dp.full(x0.front(), dp.pick(x0[k]));
         result_.starts.push_back(sr);
         const auto seed = static_cast<unsigned long>(s_.seed) * 1000003UL + result_.starts.size();
-        tasks.push_back([this, x = x0[k], seed](const detail::Ask& ask) {
-          return detail::optimise_from(s_.problem, x, seed, ask);
+        tasks.push_back([&dp, x = dp.pick(x0[k]), base = x0.front(), seed](const detail::Ask& ask) {
+          const detail::Ask ask_full = [&](const std::vector<double>& y) { return ask(dp.full(base, y)); };
+          if (dp.variables.empty()) {  // nothing to vary: the case is evaluated once, as a yardstick
+            (void)ask_full(x);
+            return std::string("NO_VARIABLES");
+          }
+          return detail::optimise_from(dp.problem, x, seed, ask_full);
         });
       }
     {
@@ -125,6 +147,13 @@ class Optimisation {
       }
       for (std::size_t k = 0; k < result_.starts.size(); ++k)
         result_.starts[k].outcome = starts.outcome(k);
+    }
+    result_.design_best.assign(static_cast<std::size_t>(s_.designs), -1);
+    for (const auto& sr : result_.starts) {
+      auto& b = result_.design_best[static_cast<std::size_t>(sr.design)];
+      if (sr.best >= 0 && (b < 0 || detail::better(s_, result_.history[static_cast<std::size_t>(sr.best)],
+                                                   result_.history[static_cast<std::size_t>(b)])))
+        b = sr.best;
     }
     for (const auto& sr : result_.starts)
       if (sr.best >= 0 &&
@@ -212,11 +241,30 @@ class Optimisation {
     result_.validation = std::move(batch);
   }
 
+  /// A design's problem in the variables it optimises, and where they sit in the full vector.
+  struct DesignProblem {
+    Problem problem;
+    std::vector<std::size_t> variables;
+    [[nodiscard]] std::vector<double> pick(const std::vector<double>& x) const {
+      std::vector<double> y;
+      for (const auto i : variables)
+        y.push_back(x[i]);
+      return y;
+    }
+    /// The full vector: `base` (the variables' start values) with the optimised ones from `y`.
+    [[nodiscard]] std::vector<double> full(std::vector<double> base, const std::vector<double>& y) const {
+      for (std::size_t j = 0; j < variables.size(); ++j)
+        base[variables[j]] = y[j];
+      return base;
+    }
+  };
+
   const study::MpiSession& mpi_;
   const Settings& s_;
   const PointRun& run_;
   const study::ExecutorOptions& options_;
   const RowsReport& rows_report_;
+  std::vector<DesignProblem> designs_;
   Result result_;
 };
 

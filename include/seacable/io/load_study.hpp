@@ -32,6 +32,11 @@ class CaseModels {
   /// The same models with more key paths after the factors' (an optimisation's variables): model_for
   /// then takes a value per factor, then one per extra path.
   [[nodiscard]] CaseModels with_paths(const std::vector<std::string>& extra) const;
+  /// The same models with some buoys left out and keys set first (an optimisation's discrete case).
+  /// Throws InputError when a key does not fit.
+  [[nodiscard]] CaseModels with_changes(const std::vector<std::string>& removed_buoys,
+                                        const std::vector<std::string>& paths,
+                                        const std::vector<study::FactorValue>& values) const;
 
  private:
   std::shared_ptr<const Document> document_;

@@ -21,7 +21,11 @@ using RowValue = std::function<double(const study::RunRow&)>;
 
 struct Settings {
   Problem problem;
-  std::int64_t designs = 1;  ///< outer cases (the study's design variants), each optimised on its own
+  /// Outer cases, each optimised on its own: the problem's cases (or one) x the study's design variants,
+  /// the case slowest.
+  std::int64_t designs = 1;
+  /// Per design: which variables it optimises (the others stay at their start values); empty: all of them.
+  std::vector<std::vector<char>> active_variables{};
   /// Per sea state: its probability (the weights of Aggregate::weighted).
   std::vector<double> sea_state_weights{1.0};
   std::int64_t realisations = 1;  ///< per sea state and evaluation: the fitted set
@@ -73,10 +77,11 @@ struct StartResult {
 };
 
 struct Result {
-  std::vector<Evaluation> history;     ///< in order of evaluation (round, then start)
-  std::vector<Evaluation> validation;  ///< per start: the starting design, then the best
-  std::vector<StartResult> starts;     ///< design slowest, then start
-  std::int64_t best = -1;              ///< history index of the best of all starts
+  std::vector<Evaluation> history;        ///< in order of evaluation (round, then start)
+  std::vector<Evaluation> validation;     ///< per start: the starting design, then the best
+  std::vector<StartResult> starts;        ///< design slowest, then start
+  std::int64_t best = -1;                 ///< history index of the best of all starts
+  std::vector<std::int64_t> design_best;  ///< per design: history index of the best of its starts, or -1
   std::int64_t rounds = 0, runs = 0;
   bool stopped = false;  ///< options.stop_requested ended it
 };

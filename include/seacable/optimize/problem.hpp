@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "seacable/envelope/envelope.hpp"
+#include "seacable/study/study.hpp"
 
 namespace seacable::optimize {
 
@@ -63,6 +64,18 @@ struct Stopping {
   double max_time = 0.0;               ///< s per start; 0: none (a time limit is not reproducible)
 };
 
+/// A discrete choice (a number of buoys, a line type): model keys it sets and buoys it leaves out; each
+/// case is optimised on its own in the continuous variables (its outer loop is the design variants').
+struct Case {
+  std::string name{};
+  std::vector<std::string> paths{};          ///< model key paths the case sets
+  std::vector<study::FactorValue> values{};  ///< one per path, written as if typed there
+  std::vector<std::string> removed_buoys{};  ///< the model's buoys the case leaves out
+  /// Per variable: whether this case optimises it (false when it is a number of a buoy left out; it then
+  /// stays at its start value in the history and acts on nothing).
+  std::vector<char> active{};
+};
+
 struct Problem {
   std::vector<Variable> variables{};
   Objective objective{};
@@ -72,6 +85,8 @@ struct Problem {
   std::int64_t starts = 1;              ///< start 0 at the variables' starts, the rest from a Sobol set
   Stopping stopping{};
   std::int64_t validation_realisations = 0;  ///< fresh realisations per sea state; 0: the study's count
+  /// The outer discrete cases; empty: one, the model as written.
+  std::vector<Case> cases{};
 };
 
 [[nodiscard]] const char* aggregate_name(Aggregate a) noexcept;
