@@ -29,9 +29,11 @@ std::uint64_t checksum(const Result& r) {
       mix(&e.objective, sizeof e.objective);
       mix(e.constraints.data(), e.constraints.size() * sizeof(double));
       mix(&e.start, sizeof e.start);
+      mix(&e.design, sizeof e.design);
       mix(&e.round, sizeof e.round);
     }
   mix(&r.best, sizeof r.best);
+  mix(r.design_best.data(), r.design_best.size() * sizeof(std::int64_t));
   return h;
 }
 
@@ -44,20 +46,36 @@ int main(int argc, char** argv) {
   settings.problem.stopping.max_evaluations = 200;
   study::ExecutorOptions options;
   options.threads = argc > 1 ? std::atoi(argv[1]) : 1;  // worker threads per rank
-  const auto result = run(mpi, settings, testing::quadratic_run, options);
+  // Two discrete cases as well: the second optimises x0 alone, x1 held at its start (-2), so that its
+  // optimum is x0 = 1 (the constraint x0 + x1 <= 2 is then slack).
+  auto cases = settings;
+  cases.designs = 2;
+  cases.active_variables = {{1, 1}, {1, 0}};
+  cases.constraint_limits = {{2.0, 2.0}};
   int failures = 0;
-  const auto& best = result.history.at(static_cast<std::size_t>(result.best));
-  // The optimum of analytic_problem.hpp, to the 1e-4 of the Catch2 tests.
-  if (!(std::abs(best.x[0] - 0.5) < 1e-4 && std::abs(best.x[1] - 1.5) < 1e-4)) ++failures;
-  std::uint64_t mine = checksum(result), root = mine;
-  MPI_Bcast(&root, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
-  if (root != mine) ++failures;
-  if (mpi.rank() == 0) {
-    const study::MpiSession one;
-    study::ExecutorOptions single;
-    single.threads = 1;
-    if (checksum(run(one, settings, testing::quadratic_run, single)) != mine) ++failures;
+  Result with_cases;  // for the summary line
+  for (const auto* s : {&settings, &cases}) {
+    const auto result = run(mpi, *s, testing::quadratic_run, options);
+    const auto& best = result.history.at(static_cast<std::size_t>(result.design_best.at(0)));
+    // The optimum of analytic_problem.hpp, to the 1e-4 of the Catch2 tests.
+    if (!(std::abs(best.x[0] - 0.5) < 1e-4 && std::abs(best.x[1] - 1.5) < 1e-4)) ++failures;
+    if (s == &cases) {
+      const auto& second = result.history.at(static_cast<std::size_t>(result.design_best.at(1)));
+      if (!(std::abs(second.x[0] - 1.0) < 1e-4 && second.x[1] == -2.0)) ++failures;
+    }
+    const std::uint64_t sum = checksum(result);
+    std::uint64_t root = sum;
+    MPI_Bcast(&root, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+    if (root != sum) ++failures;
+    if (mpi.rank() == 0) {
+      const study::MpiSession one;
+      study::ExecutorOptions single;
+      single.threads = 1;
+      if (checksum(run(one, *s, testing::quadratic_run, single)) != sum) ++failures;
+    }
+    if (s == &cases) with_cases = result;
   }
+  const auto& result = with_cases;
   int total = 0;
   MPI_Allreduce(&failures, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
   if (mpi.rank() == 0)

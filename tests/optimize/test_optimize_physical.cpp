@@ -140,3 +140,59 @@ TEST_CASE("optimize: each design variant of the study is optimised on its own", 
                WithinRel((buoyancy / g + mass) / rho, 1e-4));
   }
 }
+
+TEST_CASE("optimize: discrete cases keep their own buoys and are each optimised in theirs", "[optimize]") {
+  // A second buoy of the same make clamped 20 m above the module, and a variable for its volume. Case
+  // "upper" keeps only the 40 m buoy, case "lower" only the 20 m one: each optimises the one variable it
+  // has, the other staying at its start value.
+  std::string text = study_text;
+  const std::string spare =
+      "[[buoys]]\nname = \"spare\"\nline = \"wire\"\narc_length = 20.0\nmass = 100.0\nvolume = 1.0\n";
+  text.insert(text.find("[simulation]"), spare);
+  const std::string more =
+      "[[optimize.variables]]\npath = \"buoys[spare].volume\"\nbounds = [0.2, 2.0]\n"
+      "start = 0.6\n[[optimize.cases]]\nname = \"upper\"\nbuoys = [\"buoy\"]\n"
+      "[[optimize.cases]]\nname = \"lower\"\nbuoys = [\"spare\"]\n";
+  text.insert(text.find("[optimize.objective]"), more);
+  const auto input = io::parse_study(text, "buoy_cases.toml");
+  const study::Plan plan(input.study);
+  const auto settings = io::optimize_settings(input, plan);
+  REQUIRE(settings.designs == 2);
+  const study::MpiSession one;
+  const auto r = optimize::run(one, settings, io::optimize_run_function(input, plan));
+  REQUIRE(r.design_best.size() == 2);
+  // As above: the segment just above the one buoy (its midpoint 45 m or 25 m from the module) carries
+  // the module and the wire below that midpoint less the buoy's net buoyancy.
+  const double g = 9.80665, rho = 1025.0;
+  const double w = (7.2 - rho * std::numbers::pi * 0.047 * 0.047 / 4) * g;
+  const double module = (2000.0 - rho * 0.5) * g;
+  const auto volume = [&](double midpoint) { return ((module + midpoint * w - 5000.0) / g + 100.0) / rho; };
+  const auto& upper = r.history[static_cast<std::size_t>(r.design_best[0])];
+  const auto& lower = r.history[static_cast<std::size_t>(r.design_best[1])];
+  REQUIRE((upper.feasible && lower.feasible));
+  CHECK_THAT(upper.x[0], WithinRel(volume(45.0), 1e-4));  // tolerance as in the single-buoy case above
+  CHECK(upper.x[1] == 0.6);                               // left out: not varied
+  CHECK(lower.x[0] == 0.5);
+  CHECK_THAT(lower.x[1], WithinRel(volume(25.0), 1e-4));
+  // Every evaluation of a case leaves the other case's buoy variable at its start value.
+  for (const auto& e : r.history)
+    CHECK(e.x[e.design == 0 ? 1 : 0] == (e.design == 0 ? 0.6 : 0.5));
+}
+
+TEST_CASE("optimize: [[optimize.cases]] faults are reported with their keys", "[optimize]") {
+  std::string text = study_text;
+  text.insert(
+      text.find("[optimize.objective]"),
+      "[[optimize.cases]]\nname = \"a\"\nbuoys = [\"bouy\"]\npaths = [\"buoys[buoy].mass\"]\n"
+      "[[optimize.cases]]\nname = \"a\"\nbuoys = []\npaths = [\"buoys[buoy].mass\"]\nvalues = [1.0]\n");
+  try {
+    (void)io::parse_study(text, "bad_cases.toml");
+    FAIL("no InputError");
+  } catch (const io::InputError& e) {
+    const auto message = e.diagnostics().text();
+    CHECK_THAT(message, Catch::Contains("optimize.cases[0].buoys[0]") && Catch::Contains("no buoy"));
+    CHECK_THAT(message, Catch::Contains("optimize.cases[0].values") && Catch::Contains("one value per path"));
+    CHECK_THAT(message, Catch::Contains("optimize.cases[1].name") && Catch::Contains("already"));
+    CHECK_THAT(message, Catch::Contains("optimize.cases[1].paths[0]") && Catch::Contains("leaves out"));
+  }
+}
