@@ -124,3 +124,38 @@ TEST_CASE("optimize: SIGTERM stops with status 1, and --resume completes it", "[
   CHECK_THAT(o.out, Catch::Contains("resuming: "));
   CHECK_THAT(o.out, Catch::Contains("best overall"));
 }
+
+TEST_CASE("optimize: discrete cases resume to the same history, and the table gives each case's best",
+          "[cli][optimize]") {
+  // The shipped seed-001 buoy study (three cases: one, two and three buoys), 10 evaluations per start.
+  ScratchDirectory scratch;
+  auto text = slurp(fs::path(SEACABLE_SOURCE_DIR) / "studies/optimize_buoys.toml");
+  text.replace(text.find("max_evaluations = 40"), 20, "max_evaluations = 10");
+  const auto study = scratch.path / "buoys.toml";
+  std::ofstream(study) << text;
+  const auto reference = scratch.path / "reference.h5";
+  const auto first =
+      run("optimize '" + study.string() + "' -q --threads 2 -o '" + reference.string() + "'", scratch);
+  INFO(first.out << first.err);
+  REQUIRE(first.status == 0);
+  CHECK_THAT(first.out, Catch::Contains("best of design 0 (case \"one buoy\")") &&
+                            Catch::Contains("best of design 2 (case \"three light buoys\")"));
+  CHECK_THAT(run("info '" + reference.string() + "'", scratch).out,
+             Catch::Contains("best of design 1 (case \"two buoys\")"));
+  // Killed once its journal has rows, then resumed: the same history, bit for bit.
+  const auto out = scratch.path / "killed.h5";
+  const auto log = scratch.path / "log.txt";
+  const auto journal = seacable::io::EnvelopeJournal::path_for(out);
+  const pid_t pid =
+      spawn({"optimize", study.string(), "--resume", "-q", "--threads", "1", "-o", out.string()}, log);
+  for (int i = 0; i < 6000 && !(fs::exists(journal) && fs::file_size(journal) > 0) && !fs::exists(out); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(pid, SIGKILL);
+  wait_status(pid);
+  const auto finish =
+      run("optimize '" + study.string() + "' --resume --threads 2 -o '" + out.string() + "'", scratch);
+  INFO(slurp(log) << finish.out << finish.err);
+  REQUIRE(finish.status == 0);
+  CHECK_THAT(finish.out, Catch::Contains("resuming: "));
+  CHECK(history_of(out) == history_of(reference));
+}
