@@ -41,10 +41,22 @@ void print_plan(const optimize::Settings& s, double run_cost, int ranks, int thr
   const auto tasks = s.designs * p.starts;
   std::printf("  optimize: %s", p.algorithm.c_str());
   if (!p.local_algorithm.empty()) std::printf(" + %s", p.local_algorithm.c_str());
-  std::printf(" over %zu variables; %lld design variant(s) x %lld start(s) run at once\n", p.variables.size(),
+  std::printf(" over %zu variables; %lld design(s) x %lld start(s) run at once\n", p.variables.size(),
               static_cast<long long>(s.designs), static_cast<long long>(p.starts));
   for (const auto& v : p.variables)
     std::printf("    %s in [%g, %g]\n", v.path.c_str(), v.low, v.high);
+  // The designs are the discrete cases x the study's design variants, the case slowest.
+  for (std::size_t c = 0; c < p.cases.size(); ++c) {
+    std::printf("    case %zu \"%s\": designs %lld..%lld", c, p.cases[c].name.c_str(),
+                static_cast<long long>(c) * s.designs / static_cast<long long>(p.cases.size()),
+                (static_cast<long long>(c) + 1) * s.designs / static_cast<long long>(p.cases.size()) - 1);
+    if (!p.cases[c].removed_buoys.empty()) {
+      std::printf(", without");
+      for (const auto& b : p.cases[c].removed_buoys)
+        std::printf(" %s", b.c_str());
+    }
+    std::printf("\n");
+  }
   std::printf("  %s\n", optimize::describe(p.objective).c_str());
   for (std::size_t k = 0; k < p.constraints.size(); ++k)
     std::printf("  constraint %c: %s\n", static_cast<char>('a' + k),

@@ -2,6 +2,7 @@
 // [[optimize.cases]]: the buoys a case keeps and the keys it sets, checked against the model, and the
 // model document of a case (private to io).
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "model_override.hpp"
@@ -80,6 +81,11 @@ std::vector<optimize::Case> make_cases(const OptimizeTable& in,
       else if (const auto why = check_key_path(document, c.paths[k]))
         error(path_key, "\"" + c.paths[k] + "\"", *why);
     }
+    for (std::size_t k = 0; k < c.paths.size(); ++k)
+      if (std::any_of(variables.begin(), variables.end(),
+                      [&](const auto& v) { return v.path == c.paths[k]; }))
+        error(index_key(key + ".paths", k), "\"" + c.paths[k] + "\"",
+              "a variable of the optimisation: the case's value would be overwritten");
     for (const auto& v : variables)
       out.active.push_back(names_removed_buoy(v.path, out.removed_buoys) ? 0 : 1);
     if (!out.removed_buoys.empty()) {

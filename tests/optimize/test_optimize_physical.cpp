@@ -181,10 +181,10 @@ TEST_CASE("optimize: discrete cases keep their own buoys and are each optimised 
 
 TEST_CASE("optimize: [[optimize.cases]] faults are reported with their keys", "[optimize]") {
   std::string text = study_text;
-  text.insert(
-      text.find("[optimize.objective]"),
-      "[[optimize.cases]]\nname = \"a\"\nbuoys = [\"bouy\"]\npaths = [\"buoys[buoy].mass\"]\n"
-      "[[optimize.cases]]\nname = \"a\"\nbuoys = []\npaths = [\"buoys[buoy].mass\"]\nvalues = [1.0]\n");
+  text.insert(text.find("[optimize.objective]"),
+              "[[optimize.cases]]\nname = \"a\"\nbuoys = [\"bouy\"]\npaths = [\"buoys[buoy].mass\"]\n"
+              "[[optimize.cases]]\nname = \"a\"\nbuoys = []\npaths = [\"buoys[buoy].mass\"]\nvalues = [1.0]\n"
+              "[[optimize.cases]]\nname = \"c\"\npaths = [\"buoys[buoy].volume\"]\nvalues = [1.0]\n");
   try {
     (void)io::parse_study(text, "bad_cases.toml");
     FAIL("no InputError");
@@ -194,5 +194,6 @@ TEST_CASE("optimize: [[optimize.cases]] faults are reported with their keys", "[
     CHECK_THAT(message, Catch::Contains("optimize.cases[0].values") && Catch::Contains("one value per path"));
     CHECK_THAT(message, Catch::Contains("optimize.cases[1].name") && Catch::Contains("already"));
     CHECK_THAT(message, Catch::Contains("optimize.cases[1].paths[0]") && Catch::Contains("leaves out"));
+    CHECK_THAT(message, Catch::Contains("optimize.cases[2].paths[0]") && Catch::Contains("overwritten"));
   }
 }
