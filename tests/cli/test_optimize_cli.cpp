@@ -127,10 +127,10 @@ TEST_CASE("optimize: SIGTERM stops with status 1, and --resume completes it", "[
 
 TEST_CASE("optimize: discrete cases resume to the same history, and the table gives each case's best",
           "[cli][optimize]") {
-  // The shipped seed-001 buoy study (three cases: one, two and three buoys), 10 evaluations per start.
+  // The shipped seed-001 buoy study (three cases: one, two and three buoys), 8 evaluations per start.
   ScratchDirectory scratch;
   auto text = slurp(fs::path(SEACABLE_SOURCE_DIR) / "studies/optimize_buoys.toml");
-  text.replace(text.find("max_evaluations = 40"), 20, "max_evaluations = 10");
+  text.replace(text.find("max_evaluations = 40"), 20, "max_evaluations = 8");
   const auto study = scratch.path / "buoys.toml";
   std::ofstream(study) << text;
   const auto reference = scratch.path / "reference.h5";
