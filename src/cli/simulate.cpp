@@ -54,6 +54,13 @@ void print_summary(const cable::RunResult& r) {
   if (m.heave_reduction_factor > 0.0 || m.winch_speed_rms > 0.0 || m.compensator_stroke_used > 0.0)
     std::printf("  payload heave: std %.3g m, max %.3g m; reduction factor %.3g; winch speed rms %.3g m/s\n",
                 m.payload_heave_std, m.payload_heave_max, m.heave_reduction_factor, m.winch_speed_rms);
+  if (m.anchor_horizontal_force_max > 0.0)
+    std::printf(
+        "  anchor: horizontal max %.4g kN, mean %.4g kN; vertical max %.4g kN, min %.4g kN (> 0 uplift)\n",
+        m.anchor_horizontal_force_max / 1e3, m.anchor_horizontal_force_mean / 1e3,
+        m.anchor_vertical_force_max / 1e3, m.anchor_vertical_force_min / 1e3);
+  if (r.integrator != "frequency")
+    std::printf("  seabed clearance: least %.4g m (< 0 resting on the seabed)\n", m.seabed_clearance_min);
   if (m.compensator_stroke_used > 0.0)
     std::printf("  compensator: stroke used %.3g m, %lld end-stop hits\n", m.compensator_stroke_used,
                 static_cast<long long>(m.compensator_end_stop_hits));
