@@ -366,11 +366,16 @@ Eigen::Vector3d CableSystem::end_force(int line, bool end_b, const Eigen::Vector
 }
 
 double CableSystem::seabed_clearance() const {
+  // The plane of Environment::seabed_z, its slope taken once: this runs at every recorded step.
+  const auto& bed = environment_.seabed;
+  const double tan_slope = std::tan(bed.slope);
+  const double dx = tan_slope * std::cos(bed.slope_heading), dy = tan_slope * std::sin(bed.slope_heading);
   double least = std::numeric_limits<double>::infinity();
   for (const int i : discretisation_.free_nodes) {
     const Eigen::Vector3d r = position_.col(i);
+    const double z_bed = -environment_.water_depth - r.x() * dx - r.y() * dy;
     // As the contact measures its penetration: along the normal of the (planar) seabed.
-    least = std::min(least, (r.z() - environment_.seabed_z(r.x(), r.y())) * seabed_normal_.z());
+    least = std::min(least, (r.z() - z_bed) * seabed_normal_.z());
   }
   return least;
 }

@@ -88,3 +88,22 @@ TEST_CASE("cable: the seabed clearance of a line resting on the seabed is its pe
   // On the seabed the line leaves the anchor downwards: its vertical force at the anchor is negative.
   CHECK(r.metrics.anchor_vertical_force_mean < 0.0);
 }
+
+TEST_CASE("cable: on a sloped seabed the clearance is measured along its normal", "[cable][statics]") {
+  // The resting span again, on a seabed inclined 0.1 rad along +x: ends 50 m above it, the middle on it.
+  // Where it lies straight along the slope the bed carries the normal part of its weight, w cos(alpha),
+  // on its spring: penetration w cos(alpha) / k along the normal.
+  auto m = hanging_span();
+  m.environment.seabed.slope = 0.1;
+  for (auto& p : m.points)
+    p.position.z() = m.environment.seabed_z(p.position.x(), p.position.y()) + 50.0;
+  const waves::StillWater water;
+  const auto r = cable::simulate(m, water);
+  REQUIRE(r.status == cable::RunStatus::ok);
+  const double w =
+      (94.5 - m.environment.water_density * std::numbers::pi / 4 * 0.141 * 0.141) * m.environment.gravity;
+  const double penetration = w * std::cos(0.1) / m.environment.seabed.stiffness;  // 7.66 mm
+  // Measured: equal to 1e-10 m. 1e-5 m (0.1 %) is the margin, and tells the normal from the vertical
+  // (0.5 % deeper, 3.8e-5 m).
+  CHECK_THAT(r.metrics.seabed_clearance_min, WithinAbs(-penetration, 1e-5));
+}
