@@ -197,3 +197,29 @@ TEST_CASE("optimize: [[optimize.cases]] faults are reported with their keys", "[
     CHECK_THAT(message, Catch::Contains("optimize.cases[2].paths[0]") && Catch::Contains("overwritten"));
   }
 }
+
+TEST_CASE("optimize: a case may choose the line type, each case reaching its own optimum", "[optimize]") {
+  // The same wire, and a heavier one (9 kg/m) as a second case: the closed form above with its weight.
+  std::string text = study_text;
+  text.insert(text.find("[[points]]"),
+              "[[line_types]]\nname = \"heavy\"\ndiameter = 0.047\nmass_per_length = 9.0\nea = 1.57e7\n"
+              "mbl = 1.5e6\naxial_damping_ratio = 0.5\n");
+  text.insert(text.find("[optimize.objective]"),
+              "[[optimize.cases]]\nname = \"wire\"\n[[optimize.cases]]\nname = \"heavy wire\"\n"
+              "paths = [\"lines[wire].line_type\"]\nvalues = [\"heavy\"]\n");
+  const auto input = io::parse_study(text, "line_types.toml");
+  const study::Plan plan(input.study);
+  const auto settings = io::optimize_settings(input, plan);
+  const study::MpiSession one;
+  const auto r = optimize::run(one, settings, io::optimize_run_function(input, plan));
+  REQUIRE(r.design_best.size() == 2);
+  const double g = 9.80665, rho = 1025.0, area = std::numbers::pi * 0.047 * 0.047 / 4;
+  const double module = (2000.0 - rho * 0.5) * g;
+  for (const auto& [design, mass_per_length] : {std::pair{0, 7.2}, std::pair{1, 9.0}}) {
+    const double w = (mass_per_length - rho * area) * g;
+    const double volume = ((module + 45.0 * w - 5000.0) / g + 100.0) / rho;
+    const auto& best = r.history[static_cast<std::size_t>(r.design_best[static_cast<std::size_t>(design)])];
+    REQUIRE(best.feasible);
+    CHECK_THAT(best.x[0], WithinRel(volume, 1e-4));  // as the single-case test
+  }
+}
