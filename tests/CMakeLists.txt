@@ -218,6 +218,17 @@ if(SEACABLE_WITH_MPI AND NOT SEACABLE_SANITIZE)
                          PASS_REGULAR_EXPRESSION
                          "mpi_envelope_check: ${ranks} ranks x ${threads} threads, 12 cells, .*: ok")
   endforeach()
+  # A screened search of a real lift on 2 ranks x 2 threads: the same runs, analyses and figures as one
+  # process with one thread.
+  add_executable(mpi_screen_check envelope/mpi_screen_check.cpp)
+  target_link_libraries(mpi_screen_check PRIVATE seacable MPI::MPI_CXX)
+  target_compile_definitions(mpi_screen_check PRIVATE SEACABLE_TEST_DATA="${SEACABLE_TEST_DATA}")
+  seacable_target_options(mpi_screen_check)
+  add_test(NAME envelope.mpi_screen_on_2_ranks_x_2_threads
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:mpi_screen_check> 2)
+  set_tests_properties(envelope.mpi_screen_on_2_ranks_x_2_threads PROPERTIES LABELS envelope
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+                       PASS_REGULAR_EXPRESSION "mpi_screen_check: 2 ranks x 2 threads, .*: ok")
   # The optimiser: the same history on 1 x 1, 1 x 2, 2 x 1 and 3 x 1 as one process with one thread.
   add_executable(mpi_optimize_check optimize/mpi_optimize_check.cpp)
   target_link_libraries(mpi_optimize_check PRIVATE seacable MPI::MPI_CXX)

@@ -115,15 +115,18 @@ int run_envelope(const EnvelopeOptions& o, const Invocation& invocation) {
   options.threads = threads;
   options.stop_requested = [] { return stop_requested(); };
   const auto start = std::chrono::steady_clock::now();
-  std::int64_t total = 0;
+  std::int64_t total = 0, in_time = 0;
+  const bool screen = input.base.simulation.analysis == model::Analysis::screen;
   const envelope::RoundReport report = [&](std::int64_t round, std::int64_t runs, std::int64_t open) {
     total += runs;
     if (!lead || o.quiet) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "  round %lld: %lld runs in %lld open cells; %lld runs in %.1f s (%.3g runs/s)\n",
+    std::fprintf(stderr, "  round %lld: %lld runs in %lld open cells; %lld runs in %.1f s (%.3g runs/s)",
                  static_cast<long long>(round), static_cast<long long>(runs), static_cast<long long>(open),
                  static_cast<long long>(total), elapsed,
                  elapsed > 0 ? static_cast<double>(total) / elapsed : 0.0);
+    if (screen) std::fprintf(stderr, "; %lld in the time domain", static_cast<long long>(in_time));
+    std::fprintf(stderr, "\n");
   };
   // A run already in the journal is its row there: the search is deterministic, so replaying the rows
   // takes it through the same rounds, and only what is missing runs.
@@ -136,6 +139,8 @@ int run_envelope(const EnvelopeOptions& o, const Invocation& invocation) {
     return simulate(q, spec, cancel);
   };
   const envelope::RowsReport keep = [&](std::span<const study::RunRow> rows) {
+    for (const auto& r : rows)
+      in_time += r.analysis == static_cast<std::int32_t>(study::RunAnalysis::time);
     if (!journal) return;
     std::vector<study::RunRow> fresh;
     for (const auto& r : rows)
@@ -165,9 +170,18 @@ int run_envelope(const EnvelopeOptions& o, const Invocation& invocation) {
   std::cout << "\n";
   io::print_envelope_table(o.output, std::cout);
   std::cout << "results: " << std::filesystem::absolute(o.output).string() << "\n";
-  std::int64_t ok = 0;
-  for (const auto& st : result.sea_states)
+  std::int64_t ok = 0, frequency_runs = 0, time_runs = 0;
+  for (const auto& st : result.sea_states) {
     ok += st.runs_ok;
+    for (const auto& r : st.runs) {
+      frequency_runs += r.analysis == static_cast<std::int32_t>(study::RunAnalysis::frequency);
+      time_runs += r.analysis == static_cast<std::int32_t>(study::RunAnalysis::time);
+    }
+  }
+  if (screen)
+    std::printf("screened (margin %g): %lld runs in the frequency domain, %lld in the time domain\n",
+                input.base.simulation.screen_margin, static_cast<long long>(frequency_runs),
+                static_cast<long long>(time_runs));
   return ok == 0 ? exit_failure : exit_ok;
 }
 

@@ -160,7 +160,12 @@ int run_study(const RunOptions& o, const Invocation& invocation) {
   options.threads = threads;
   options.stop_requested = [] { return stop_requested(); };
   options.on_progress = [&](std::int64_t done, std::int64_t) { progress.update(done, false); };
-  const study::RowSink sink = [&](std::size_t, const study::RunRow& row) { results->write(row); };
+  std::int64_t in_frequency = 0, in_time = 0;  // which analysis gave each row (screening splits them)
+  const study::RowSink sink = [&](std::size_t, const study::RunRow& row) {
+    in_frequency += row.analysis == static_cast<std::int32_t>(study::RunAnalysis::frequency);
+    in_time += row.analysis == static_cast<std::int32_t>(study::RunAnalysis::time);
+    results->write(row);
+  };
   const auto summary = study::execute(mpi, runs, run, sink, options);
   if (!lead) return exit_ok;
   progress.update(summary.completed, true);
@@ -169,6 +174,10 @@ int run_study(const RunOptions& o, const Invocation& invocation) {
               static_cast<long long>(summary.completed), summary.seconds,
               summary.seconds > 0 ? static_cast<double>(summary.completed) / summary.seconds : 0.0,
               summary.seconds > 0 ? 100.0 * summary.driver_seconds / summary.seconds : 0.0);
+  if (input.base.simulation.analysis == model::Analysis::screen)
+    std::printf("  screened (margin %g): %lld runs in the frequency domain, %lld in the time domain\n",
+                input.base.simulation.screen_margin, static_cast<long long>(in_frequency),
+                static_cast<long long>(in_time));
   if (summary.stopped) {
     std::printf("  stopped by a signal: %lld of %lld runs are on disk in %s; continue with --resume\n",
                 static_cast<long long>(results->progress().done()), static_cast<long long>(planned),

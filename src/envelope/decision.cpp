@@ -73,9 +73,9 @@ CriterionOutcome estimate(const Criterion& c, std::span<const double> values, do
 
 }  // namespace
 
-CriterionOutcome judge(const Criterion& c, double limit, std::span<const double> values, double confidence,
-                       int resamples, std::uint64_t seed) {
-  CriterionOutcome o = estimate(c, values, confidence, resamples, seed);
+namespace {
+
+CriterionOutcome decide(const Criterion& c, double limit, CriterionOutcome o) {
   o.limit = limit;
   if (!std::isfinite(o.low) || !std::isfinite(o.high) || !std::isfinite(limit)) {
     o.decision = Decision::undecided;
@@ -85,6 +85,19 @@ CriterionOutcome judge(const Criterion& c, double limit, std::span<const double>
     o.decision = o.low >= limit ? Decision::pass : o.high < limit ? Decision::fail : Decision::undecided;
   }
   return o;
+}
+
+}  // namespace
+
+CriterionOutcome judge(const Criterion& c, double limit, std::span<const double> values, double confidence,
+                       int resamples, std::uint64_t seed) {
+  return decide(c, limit, estimate(c, values, confidence, resamples, seed));
+}
+
+CriterionOutcome judge_value(const Criterion& c, double limit, double value) {
+  CriterionOutcome o;
+  o.estimate = o.low = o.high = value;
+  return decide(c, limit, o);
 }
 
 }  // namespace seacable::envelope

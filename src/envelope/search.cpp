@@ -145,6 +145,11 @@ class Search {
     }
     st.criteria.clear();
     bool fail = false, undecided = st.runs_ok == 0;
+    // Rows of the frequency domain are the same expectation at every realisation: judged on that value.
+    bool exact = st.runs_ok > 0;
+    for (const auto& r : st.runs)
+      if (r.status == static_cast<std::int32_t>(study::RunState::ok))
+        exact = exact && r.analysis == static_cast<std::int32_t>(study::RunAnalysis::frequency);
     std::vector<double> values;
     for (std::size_t k = 0; k < s_.rules.size(); ++k) {
       const auto& rule = s_.rules[k];
@@ -155,9 +160,10 @@ class Search {
           mix(mix(mix(static_cast<std::uint64_t>(s_.seed), static_cast<std::uint64_t>(st.cell)),
                   static_cast<std::uint64_t>(st.query.hs_index)),
               k);
+      const double limit = rule.limits.at(static_cast<std::size_t>(st.query.design));
       const auto o =
-          envelope::judge(rule.criterion, rule.limits.at(static_cast<std::size_t>(st.query.design)), values,
-                          s_.confidence, s_.bootstrap_resamples, seed);
+          exact ? envelope::judge_value(rule.criterion, limit, values.front())
+                : envelope::judge(rule.criterion, limit, values, s_.confidence, s_.bootstrap_resamples, seed);
       fail = fail || o.decision == Decision::fail;
       undecided = undecided || o.decision == Decision::undecided;
       st.criteria.push_back(o);

@@ -2,6 +2,8 @@
 // Run metrics from the linearised model's response.
 #include "seacable/frequency/frequency_run.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -146,6 +148,25 @@ cable::RunResult evaluate_frequency_run(const model::Model& m, const std::filesy
   }
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+bool estimates_metric(std::string_view name) noexcept {
+  static constexpr std::array<std::string_view, 15> estimated = {"static_top_tension",
+                                                                 "dynamic_amplification",
+                                                                 "top_tension_rayleigh_mpm",
+                                                                 "top_tension_max",
+                                                                 "top_tension_min",
+                                                                 "top_tension_mean",
+                                                                 "top_tension_std",
+                                                                 "top_tension_tz",
+                                                                 "max_tension",
+                                                                 "min_tension",
+                                                                 "payload_max_displacement",
+                                                                 "payload_max_velocity",
+                                                                 "payload_max_acceleration",
+                                                                 "payload_heave_std",
+                                                                 "payload_heave_max"};
+  return std::find(estimated.begin(), estimated.end(), name) != estimated.end();
 }
 
 }  // namespace seacable::frequency

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 
+#include "seacable/frequency/frequency_run.hpp"
 #include "seacable/io/study_results.hpp"
 #include "seacable/study/run_case.hpp"
 
@@ -79,16 +81,30 @@ envelope::SearchSettings envelope_settings(const StudyInput& input, const study:
   return s;
 }
 
+std::vector<study::ScreenLimit> screen_limits(std::span<const envelope::CriterionRule> rules) {
+  std::vector<study::ScreenLimit> out;
+  for (const auto& rule : rules)
+    out.push_back({rule.value, rule.limits,
+                   rule.criterion.statistic != envelope::Statistic::probability &&
+                       frequency::estimates_metric(rule.criterion.metric)});
+  return out;
+}
+
 envelope::SeaStateRun envelope_run_function(const StudyInput& input, const study::Plan& plan) {
   const double record = input.base.simulation.duration - input.base.simulation.metrics_start();
   const auto directory = std::filesystem::path(input.path).parent_path();
-  return [&input, &plan, record, directory](const envelope::SeaStateQuery& q, const study::RunSpec& spec,
-                                            const std::atomic<bool>& cancel) {
+  const bool screen = input.base.simulation.analysis == model::Analysis::screen;
+  auto limits = std::make_shared<const std::vector<study::ScreenLimit>>(
+      screen ? screen_limits(envelope_settings(input, plan).rules) : std::vector<study::ScreenLimit>{});
+  const double margin = input.base.simulation.screen_margin;
+  return [&input, &plan, record, directory, screen, limits, margin](
+             const envelope::SeaStateQuery& q, const study::RunSpec& spec, const std::atomic<bool>& cancel) {
     model::Model m = input.models.model_for(plan.design_point(q.design));
     apply_sea_state(m, {q.hs, q.tp, q.heading, 1.0});
     // spec.sea_state is the cell, not the Hs level: every Hs of a cell meets the same seas.
     const auto key = study::run_key(m, input.study.seed, spec);
     try {
+      if (screen) return study::screened_run(m, directory, spec, key, record, *limits, margin, &cancel);
       const auto result = study::run_model(m, directory, key, false, &cancel);
       if (result.status == cable::RunStatus::cancelled) return study::RunRow{};
       return study::make_run_row(spec, key, result, record);

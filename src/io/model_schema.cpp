@@ -728,11 +728,22 @@ TableSchema<SimulationSettings> simulation_schema() {
       .doc("Time integration scheme")
       .example("\"explicit\"");
   s.choice("analysis", &SimulationSettings::analysis,
-           {{"time", Analysis::time}, {"frequency", Analysis::frequency}})
+           {{"time", Analysis::time}, {"frequency", Analysis::frequency}, {"screen", Analysis::screen}})
       .doc(
           "How each run is evaluated: \"time\" simulates; \"frequency\" linearises about statics and gives "
-          "the metrics from the response spectra (docs/frequency-domain.md lists which)")
+          "the metrics from the response spectra (docs/frequency-domain.md lists which); \"screen\" "
+          "evaluates in the frequency domain and repeats in the time domain the runs near a criterion's "
+          "limit (within screen_margin)")
       .example("\"frequency\"");
+  s.key("screen_margin", &SimulationSettings::screen_margin)
+      .unit("-")
+      .at_least(0)
+      .doc(
+          "With analysis = \"screen\": a run goes to the time domain when a criterion's frequency-domain "
+          "figure is within this share of its limit (|value / limit - 1| <= margin) or has no "
+          "frequency-domain estimate; 0.25 is over twice the largest departure from the time domain "
+          "measured in docs/frequency-domain.md (-11.7 %)")
+      .example("0.25");
   s.key("ramp", &SimulationSettings::ramp)
       .unit("s")
       .at_least(0)

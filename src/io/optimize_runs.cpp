@@ -2,6 +2,7 @@
 // The optimiser's runs and limits from a study file.
 #include "seacable/io/optimize_runs.hpp"
 
+#include <memory>
 #include <stdexcept>
 
 #include "seacable/io/envelope_runs.hpp"
@@ -71,12 +72,25 @@ optimize::Settings optimize_settings(const StudyInput& input, const study::Plan&
   return s;
 }
 
+std::vector<study::ScreenLimit> optimize_screen_limits(const StudyInput& input, const study::Plan& plan) {
+  const auto s = optimize_settings(input, plan);
+  std::vector<envelope::CriterionRule> rules;
+  for (std::size_t k = 0; k < s.problem.constraints.size(); ++k)
+    if (s.problem.constraints[k].sum.empty())  // a design sum needs no run
+      rules.push_back({s.problem.constraints[k].criterion, s.constraint_limits[k], s.constraint_values[k]});
+  return screen_limits(rules);
+}
+
 optimize::PointRun optimize_run_function(const StudyInput& input, const study::Plan& plan) {
   const double record = input.base.simulation.duration - input.base.simulation.metrics_start();
   const auto directory = std::filesystem::path(input.path).parent_path();
   const auto models = input.models.with_paths(variable_paths(*input.optimize));
-  return [&input, &plan, record, directory, models](const optimize::Point& p, const study::RunSpec& spec,
-                                                    const std::atomic<bool>& cancel) {
+  const bool screen = input.base.simulation.analysis == model::Analysis::screen;
+  auto limits = std::make_shared<const std::vector<study::ScreenLimit>>(
+      screen ? optimize_screen_limits(input, plan) : std::vector<study::ScreenLimit>{});
+  const double margin = input.base.simulation.screen_margin;
+  return [&input, &plan, record, directory, models, screen, limits, margin](
+             const optimize::Point& p, const study::RunSpec& spec, const std::atomic<bool>& cancel) {
     study::RunRow failed;
     try {
       model::Model m = models.model_for(values_of(plan, p.design, p.x));
@@ -84,6 +98,7 @@ optimize::PointRun optimize_run_function(const StudyInput& input, const study::P
         apply_sea_state(m, input.study.sea_states[static_cast<std::size_t>(spec.sea_state)]);
       const auto key = study::run_key(m, input.study.seed, spec);
       try {
+        if (screen) return study::screened_run(m, directory, spec, key, record, *limits, margin, &cancel);
         const auto result = study::run_model(m, directory, key, false, &cancel);
         if (result.status == cable::RunStatus::cancelled) return study::RunRow{};
         return study::make_run_row(spec, key, result, record);

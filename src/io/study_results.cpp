@@ -77,6 +77,7 @@ hdf5::CompoundType<RunRow> run_row_type() {
       .add("sea_seed", &RunRow::sea_seed)
       .add("status", &RunRow::status)
       .add("attempt", &RunRow::attempt)
+      .add("analysis", &RunRow::analysis)
       .add("message", &RunRow::message)
       .add("wall_time", &RunRow::wall_time, "s")
       .add("static_top_tension", &RunRow::static_top_tension, "N")

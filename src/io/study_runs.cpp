@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
+#include "seacable/io/envelope_runs.hpp"
+#include "seacable/io/optimize_runs.hpp"
 #include "seacable/study/run_case.hpp"
 
 namespace seacable::io {
@@ -30,12 +33,25 @@ model::Model case_model(const StudyInput& input, const study::Plan& plan, const 
   return m;
 }
 
+std::vector<study::ScreenLimit> study_screen_limits(const StudyInput& input, const study::Plan& plan) {
+  if (input.envelope) return screen_limits(envelope_settings(input, plan).rules);
+  if (input.optimize) return optimize_screen_limits(input, plan);
+  return {};
+}
+
 study::RunFunction study_run_function(const StudyInput& input, const study::Plan& plan) {
   const double record = input.base.simulation.duration - input.base.simulation.metrics_start();
-  return [&input, &plan, record](const study::RunSpec& spec, const std::atomic<bool>& cancel) {
+  const bool screen = input.base.simulation.analysis == model::Analysis::screen;
+  auto limits = std::make_shared<const std::vector<study::ScreenLimit>>(
+      screen ? study_screen_limits(input, plan) : std::vector<study::ScreenLimit>{});
+  const double margin = input.base.simulation.screen_margin;
+  return [&input, &plan, record, screen, limits, margin](const study::RunSpec& spec,
+                                                         const std::atomic<bool>& cancel) {
     const model::Model m = case_model(input, plan, spec);
     const auto key = study::run_key(m, input.study.seed, spec);
     try {
+      if (screen)
+        return study::screened_run(m, base_directory(input), spec, key, record, *limits, margin, &cancel);
       const auto result = study::run_model(m, base_directory(input), key, false, &cancel);
       if (result.status == cable::RunStatus::cancelled) return study::RunRow{};  // pending: not done
       return study::make_run_row(spec, key, result, record);

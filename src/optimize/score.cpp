@@ -30,11 +30,17 @@ double measure(const Settings& s, const Evaluation& e, const envelope::Criterion
   std::vector<double> values;
   for (std::size_t st = 0; st < states; ++st) {
     values.clear();
+    bool exact = true;  // frequency-domain rows: every realisation the same expectation
     for (const auto& r : e.runs)
-      if (r.sea_state == static_cast<std::int64_t>(st) && r.status == ok) values.push_back(value(r));
+      if (r.sea_state == static_cast<std::int64_t>(st) && r.status == ok) {
+        values.push_back(value(r));
+        exact = exact && r.analysis == static_cast<std::int32_t>(study::RunAnalysis::frequency);
+      }
     const std::uint64_t seed = mix(mix(static_cast<std::uint64_t>(s.seed), st), k);
     // The bootstrap only where an interval is used: an estimate needs none.
-    const auto o = envelope::judge(c, NAN, values, s.confidence, side == 0 ? 0 : s.bootstrap_resamples, seed);
+    const auto o = exact && !values.empty() ? envelope::judge_value(c, NAN, values.front())
+                                            : envelope::judge(c, NAN, values, s.confidence,
+                                                              side == 0 ? 0 : s.bootstrap_resamples, seed);
     const double x = side > 0 ? o.high : side < 0 ? o.low : o.estimate;
     if (!std::isfinite(x)) return NAN;
     sum += s.sea_state_weights[st] * x, weights += s.sea_state_weights[st];

@@ -96,6 +96,8 @@ RunRow make_run_row(const RunSpec& run, const waves::RealisationKey& key, const 
   row.status =
       static_cast<std::int32_t>(result.status == cable::RunStatus::ok ? RunState::ok : RunState::failed);
   set_message(row, result.message);
+  row.analysis = static_cast<std::int32_t>(result.integrator == "frequency" ? RunAnalysis::frequency
+                                                                            : RunAnalysis::time);
   row.wall_time = result.wall_time;
   row.static_top_tension = result.static_top_tension;
   row.metrics = result.metrics;

@@ -32,4 +32,9 @@ struct CriterionOutcome {
 [[nodiscard]] CriterionOutcome judge(const Criterion& criterion, double limit, std::span<const double> values,
                                      double confidence, int resamples, std::uint64_t seed);
 
+/// The criterion judged on one exact figure, as the frequency domain gives (every realisation of a sea
+/// state the same expectation, nothing to fit or bootstrap): estimate = low = high = `value`, decided on
+/// it. A probability's figure is the 0/1 indicator itself.
+[[nodiscard]] CriterionOutcome judge_value(const Criterion& criterion, double limit, double value);
+
 }  // namespace seacable::envelope

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string_view>
 
 #include "seacable/cable/simulation.hpp"
 #include "seacable/model/model.hpp"
@@ -18,5 +19,11 @@ namespace seacable::frequency {
 /// message, as the time domain's simulate().
 [[nodiscard]] cable::RunResult evaluate_frequency_run(const model::Model& model,
                                                       const std::filesystem::path& base_directory);
+
+/// Whether evaluate_frequency_run estimates the run-table metric `name` (the table of
+/// docs/frequency-domain.md): tensions, the top tension's statistics and the payload's motion. Not the
+/// slack time (a Gaussian tail, wrong exactly where slack matters), snaps, winch, compensator and body
+/// metrics.
+[[nodiscard]] bool estimates_metric(std::string_view name) noexcept;
 
 }  // namespace seacable::frequency

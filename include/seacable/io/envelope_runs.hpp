@@ -9,6 +9,7 @@
 #include "seacable/envelope/search.hpp"
 #include "seacable/io/load_study.hpp"
 #include "seacable/study/plan.hpp"
+#include "seacable/study/screen.hpp"
 
 namespace seacable::io {
 
@@ -24,8 +25,14 @@ namespace seacable::io {
 /// and seed. The input must have an envelope.
 [[nodiscard]] envelope::SearchSettings envelope_settings(const StudyInput& input, const study::Plan& plan);
 
+/// The criteria as analysis = "screen" checks a frequency-domain row against them: a probability (of an
+/// event the frequency domain cannot count) and a metric it does not estimate always go to the time
+/// domain.
+[[nodiscard]] std::vector<study::ScreenLimit> screen_limits(std::span<const envelope::CriterionRule> rules);
+
 /// One realisation of a sea state: the design variant's model with the sea state set, its sea keyed by
-/// (study seed, cell, realisation) through the run spec, simulated. `input` and `plan` must outlive it.
+/// (study seed, cell, realisation) through the run spec, simulated (screened against the envelope's
+/// criteria with analysis = "screen"). `input` and `plan` must outlive it.
 [[nodiscard]] envelope::SeaStateRun envelope_run_function(const StudyInput& input, const study::Plan& plan);
 
 }  // namespace seacable::io

@@ -7,6 +7,7 @@
 #include "seacable/io/load_study.hpp"
 #include "seacable/optimize/optimizer.hpp"
 #include "seacable/study/plan.hpp"
+#include "seacable/study/screen.hpp"
 
 namespace seacable::io {
 
@@ -14,6 +15,11 @@ namespace seacable::io {
 /// variants as the outer cases, its sea states' probabilities as weights, its realisations, confidence,
 /// resamples and seed. `input` and `plan` must outlive them.
 [[nodiscard]] optimize::Settings optimize_settings(const StudyInput& input, const study::Plan& plan);
+
+/// The [optimize] constraints on run statistics (not the design sums) as analysis = "screen" checks
+/// a frequency-domain row against them.
+[[nodiscard]] std::vector<study::ScreenLimit> optimize_screen_limits(const StudyInput& input,
+                                                                     const study::Plan& plan);
 
 /// One realisation of one sea state of a design: the design variant's model with the variables written at
 /// their key paths and the sea state set, its sea keyed by (study seed, sea state, realisation), so that

@@ -9,6 +9,7 @@
 #include "seacable/io/load_study.hpp"
 #include "seacable/study/executor.hpp"
 #include "seacable/study/plan.hpp"
+#include "seacable/study/screen.hpp"
 
 namespace seacable::io {
 
@@ -20,7 +21,13 @@ namespace seacable::io {
 [[nodiscard]] model::Model case_model(const StudyInput& input, const study::Plan& plan,
                                       const study::RunSpec& run);
 
-/// The run function for study::execute: case model, realisation key, simulation, run row. A cancelled
+/// The criteria a screened study's runs are checked against: its [envelope]'s, else its [optimize]
+/// constraints, else none (every run then stays in the frequency domain).
+[[nodiscard]] std::vector<study::ScreenLimit> study_screen_limits(const StudyInput& input,
+                                                                  const study::Plan& plan);
+
+/// The run function for study::execute: case model, realisation key, simulation (screened with
+/// analysis = "screen"), run row. A cancelled
 /// run comes back pending (not done), one that throws comes back failed with the reason. `input` and
 /// `plan` must outlive it.
 [[nodiscard]] study::RunFunction study_run_function(const StudyInput& input, const study::Plan& plan);

@@ -8,14 +8,18 @@ namespace seacable::model {
 
 enum class Integrator { explicit_, implicit };
 
-/// How a run is evaluated: in the time domain, or linearised about statics in the frequency domain.
-enum class Analysis { time, frequency };
+/// How a run is evaluated: in the time domain, linearised about statics in the frequency domain, or
+/// screened (the frequency domain first, the time domain where a criterion's limit is near).
+enum class Analysis { time, frequency, screen };
 
 struct SimulationSettings {
   double duration = 0.0;              ///< s: simulated time after statics
   std::optional<double> time_step{};  ///< s: none = chosen from the stiffest segment (explicit) or accuracy
   Integrator integrator = Integrator::implicit;
   Analysis analysis = Analysis::time;
+  /// -: with analysis = screen, a run is repeated in the time domain where a criterion's frequency-domain
+  /// figure is within this share of its limit, |value / limit - 1| <= margin (docs/frequency-domain.md).
+  double screen_margin = 0.25;
   double ramp = 0.0;             ///< s: time over which the excitation is ramped in
   double output_interval = 0.1;  ///< s: sampling interval of recorded time series
   /// -: spectral radius at infinite frequency of the implicit scheme (generalised-alpha): 0 removes the
