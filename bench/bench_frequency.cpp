@@ -2,7 +2,7 @@
 // Frequency domain: (1) the buoy study of Mavrakos & Chatjigeorgiou (1997), the top tension amplitude per
 // metre of fairlead motion against frequency for no buoy and 1, 2, 3 buoys of Table 2; (2) the cost of a
 // frequency-domain evaluation of one sea state against one 600 s time-domain run of the same lift, with the
-// errors of sigma and MPM beside it.
+// errors of sigma and MPM beside it, and the phases of an evaluation timed apart.
 //   build/bench/bench_frequency [--realisations N]      (default 4)
 // Prints tables. Asserts nothing.
 #include <algorithm>
@@ -13,9 +13,11 @@
 #include <filesystem>
 
 #include "mavrakos_variants.hpp"
+#include "seacable/frequency/frequency_run.hpp"
 #include "seacable/frequency/spectral_response.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/study/run_case.hpp"
+#include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/sea_from_model.hpp"
 
 using namespace seacable;
@@ -77,52 +79,76 @@ void buoy_study() {
   }
 }
 
+/// Mean wall time of `f` over `repeats` calls.
+template <class F>
+double timed(int repeats, F&& f) {
+  const auto t0 = clock_type::now();
+  for (int r = 0; r < repeats; ++r)
+    f();
+  return seconds_since(t0) / repeats;
+}
+
 void cost(int realisations) {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
   const auto input = io::load_model(file);
   const model::Model& m = input.model;
   const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  const double heading = m.sea->spectrum->heading;
   const double duration = m.simulation.duration - m.simulation.metrics_start();
-  auto t0 = clock_type::now();
-  constexpr int repeats = 10;
+  const int tip = point_index(m, m.vessel->point);
+  constexpr int repeats = 20;
+  // The phases of one evaluation, each timed on its own.
+  frequency::PointTransfer transfer;
+  const double rao_time =
+      timed(repeats, [&] { transfer = frequency::vessel_point_transfer(m, file.parent_path(), heading); });
+  const double band_time = timed(repeats, [&] { (void)waves::energy_band(*spectrum, 1e-4); });
+  frequency::LinearModel lm;
+  const double linearise_time = timed(repeats, [&] { lm = frequency::linearise(m); });
+  frequency::HarmonicSolver solver(lm);
   frequency::SpectralResponse fd;
-  double linearise_time = 0.0;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t1 = clock_type::now();
-    const auto lm = frequency::linearise(m);
-    linearise_time += seconds_since(t1) / repeats;
-    frequency::HarmonicSolver solver(lm);
-    fd = frequency::spectral_response(solver, point_index(m, m.vessel->point), *spectrum, transfer,
-                                      {.duration = duration});
-  }
-  const double fd_time = seconds_since(t0) / repeats;
+  const double spectral_time = timed(repeats, [&] {
+    fd = frequency::spectral_response(solver, tip, *spectrum, transfer, {.duration = duration});
+  });
+  const double solve_time = timed(repeats * 10, [&] {
+    (void)solver.solve_linear(fd.omega[fd.omega.size() / 2], {{tip, transfer(fd.omega[fd.omega.size() / 2])}},
+                              std::vector<double>(lm.drag.size(), 1.0));
+  });
+  // What a study's run costs: evaluate_frequency_run reads the RAO file, linearises and solves.
+  const double run_time =
+      timed(repeats, [&] { (void)frequency::evaluate_frequency_run(m, file.parent_path()); });
+
   double td_time = 0.0, sigma = 0.0, max_mean = 0.0;
   for (int r = 0; r < realisations; ++r) {
     const auto key = waves::realisation_key(m.sea->realisation, 0, static_cast<std::uint64_t>(r), 0);
-    t0 = clock_type::now();
+    const auto t0 = clock_type::now();
     const auto run = study::run_model(m, file.parent_path(), key, false);
     td_time += seconds_since(t0) / realisations;
     sigma += run.metrics.top_tension_std / realisations;
     max_mean += run.metrics.top_tension_max / realisations;
   }
+  std::printf("\nOne sea state of studies/lift_in_waves.toml (Hs 2.5 m, Tp 9 s; %zu frequencies)\n",
+              fd.omega.size());
   std::printf(
-      "\nOne sea state of studies/lift_in_waves.toml (Hs 2.5 m, Tp 9 s; %zu frequencies, %d drag "
-      "iterations)\n",
-      fd.omega.size(), fd.iterations);
-  std::printf("%-34s %12s %12s %12s\n", "", "wall s", "sigma kN", "max kN");
-  std::printf("%-34s %12.4g %12.4g %12.4g\n", "frequency domain (statics included)", fd_time,
-              fd.top_tension.sigma / 1e3, fd.top_tension.mpm / 1e3);
-  std::printf("%-34s %12.4g %12.4g %12.4g\n",
-              ("time domain, mean of " + std::to_string(realisations) + " x 600 s").c_str(), td_time,
+      "phases: RAO file %.3g ms, statics and linearisation %.3g ms, the spectrum's energy band %.3g ms, one "
+      "complex solve %.3g us\n",
+      1e3 * rao_time, 1e3 * linearise_time, 1e3 * band_time, 1e6 * solve_time);
+  std::printf("%-58s %10s %9s %9s %9s %8s %8s\n", "", "wall s", "speed-up", "sigma kN", "MPM kN", "sigma %",
+              "MPM %");
+  const auto row = [&](const std::string& label, double wall, const frequency::SpectralResponse& r) {
+    std::printf("%-58s %10.4g %9.0f %9.4g %9.4g %+8.1f %+8.1f\n", label.c_str(), wall, td_time / wall,
+                r.top_tension.sigma / 1e3, r.top_tension.mpm / 1e3,
+                100.0 * (r.top_tension.sigma / sigma - 1.0), 100.0 * (r.top_tension.mpm / max_mean - 1.0));
+  };
+  row("FD: linearisation + " + std::to_string(fd.omega.size()) + " frequencies x " +
+          std::to_string(fd.iterations + 1) + " drag passes",
+      linearise_time + spectral_time, fd);
+  row("FD as a study runs it (evaluate_frequency_run: + RAO file)", run_time, fd);
+  std::printf("%-58s %10.4g %9s %9.4g %9.4g\n",
+              ("time domain, mean of " + std::to_string(realisations) + " x 600 s").c_str(), td_time, "1",
               sigma / 1e3, max_mean / 1e3);
   std::printf(
-      "(of which statics and linearisation %.3g s, %.3g ms per frequency and drag iteration)\n",
-      linearise_time,
-      1e3 * (fd_time - linearise_time) / (static_cast<double>(fd.omega.size()) * (fd.iterations + 1)));
-  std::printf("speed-up %.0f x; sigma error %+.1f %%; MPM against the mean maximum %+.1f %%\n",
-              td_time / fd_time, 100.0 * (fd.top_tension.sigma / sigma - 1.0),
-              100.0 * (fd.top_tension.mpm / max_mean - 1.0));
+      "(speed-up: the time-domain run's wall over the row's; errors against the time domain's mean "
+      "sigma and mean maximum)\n");
 }
 
 }  // namespace

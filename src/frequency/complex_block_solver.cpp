@@ -71,7 +71,10 @@ void ComplexBlockSolver::factorize_chain(const ComplexBlockSystem& a) {
     // The cofactor inverse of a 3x3 block (Eigen's fixed-size path): a pivoting LU costs several times more
     // here, and the pivots of K - w^2 M + i w C are far from singular unless undamped at resonance.
     const Complex det = pivot.determinant();
-    if (!(std::abs(det) > 1e-300) || !std::isfinite(std::abs(det)))
+    // |re| + |im| is within sqrt 2 of |det|, without the hypot of std::abs (its care for overflow cost more
+    // than the rest of the check).
+    const double size = std::abs(det.real()) + std::abs(det.imag());
+    if (!(size > 1e-300) || !std::isfinite(size))
       throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
     inverse_pivot_[u] = pivot.inverse();
   }

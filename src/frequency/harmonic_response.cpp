@@ -69,18 +69,21 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
                                               const std::vector<double>& drag_damping) {
   const LinearModel& lm = model_;
   const int n = lm.free_count();
+  // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
+  // their work.
   for (int f = 0; f < n; ++f) {
     const auto u = static_cast<std::size_t>(f);
-    a_.diagonal[u] = (lm.stiffness.diagonal[u] - omega * omega * lm.mass[u]).cast<Complex>() +
-                     i_unit * omega * lm.damping.diagonal[u].cast<Complex>();
+    a_.diagonal[u].real() = lm.stiffness.diagonal[u] - omega * omega * lm.mass[u];
+    a_.diagonal[u].imag() = omega * lm.damping.diagonal[u];
   }
-  for (std::size_t e = 0; e < a_.coupling.size(); ++e)
-    a_.coupling[e] =
-        lm.stiffness.coupling[e].cast<Complex>() + i_unit * omega * lm.damping.coupling[e].cast<Complex>();
+  for (std::size_t e = 0; e < a_.coupling.size(); ++e) {
+    a_.coupling[e].real() = lm.stiffness.coupling[e];
+    a_.coupling[e].imag() = omega * lm.damping.coupling[e];
+  }
   for (std::size_t j = 0; j < lm.drag.size(); ++j) {
     const DragTerm& term = lm.drag[j];
-    a_.diagonal[static_cast<std::size_t>(term.free)] +=
-        (i_unit * omega * drag_damping[j]) * (term.direction * term.direction.transpose()).cast<Complex>();
+    a_.diagonal[static_cast<std::size_t>(term.free)].imag() +=
+        (omega * drag_damping[j]) * (term.direction * term.direction.transpose());
   }
   HarmonicResponse r;
   r.omega = omega;
