@@ -7,8 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "seacable/frequency/frequency_run.hpp"
 #include "seacable/io/envelope_runs.hpp"
 #include "seacable/io/load_study.hpp"
+#include "seacable/io/study_runs.hpp"
 #include "seacable/study/screen.hpp"
 
 using namespace seacable;
@@ -172,4 +174,29 @@ TEST_CASE(
   CHECK(all.cells[0].last_pass == time_domain.cells[0].last_pass);
   CHECK(all.cells[0].first_fail == time_domain.cells[0].first_fail);
   CHECK(all.runs == time_domain.runs);
+}
+
+TEST_CASE(
+    "a screened study is checked against its envelope's criteria, the unestimated ones always confirmed",
+    "[envelope][screen]") {
+  const auto input = small_envelope("analysis = \"screen\"\n");
+  const study::Plan plan(input.study);
+  const auto limits = io::study_screen_limits(input, plan);
+  REQUIRE(limits.size() == 3);
+  CHECK(limits[0].limits.at(0) == Approx(0.2 * 1.5e6));  // 0.2 x the wire's mbl, resolved per design
+  for (const auto& l : limits)
+    CHECK(l.estimated);  // top_tension_max, top_tension_min, payload_max_velocity
+  CHECK(frequency::estimates_metric("top_tension_max"));
+  CHECK(frequency::estimates_metric("payload_heave_std"));
+  CHECK_FALSE(frequency::estimates_metric("snap_count"));
+  CHECK_FALSE(frequency::estimates_metric("slack_time_fraction"));
+  CHECK_FALSE(frequency::estimates_metric("compensator_stroke_used"));
+  // A probability counts events per run, which a Gaussian response cannot: always the time domain.
+  envelope::CriterionRule slack;
+  slack.criterion.statistic = envelope::Statistic::probability;
+  slack.criterion.metric = "top_tension_max";
+  slack.limits = {0.1};
+  slack.value = io::criterion_reader(slack.criterion);
+  const std::vector<envelope::CriterionRule> rules = {slack};
+  CHECK_FALSE(io::screen_limits(rules).front().estimated);
 }
