@@ -4,21 +4,28 @@
 // frequency-domain evaluation of one sea state against one 600 s time-domain run of the same lift, with the
 // errors of sigma and MPM beside it, and the phases of an evaluation timed apart.
 //   build/bench/bench_frequency [--realisations N]      (default 4)
+//   build/bench/bench_frequency --large-amplitude      also (3) seed 001's Fig. 12, frequency against time
+//   domain at 1 m and 10 m of fairlead motion (24 time-domain runs)
 // Prints tables. Asserts nothing.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <numbers>
 
 #include "mavrakos_variants.hpp"
+#include "seacable/cable/simulation.hpp"
 #include "seacable/frequency/frequency_run.hpp"
 #include "seacable/frequency/spectral_response.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/study/run_case.hpp"
 #include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/sea_from_model.hpp"
+#include "seacable/waves/water_kinematics.hpp"
 
 using namespace seacable;
 using clock_type = std::chrono::steady_clock;
@@ -76,6 +83,65 @@ void buoy_study() {
         *lo / 1e3, omega[static_cast<std::size_t>(hi - amp.begin())], *hi / 1e3, at(0.344) / 1e3,
         at(1.0) / 1e3, *hi / *lo, peak / 1e3, omega[static_cast<std::size_t>(dip - amp.begin())], *dip / 1e3,
         1e3 * sweep_time, omega.size());
+  }
+}
+
+/// The first harmonic amplitude of a sampled signal over its last `periods` whole periods.
+double first_harmonic(const std::vector<double>& t, const std::vector<double>& y, double period,
+                      int periods) {
+  const double omega = 2.0 * std::numbers::pi / period, start = t.back() - periods * period;
+  std::complex<double> sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k + 1 < t.size(); ++k) {  // the last sample repeats the first of the window
+    if (t[k] < start - 1e-9) continue;
+    sum += y[k] * std::exp(std::complex<double>(0.0, -omega * t[k]));
+    ++n;
+  }
+  return 2.0 * std::abs(sum) / n;
+}
+
+/// Seed 001's Fig. 12: one Type I buoy at 2100 m (50 %) and no buoy, fairlead motion of 1 m and 10 m
+/// along the static top tangent, the frequency domain's top tension amplitude per metre against the time
+/// domain's first harmonic (over the last 4 of 8 periods, 2 of them the ramp) on the same model.
+void large_amplitude() {
+  const auto input =
+      io::load_model(std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/mavrakos_buoys_fd.toml");
+  const int fairlead = point_index(input.model, "fairlead");
+  const std::vector<double> omega{0.1, 0.2, 0.344, 0.5, 0.7, 1.0};
+  std::printf(
+      "\nMavrakos & Chatjigeorgiou (1997) Fig. 12: top tension amplitude per metre of fairlead motion "
+      "[kN/m], frequency domain (FD) against time domain (TD, first harmonic)\n");
+  std::printf("%-14s %6s |", "variant", "a m");
+  for (const double w : omega)
+    std::printf(" %7.3g rad/s FD/TD    ", w);
+  std::printf("\n");
+  for (const mavrakos::Variant& v :
+       {mavrakos::Variant{"no buoy", -1, {}, 0.0}, mavrakos::Variant{"1 x I at 2100", 0, {2100.0}, 50.0}}) {
+    const model::Model base = mavrakos::with_buoys(input.model, v);
+    const auto lm = frequency::linearise(base);
+    const auto& d = lm.discretisation;
+    const cable::Segment& top = d.segments[static_cast<std::size_t>(d.line_segments.front().back())];
+    const Eigen::Vector3d tangent = (lm.positions.col(top.b) - lm.positions.col(top.a)).normalized();
+    for (const double a : {1.0, 10.0}) {
+      const auto fd = mavrakos::top_tension_sweep(lm, fairlead, omega, a);
+      std::printf("%-14s %6.0f |", v.label.c_str(), a);
+      for (std::size_t k = 0; k < omega.size(); ++k) {
+        model::Model m = base;
+        const double period = 2.0 * std::numbers::pi / omega[k];
+        m.points[static_cast<std::size_t>(fairlead)].motion =
+            model::RegularMotion{.amplitude = a * tangent, .period = period};
+        m.simulation.ramp = 2.0 * period;
+        m.simulation.duration = 8.0 * period;
+        m.simulation.output_interval = period / 64.0;
+        const auto td = cable::simulate(m, waves::StillWater{});
+        const double td_amplitude = td.status == cable::RunStatus::ok
+                                        ? first_harmonic(td.series.time, td.series.top_tension, period, 4) / a
+                                        : NAN;
+        std::printf(" %8.1f / %8.1f (%+4.0f%%)", fd[k] / 1e3, td_amplitude / 1e3,
+                    100.0 * (fd[k] / td_amplitude - 1.0));
+      }
+      std::printf("\n");
+    }
   }
 }
 
@@ -158,6 +224,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--realisations") == 0) realisations = std::atoi(argv[i + 1]);
   buoy_study();
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--large-amplitude") == 0) large_amplitude();
   cost(realisations);
   return 0;
 }
