@@ -137,7 +137,12 @@ int run_optimize(const OptimizeOptions& o, const Invocation& invocation) {
       return it->second;
     return simulate(p, spec, cancel);
   };
+  std::int64_t in_frequency = 0, in_time = 0;  // which analysis gave each row (screening splits them)
   const optimize::RowsReport keep = [&](std::span<const study::RunRow> rows) {
+    for (const auto& r : rows) {
+      in_frequency += r.analysis == static_cast<std::int32_t>(study::RunAnalysis::frequency);
+      in_time += r.analysis == static_cast<std::int32_t>(study::RunAnalysis::time);
+    }
     if (!journal) return;
     std::vector<study::RunRow> fresh;
     for (const auto& r : rows)
@@ -166,6 +171,10 @@ int run_optimize(const OptimizeOptions& o, const Invocation& invocation) {
   std::cout << "\n";
   io::print_optimization_table(o.output, std::cout);
   std::cout << "results: " << std::filesystem::absolute(o.output).string() << "\n";
+  if (input.base.simulation.analysis == model::Analysis::screen)
+    std::printf("screened (margin %g): %lld runs in the frequency domain, %lld in the time domain\n",
+                input.base.simulation.screen_margin, static_cast<long long>(in_frequency),
+                static_cast<long long>(in_time));
   return result.best >= 0 && result.history[static_cast<std::size_t>(result.best)].feasible ? exit_ok
                                                                                             : exit_failure;
 }
