@@ -17,22 +17,28 @@ namespace {
 // The chain of Mavrakos & Chatjigeorgiou (1997) Table 1 (94.5 kg/m, d 0.141 m, EA 1e9 N): 1000 m of it
 // between two points 900 m apart, both 250 m above a flat seabed in 375 m of water: it sags about 185 m,
 // its middle well clear of the seabed.
+// In a namespace of their own: in the unity build other test files' parameters have these names.
+namespace geometry {
 constexpr double span = 900.0, length = 1000.0, height = 250.0, depth = 375.0;
 constexpr std::int64_t segments = 50;
+}  // namespace geometry
 
 model::Model hanging_span() {
   model::Model m;
-  m.environment.water_depth = depth;
+  m.environment.water_depth = geometry::depth;
   m.line_types.push_back(
       {.name = "chain", .diameter = 0.141, .mass_per_length = 94.5, .ea = 1e9, .mbl = 1e7});
-  m.points.push_back({.name = "a", .kind = model::PointKind::fixed, .position = {0, 0, height - depth}});
-  m.points.push_back({.name = "b", .kind = model::PointKind::fixed, .position = {span, 0, height - depth}});
+  m.points.push_back(
+      {.name = "a", .kind = model::PointKind::fixed, .position = {0, 0, geometry::height - geometry::depth}});
+  m.points.push_back({.name = "b",
+                      .kind = model::PointKind::fixed,
+                      .position = {geometry::span, 0, geometry::height - geometry::depth}});
   m.lines.push_back({.name = "span",
                      .line_type = "chain",
                      .end_a = "a",
                      .end_b = "b",
-                     .length = length,
-                     .segments = segments});
+                     .length = geometry::length,
+                     .segments = geometry::segments});
   m.simulation.duration = 1.0;
   return m;
 }
@@ -48,11 +54,12 @@ TEST_CASE("cable: a hanging span's anchor force and seabed clearance match the e
 
   const double w =
       (94.5 - m.environment.water_density * std::numbers::pi / 4 * 0.141 * 0.141) * m.environment.gravity;
-  const reference::CatenaryLine line{.length = length, .weight = w, .ea = 1e9, .seabed = false};
-  const auto exact = reference::solve_catenary(line, span, 0.0);
+  const reference::CatenaryLine line{.length = geometry::length, .weight = w, .ea = 1e9, .seabed = false};
+  const auto exact = reference::solve_catenary(line, geometry::span, 0.0);
   // The lowest point of the symmetric span is its middle (a node of the even segmentation): its height
   // above the seabed is the clearance.
-  const double clearance = height + reference::catenary_point(line, exact, 0.5 * length).z;
+  const double clearance =
+      geometry::height + reference::catenary_point(line, exact, 0.5 * geometry::length).z;
   REQUIRE(clearance > 10.0);  // suspended, as intended
   const auto& metrics = r.metrics;
   INFO("clearance " << metrics.seabed_clearance_min << " m (catenary " << clearance << " m); anchor H "
@@ -76,7 +83,7 @@ TEST_CASE("cable: the seabed clearance of a line resting on the seabed is its pe
   // per metre over the seabed's stiffness per metre (w / k = 7.7 mm at the default 1e5 N/m/m).
   auto m = hanging_span();
   for (auto& p : m.points)
-    p.position.z() = 50.0 - depth;
+    p.position.z() = 50.0 - geometry::depth;
   const waves::StillWater water;
   const auto r = cable::simulate(m, water);
   REQUIRE(r.status == cable::RunStatus::ok);
