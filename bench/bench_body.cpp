@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Issue 18's performance target: a free 6-DOF body at the end of issue 3's 50-segment line against the
-// point-mass payload it replaces, per step of either scheme.
+// point-mass payload it replaces, per step of either scheme (processor time, statics apart).
 // Prints a table; run: build/bench/bench_body
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 
 #include "seacable/cable/simulation.hpp"
 #include "seacable/waves/water_kinematics.hpp"
@@ -62,32 +64,62 @@ model::Model lift(bool body, bool implicit) {
   return m;
 }
 
-}  // namespace
+/// Processor time of this process [s]: on a machine shared with other jobs, wall time measures their load
+/// as much as this program.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
-int main() {
+struct Timing {
+  double per_step = 1e300, statics = 1e300;  ///< s, the fastest of the repeats
+  double evaluations_per_step = 0;
+};
+
+/// The cost of a step, as the difference of a run of 2 `duration` and one of `duration` (statics, set-up
+/// and the ramp cancel), the fastest of five pairs.
+Timing time_steps(bool body, bool implicit) {
   const waves::StillWater water;
   cable::SimulateOptions options;
   options.record_series = false;
-  std::printf("%-10s %-12s %8s %14s %10s\n", "scheme", "payload", "steps", "us per step", "ratio");
+  Timing timing;
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    double cpu[2] = {0.0, 0.0};
+    std::int64_t steps[2] = {0, 0}, evaluations[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      model::Model m = lift(body, implicit);
+      m.simulation.duration *= 1 + k;
+      const double start = cpu_seconds();
+      const auto r = cable::simulate(m, water, options);
+      cpu[k] = cpu_seconds() - start;
+      if (r.status != cable::RunStatus::ok) {
+        std::printf("run failed: %s\n", r.message.c_str());
+        std::exit(1);
+      }
+      steps[k] = r.steps, evaluations[k] = r.evaluations;
+      timing.statics = std::min(timing.statics, r.statics_wall_time);
+    }
+    const auto extra = static_cast<double>(steps[1] - steps[0]);
+    timing.per_step = std::min(timing.per_step, (cpu[1] - cpu[0]) / extra);
+    timing.evaluations_per_step = static_cast<double>(evaluations[1] - evaluations[0]) / extra;
+  }
+  return timing;
+}
+
+}  // namespace
+
+int main() {
+  std::printf("%-10s %-12s %12s %14s %10s %12s\n", "scheme", "payload", "evals/step", "us per step", "ratio",
+              "statics ms");
   for (const bool implicit : {false, true}) {
     double reference = 0.0;
     for (const bool body : {false, true}) {
-      double best = 1e300;
-      std::int64_t steps = 0;
-      // The fastest of three: the least disturbed by the machine.
-      for (int repeat = 0; repeat < 3; ++repeat) {
-        const auto r = cable::simulate(lift(body, implicit), water, options);
-        if (r.status != cable::RunStatus::ok) {
-          std::printf("run failed: %s\n", r.message.c_str());
-          return 1;
-        }
-        steps = r.steps;
-        best = std::min(best, r.wall_time / static_cast<double>(r.steps));
-      }
-      if (!body) reference = best;
-      std::printf("%-10s %-12s %8lld %14.3f %10.3f\n", implicit ? "implicit" : "explicit",
-                  body ? "6-DOF body" : "point mass", static_cast<long long>(steps), 1e6 * best,
-                  best / reference);
+      const Timing t = time_steps(body, implicit);
+      if (!body) reference = t.per_step;
+      std::printf("%-10s %-12s %12.3f %14.3f %10.3f %12.3f\n", implicit ? "implicit" : "explicit",
+                  body ? "6-DOF body" : "point mass", t.evaluations_per_step, 1e6 * t.per_step,
+                  t.per_step / reference, 1e3 * t.statics);
     }
   }
   return 0;

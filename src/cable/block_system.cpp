@@ -46,7 +46,7 @@ void BlockSystem::set_zero() {
     c.setZero();
 }
 
-BlockSolver::BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges)
+BlockSolver::BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges, int last)
     : n_(nodes),
       chain_(true),
       edge_next_(static_cast<std::size_t>(nodes), -1),
@@ -62,6 +62,7 @@ BlockSolver::BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edge
     banded_ = banded_ || j == i + 2;
   }
   if (chain_) {
+    reversed_ = nodes > 1 && last == 0;
     for (auto* m : {&lower_1_, &lower_2_, &inverse_pivot_})
       m->assign(static_cast<std::size_t>(nodes), Matrix3::Zero());
     return;
@@ -95,31 +96,47 @@ void BlockSolver::solve(const BlockSystem& a, Eigen::Matrix3Xd& rhs) {
   solve(rhs);
 }
 
+int BlockSolver::edge_to_previous(int p, int d) const noexcept {
+  if (p < d) return -1;
+  const auto& slot = d == 1 ? edge_next_ : edge_skip_;
+  // Forward, the previous node is i - d and the edge (i - d, i) is stored at i - d; reversed it is i + d,
+  // the edge (i, i + d) stored at i.
+  const int i = node_at(p);
+  return slot[static_cast<std::size_t>(reversed_ ? i : i - d)];
+}
+
 Inertia BlockSolver::factorize_chain(const BlockSystem& a) {
-  // A = L D L^T with unit lower block-banded L. Row i of A = L D L^T gives, with A_{i,j} = C^T for the
-  // coupling C stored at (j, i), j < i:
-  //   L_{i,i-2} = A_{i,i-2} D_{i-2}^-1,
-  //   L_{i,i-1} = (A_{i,i-1} - A_{i,i-2} L_{i-1,i-2}^T) D_{i-1}^-1,
-  //   D_i = A_ii - L_{i,i-1} D_{i-1} L_{i,i-1}^T - L_{i,i-2} A_{i,i-2}^T.
-  // The pivots D_i need only be nonsingular; the count of their negative eigenvalues is A's (Sylvester).
+  // A = L D L^T with unit lower block-banded L, rows and columns in the order of elimination (p, the
+  // nodes from one end of the chain). Row p of A = L D L^T gives, with A_{p,q} the block between the nodes
+  // at positions p and q < p:
+  //   L_{p,p-2} = A_{p,p-2} D_{p-2}^-1,
+  //   L_{p,p-1} = (A_{p,p-1} - A_{p,p-2} L_{p-1,p-2}^T) D_{p-1}^-1,
+  //   D_p = A_pp - L_{p,p-1} D_{p-1} L_{p,p-1}^T - L_{p,p-2} A_{p,p-2}^T.
+  // The pivots D_p need only be nonsingular; the count of their negative eigenvalues is A's (Sylvester).
+  // The coupling stored for edge (i, j), i < j, is A_ij: the block to a previous node is its transpose
+  // forward (the previous node is i - d), itself reversed (i + d).
+  const auto previous_block = [&](int e) {
+    const Matrix3& c = a.coupling[static_cast<std::size_t>(e)];
+    return reversed_ ? c : Matrix3(c.transpose());
+  };
   Inertia inertia;
-  for (int i = 0; i < n_; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    Matrix3 pivot = a.diagonal[u];
-    const int e2 = i >= 2 ? edge_skip_[u - 2] : -1;
-    const int e1 = i >= 1 ? edge_next_[u - 1] : -1;
+  for (int p = 0; p < n_; ++p) {
+    const auto u = static_cast<std::size_t>(p);
+    Matrix3 pivot = a.diagonal[static_cast<std::size_t>(node_at(p))];
+    const int e2 = edge_to_previous(p, 2);
+    const int e1 = edge_to_previous(p, 1);
     if (e2 >= 0) {
-      const Matrix3 c2 = a.coupling[static_cast<std::size_t>(e2)].transpose();  // A_{i,i-2}
+      const Matrix3 c2 = previous_block(e2);  // A_{p,p-2}
       lower_2_[u].noalias() = c2 * inverse_pivot_[u - 2];
       pivot.noalias() -= lower_2_[u] * c2.transpose();
-      Matrix3 g1 = e1 >= 0 ? Matrix3(a.coupling[static_cast<std::size_t>(e1)].transpose()) : Matrix3::Zero();
-      g1.noalias() -= c2 * lower_1_[u - 1].transpose();  // A_{i,i-2} L_{i-1,i-2}^T
+      Matrix3 g1 = e1 >= 0 ? previous_block(e1) : Matrix3::Zero();
+      g1.noalias() -= c2 * lower_1_[u - 1].transpose();  // A_{p,p-2} L_{p-1,p-2}^T
       lower_1_[u].noalias() = g1 * inverse_pivot_[u - 1];
       pivot.noalias() -= lower_1_[u] * g1.transpose();
     } else {
       lower_2_[u].setZero();
       if (e1 >= 0) {
-        const Matrix3 g1 = a.coupling[static_cast<std::size_t>(e1)].transpose();  // A_{i,i-1}
+        const Matrix3 g1 = previous_block(e1);  // A_{p,p-1}
         lower_1_[u].noalias() = g1 * inverse_pivot_[u - 1];
         pivot.noalias() -= lower_1_[u] * g1.transpose();
       } else {
@@ -164,16 +181,28 @@ void BlockSolver::solve(Eigen::Matrix3Xd& rhs) {
     return;
   }
   // L w = b, D z = w, L^T x = z, in place.
-  for (int i = 1; i < n_; ++i) {
-    const auto u = static_cast<std::size_t>(i);
-    rhs.col(i).noalias() -= lower_1_[u] * rhs.col(i - 1);
-    if (banded_ && i >= 2) rhs.col(i).noalias() -= lower_2_[u] * rhs.col(i - 2);
+  forward(rhs);
+  backward(rhs);
+}
+
+void BlockSolver::forward(Eigen::Matrix3Xd& rhs) const {
+  const int step = reversed_ ? -1 : 1;
+  for (int p = 1; p < n_; ++p) {
+    const auto u = static_cast<std::size_t>(p);
+    const int i = node_at(p);
+    rhs.col(i).noalias() -= lower_1_[u] * rhs.col(i - step);
+    if (banded_ && p >= 2) rhs.col(i).noalias() -= lower_2_[u] * rhs.col(i - 2 * step);
   }
-  for (int i = n_ - 1; i >= 0; --i) {
-    const auto u = static_cast<std::size_t>(i);
+}
+
+void BlockSolver::backward(Eigen::Matrix3Xd& rhs) const {
+  const int step = reversed_ ? -1 : 1;
+  for (int p = n_ - 1; p >= 0; --p) {
+    const auto u = static_cast<std::size_t>(p);
+    const int i = node_at(p);
     Eigen::Vector3d z = inverse_pivot_[u] * rhs.col(i);
-    if (i + 1 < n_) z.noalias() -= lower_1_[u + 1].transpose() * rhs.col(i + 1);
-    if (banded_ && i + 2 < n_) z.noalias() -= lower_2_[u + 2].transpose() * rhs.col(i + 2);
+    if (p + 1 < n_) z.noalias() -= lower_1_[u + 1].transpose() * rhs.col(i + step);
+    if (banded_ && p + 2 < n_) z.noalias() -= lower_2_[u + 2].transpose() * rhs.col(i + 2 * step);
     rhs.col(i) = z;
   }
 }

@@ -122,6 +122,7 @@ Loads CableSystem::make_loads() const {
   l.damping.resize(free_count(), edges_);
   l.connection_force = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(discretisation_.nodes.size()));
   l.body_load.assign(discretisation_.bodies.size(), Vector6::Zero());
+  l.body_damping.assign(discretisation_.bodies.size(), Vector6::Zero());
   return l;
 }
 
@@ -283,7 +284,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   }
   add_bending(d, position_, pattern_, tangent, out);
   add_node_loads(tangent, out);
-  add_body_loads(out);
+  add_body_loads(tangent, out);
 }
 
 waves::WaterMotion CableSystem::body_water(const Eigen::Vector3d& r) const {
@@ -298,7 +299,7 @@ waves::WaterMotion CableSystem::body_water(const Eigen::Vector3d& r) const {
   return w;
 }
 
-void CableSystem::add_body_loads(Loads& out) {
+void CableSystem::add_body_loads(bool tangent, Loads& out) {
   const auto& d = discretisation_;
   for (std::size_t b = 0; b < d.bodies.size(); ++b) {
     const RigidBody& body = d.bodies[b];
@@ -306,7 +307,9 @@ void CableSystem::add_body_loads(Loads& out) {
     // Fixed and prescribed bodies carry their line loads into whatever holds them: nothing to add up.
     if (!body.is_free()) continue;
     const bool wet = body.submerged(s);
-    Vector6 tau = body.own_load(s, wet ? body_water(s.position) : waves::WaterMotion{});
+    const waves::WaterMotion water = wet ? body_water(s.position) : waves::WaterMotion{};
+    Vector6 tau = body.own_load(s, water);
+    if (tangent) out.body_damping[b] = body.damping_tangent(s, water, drag_tangent_);
     const Eigen::Matrix3d rt = s.rotation().transpose();
     for (const int i : body_nodes_) {
       const Node& node = d.nodes[static_cast<std::size_t>(i)];

@@ -107,6 +107,36 @@ Vector6 RigidBody::coriolis(const RigidBodyState& s) const {
   return c;
 }
 
+Matrix6 RigidBody::coriolis_tangent(const RigidBodyState& s) const {
+  // c = [w x p1; u x p1 + w x p2], p = M nu: each cross product differentiated in both of its factors.
+  const Matrix6& m = mass_matrix(submerged(s));
+  const Vector6 p = m * s.velocity;
+  const auto skew = [](const Eigen::Vector3d& v) {
+    Eigen::Matrix3d k;
+    k << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+    return k;
+  };
+  const Eigen::Matrix3d su = skew(s.velocity.head<3>()), sw = skew(s.velocity.tail<3>());
+  const Eigen::Matrix3d sp1 = skew(p.head<3>()), sp2 = skew(p.tail<3>());
+  Matrix6 j;
+  j.topRows<3>() = sw * m.topRows<3>();
+  j.block<3, 3>(0, 3) -= sp1;  // d(w x p1)/dw = -S(p1)
+  j.bottomRows<3>() = su * m.topRows<3>() + sw * m.bottomRows<3>();
+  j.block<3, 3>(3, 0) -= sp1;  // d(u x p1)/du = -S(p1)
+  j.block<3, 3>(3, 3) -= sp2;  // d(w x p2)/dw = -S(p2)
+  return j;
+}
+
+Vector6 RigidBody::damping_tangent(const RigidBodyState& s, const waves::WaterMotion& water,
+                                   bool quadratic) const {
+  if (!submerged(s)) return Vector6::Zero();
+  Vector6 relative = s.velocity;
+  relative.head<3>() -= s.rotation().transpose() * water.velocity;
+  Vector6 d = linear_;
+  if (quadratic) d += 2.0 * quadratic_.cwiseProduct(relative.cwiseAbs());
+  return d;
+}
+
 Vector6 RigidBody::acceleration(const RigidBodyState& s, const Vector6& tau) const {
   return (submerged(s) ? wet_inverse_ : dry_inverse_) * (tau - coriolis(s));
 }

@@ -15,8 +15,11 @@ MetricsRecorder::MetricsRecorder(std::vector<int> segment_line, int lines, doubl
       line_slack_(static_cast<std::size_t>(lines), 0),
       snap_until_(static_cast<std::size_t>(lines), -1.0),
       line_max_(static_cast<std::size_t>(lines), 0.0),
+      line_min_(static_cast<std::size_t>(lines), 0.0),
       line_slack_now_(static_cast<std::size_t>(lines), 0) {
   m_.top_tension_min = m_.min_tension = std::numeric_limits<double>::infinity();
+  for (int l = 0; l < std::min(lines, RunMetrics::metric_lines); ++l)
+    m_.lines[static_cast<std::size_t>(l)].min_tension = std::numeric_limits<double>::infinity();
 }
 
 void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension, double top_tension,
@@ -24,12 +27,14 @@ void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension
                              double payload_acceleration) {
   if (t < start_) return;
   std::fill(line_max_.begin(), line_max_.end(), 0.0);
+  std::fill(line_min_.begin(), line_min_.end(), std::numeric_limits<double>::infinity());
   std::fill(line_slack_now_.begin(), line_slack_now_.end(), 0);
   bool any_slack = false;
   for (Eigen::Index s = 0; s < tension.size(); ++s) {
     const double value = tension[s];
     const auto line = static_cast<std::size_t>(segment_line_[static_cast<std::size_t>(s)]);
     line_max_[line] = std::max(line_max_[line], value);
+    line_min_[line] = std::min(line_min_[line], value);
     if (value <= 0.0) line_slack_now_[line] = 1, any_slack = true;
     m_.max_tension = std::max(m_.max_tension, value);
     m_.min_tension = std::min(m_.min_tension, value);
@@ -44,6 +49,15 @@ void MetricsRecorder::record(double t, double dt, const Eigen::VectorXd& tension
     }
     if (snap_until_[l] >= t) m_.peak_snap_load = std::max(m_.peak_snap_load, line_max_[l]);
     if (line_slack_now_[l]) snap_until_[l] = -1.0;
+    if (l < m_.lines.size()) {
+      LineMetrics& lm = m_.lines[l];
+      lm.max_tension = std::max(lm.max_tension, line_max_[l]);
+      lm.min_tension = std::min(lm.min_tension, line_min_[l]);
+      if (line_slack_now_[l]) {
+        line_slack_time_[l] += dt;
+        if (!line_slack_[l]) ++lm.slack_events;
+      }
+    }
     line_slack_[l] = line_slack_now_[l];
   }
   m_.top_tension_max = std::max(m_.top_tension_max, top_tension);
@@ -74,6 +88,8 @@ RunMetrics MetricsRecorder::finish() const {
   m.top_tension_std =
       std::sqrt(std::max(0.0, sum_squares_ / time_ - m.top_tension_mean * m.top_tension_mean));
   m.slack_time_fraction = slack_time_ / time_;
+  for (std::size_t l = 0; l < m.lines.size(); ++l)
+    m.lines[l].slack_time_fraction = line_slack_time_[l] / time_;
   const double rate_std = std::sqrt(rate_squares_ / time_);
   m.top_tension_tz = rate_std > 0.0 ? 2.0 * std::numbers::pi * m.top_tension_std / rate_std : 0.0;
   return m;

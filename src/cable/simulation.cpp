@@ -42,12 +42,31 @@ double fit_step(double dt, double output_interval) {
 
 /// A drum winch at end B of a line, and the length it sets in the cable model.
 struct DrumWinch {
-  int line;
+  int line;  ///< the line with the [lines.winch]
   winch::Drum drum;
   std::shared_ptr<SteppedLength> length;
   int tip_point = -1;                                  ///< the point at the line's end B
   std::optional<winch::HeaveController> controller{};  ///< active heave compensation
+  /// The other lines spooled on the drum (lines.drum): each paid out as much as `line`, from its own
+  /// initial length.
+  struct Spooled {
+    int line;
+    std::shared_ptr<SteppedLength> length;
+    double initial_length;
+  };
+  std::vector<Spooled> spooled{};
+
+  [[nodiscard]] bool carries(int l) const {
+    return l == line ||
+           std::any_of(spooled.begin(), spooled.end(), [&](const Spooled& s) { return s.line == l; });
+  }
 };
+
+int line_index(const model::Model& m, const std::string& name) {
+  for (std::size_t i = 0; i < m.lines.size(); ++i)
+    if (m.lines[i].name == name) return static_cast<int>(i);
+  return -1;
+}
 
 /// The node of a model point (node indices change when a winch end is regridded).
 int node_of_point(const Discretisation& d, int point) {
@@ -129,6 +148,15 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       length_line = static_cast<int>(li);
     }
   }
+  for (std::size_t li = 0; li < model.lines.size(); ++li) {
+    const model::Line& line = model.lines[li];
+    if (line.drum.empty()) continue;
+    const int owner = line_index(model, line.drum);
+    auto length = std::make_shared<SteppedLength>(line.length);
+    system.add_winch(static_cast<int>(li), length);
+    for (auto& dw : drums)
+      if (dw.line == owner) dw.spooled.push_back({static_cast<int>(li), length, line.length});
+  }
   // A passive compensator at a line's end B: its stroke lengthens the line (set after statics). On a line
   // with a drum winch (passive plus active) the two length changes add in the drum's variable length.
   int compensator_line = -1;
@@ -155,13 +183,15 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
               : explicit_scheme  ? options.explicit_safety * winch_factor * result.explicit_step_limit
                                  : automatic_implicit_step(model);
   // A drum's coupling to the tension is explicit: keep the automatic step within its stable limit on the
-  // stiffest end segment (half a nominal length).
+  // stiffest end segments (half a nominal length) of its lines, springs in parallel on the drum.
   if (!settings.time_step)
     for (const auto& dw : drums) {
-      const auto& line = model.lines[static_cast<std::size_t>(dw.line)];
-      const double ea = line_properties(model, line).axial_stiffness;
+      double stiffness = 0.0;
       for (const auto& w : system.winches())
-        if (w.line == dw.line) dt = std::min(dt, dw.drum.stable_step(ea / (0.5 * w.nominal_length)));
+        if (dw.carries(w.line))
+          stiffness += line_properties(model, model.lines[static_cast<std::size_t>(w.line)]).axial_stiffness /
+                       (0.5 * w.nominal_length);
+      dt = std::min(dt, dw.drum.stable_step(stiffness));
     }
   if (!settings.time_step && model.compensator)
     for (const auto& w : system.winches())
@@ -203,6 +233,8 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
     result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     return result;
   }
+  result.statics_wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result.static_top_tension = system.end_tension(0, true, result.statics.tension);
   std::optional<winch::PassiveCompensator> compensator;
   const int compensator_point =
@@ -235,10 +267,13 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   for (const auto& w : system.winches()) {
     double longest = 0.0;
     const auto drum =
-        std::find_if(drums.begin(), drums.end(), [&](const DrumWinch& dw) { return dw.line == w.line; });
+        std::find_if(drums.begin(), drums.end(), [&](const DrumWinch& dw) { return dw.carries(w.line); });
     if (drum != drums.end())
-      longest = longest_drum_length(*model.lines[static_cast<std::size_t>(w.line)].winch, drum->drum,
-                                    settings.duration);
+      // A spooled line pays out what the drum's own line does.
+      longest = longest_drum_length(*model.lines[static_cast<std::size_t>(drum->line)].winch, drum->drum,
+                                    settings.duration) -
+                model.lines[static_cast<std::size_t>(drum->line)].length +
+                model.lines[static_cast<std::size_t>(w.line)].length;
     else
       for (int k = 0; k <= 1000; ++k)
         longest = std::max(longest, w.schedule->length(settings.duration * k / 1000.0));
@@ -251,18 +286,21 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
                                  (max_segments - static_cast<Eigen::Index>(d.segments.size()));
   SeriesSink* const sink = options.series_sink;
   const bool recording = options.record_series || sink != nullptr;
-  Eigen::RowVectorXd tension_row, position_row;  // the sample being stored, reused
+  Eigen::RowVectorXd tension_row, position_row, pose_row;  // the sample being stored, reused
+  const auto pose_columns = static_cast<Eigen::Index>(6 * d.bodies.size());
   if (recording) {
     tension_row.resize(max_segments);
     position_row.resize(3 * max_nodes);
+    pose_row.resize(pose_columns);
   }
   if (sink != nullptr) {
-    sink->begin(static_cast<std::size_t>(max_segments), static_cast<std::size_t>(3 * max_nodes),
-                payload >= 0);
+    sink->begin(static_cast<std::size_t>(max_segments), static_cast<std::size_t>(3 * max_nodes), payload >= 0,
+                static_cast<std::size_t>(pose_columns));
   } else if (options.record_series) {
     series.tension.resize(samples, max_segments);
     series.node_positions.resize(samples, 3 * max_nodes);
     if (payload >= 0) series.payload_position.resize(samples, 3);
+    if (pose_columns > 0) series.body_pose.resize(samples, pose_columns);
     for (auto* v : {&series.time, &series.top_tension, &series.line_length})
       v->reserve(static_cast<std::size_t>(samples));
   }
@@ -299,13 +337,20 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       length += d.segments[static_cast<std::size_t>(si)].unstretched_length;
     const Eigen::Vector3d payload_xyz =
         payload >= 0 ? Eigen::Vector3d(p.col(payload)) : Eigen::Vector3d::Zero();
+    // Every body's pose as the last evaluation had it (free ones: the state's, prescribed: at its time).
+    for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+      const RigidBodyState& pose = system.body_states()[b];
+      const auto k = static_cast<Eigen::Index>(6 * b);
+      pose_row.segment<3>(k) = pose.position.transpose();
+      pose_row.segment<3>(k + 3) = angles_from_orientation(pose.orientation).transpose();
+    }
     if (sink != nullptr) {
       const auto span_of = [](const auto& v) {
         return std::span<const double>(v.data(), static_cast<std::size_t>(v.size()));
       };
       try {
         sink->sample({t, top, length, span_of(tension_row), span_of(position_row),
-                      payload >= 0 ? span_of(payload_xyz) : std::span<const double>()});
+                      payload >= 0 ? span_of(payload_xyz) : std::span<const double>(), span_of(pose_row)});
       } catch (...) {  // the writer failed (a full disk): rethrown after the loop, not taken for a divergence
         sink_error = std::current_exception();
       }
@@ -316,6 +361,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
       series.tension.row(sample) = tension_row;
       series.node_positions.row(sample) = position_row;
       if (payload >= 0) series.payload_position.row(sample) = payload_xyz.transpose();
+      if (pose_columns > 0) series.body_pose.row(sample) = pose_row;
     }
     ++sample;
   };
@@ -377,11 +423,18 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
               dw.controller->speed_reference(m, dw.drum.length() + dw.drum.line_speed() * dt - initial));
         }
         if (counted) speed_squares += dw.drum.line_speed() * dw.drum.line_speed() * dt;
-        dw.drum.step(state.t, dt, system.end_tension(dw.line, true, loads.tension));
+        // The drum turns under all its lines' tensions.
+        double drum_load = system.end_tension(dw.line, true, loads.tension);
+        for (const auto& sp : dw.spooled)
+          drum_load += system.end_tension(sp.line, true, loads.tension);
+        dw.drum.step(state.t, dt, drum_load);
         if (compensator_on_drum && dw.line == compensator_line)
           dw.length->set(state.t, dw.drum.length() + stroke_offset, dw.drum.line_speed() + stroke_rate);
         else
           dw.length->set(state.t, dw.drum.length(), dw.drum.line_speed());
+        const double paid = dw.drum.length() - model.lines[static_cast<std::size_t>(dw.line)].length;
+        for (const auto& sp : dw.spooled)
+          sp.length->set(state.t, sp.initial_length + paid, dw.drum.line_speed());
         recorder.record_winch(dw.drum.drum_speed(), dw.drum.motor_torque(), dw.drum.motor_power());
       }
       bool regridded = false;
@@ -389,6 +442,7 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
         regridded |= regrid_winch_end(system.mutable_discretisation(), w.line, w.nominal_length,
                                       system.node_positions(), system.node_velocities(), state);
       if (regridded) {
+        result.evaluations += integrator->evaluations();
         system.rebuild();
         loads = system.make_loads();
         integrator = make_integrator();
@@ -410,10 +464,12 @@ RunResult simulate(const model::Model& model, const waves::WaterKinematics& wate
   }
   if (sink_error) std::rethrow_exception(sink_error);
   result.substeps = splitter.splits();
+  result.evaluations += integrator->evaluations();
   if (sink == nullptr && options.record_series && sample < samples) {
     series.tension.conservativeResize(sample, Eigen::NoChange);
     series.node_positions.conservativeResize(sample, Eigen::NoChange);
     if (payload >= 0) series.payload_position.conservativeResize(sample, Eigen::NoChange);
+    if (pose_columns > 0) series.body_pose.conservativeResize(sample, Eigen::NoChange);
   }
   const std::int64_t end_stop_hits = result.metrics.compensator_end_stop_hits;
   result.metrics = recorder.finish();

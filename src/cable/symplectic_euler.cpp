@@ -12,6 +12,7 @@ namespace seacable::cable {
 void SymplecticEuler::step(CableSystem& system, MotionState& state, double dt, Loads& loads) {
   if (!state.bodies.empty()) system.set_bodies(state.bodies);
   system.evaluate(state.t, state.x, state.v, false, loads);
+  ++evaluations_;
   for (int f = 0; f < system.free_count(); ++f) {
     // The lumped mass is symmetric positive definite (added mass only adds), so its inverse exists.
     state.a.col(f) = loads.mass[static_cast<std::size_t>(f)].inverse() * loads.force.col(f);

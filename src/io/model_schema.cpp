@@ -560,6 +560,13 @@ TableSchema<Line> line_schema(const TableSchema<Payout>& payout, const TableSche
       .at_most(100000)
       .doc("Number of segments (nodes = segments + 1)")
       .example("50");
+  s.key("drum", &Line::drum)
+      .nonempty()
+      .doc(
+          "Name of the line whose [lines.winch] drum also spools this line at end B (instead of a payout "
+          "or winch of its own): the drum turns under the sum of its lines' end-B tensions and pays each "
+          "out by its rotation, as seed 004's drum 1 carries cables 1 and 3 (docs/winch-and-compensation.md)")
+      .example("\"cable_1\"");
   s.optional_table("payout", &Line::payout, payout);
   s.optional_table("winch", &Line::winch, winch);
   return s;

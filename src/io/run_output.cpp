@@ -20,6 +20,15 @@ void write_vector(hdf5::Group& g, const char* name, std::span<const double> v, c
   g.write_dataset(name, v).set_attribute("units", units);
 }
 
+hdf5::CompoundType<cable::LineMetrics> line_metrics_type() {
+  using L = cable::LineMetrics;
+  return hdf5::CompoundType<L>{}
+      .add("max_tension", &L::max_tension, "N")
+      .add("min_tension", &L::min_tension, "N")
+      .add("slack_time_fraction", &L::slack_time_fraction, "1")
+      .add("slack_events", &L::slack_events, "");
+}
+
 }  // namespace
 
 hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
@@ -61,7 +70,8 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("body_pitch_std", &M::body_pitch_std, "rad")
       .add("body_yaw_std", &M::body_yaw_std, "rad")
       .add("body_max_acceleration", &M::body_max_acceleration, "m/s^2")
-      .add("body_max_angular_acceleration", &M::body_max_angular_acceleration, "rad/s^2");
+      .add("body_max_angular_acceleration", &M::body_max_angular_acceleration, "rad/s^2")
+      .embed_each(&M::lines, line_metrics_type(), "line_");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {
@@ -98,6 +108,7 @@ void write_run(hdf5::Group& group, const model::Model& model, const cable::RunRe
   write_matrix(series, "tension", s.tension, "N");
   write_matrix(series, "node_positions", s.node_positions, "m");
   if (s.payload_position.size() > 0) write_matrix(series, "payload_position", s.payload_position, "m");
+  if (s.body_pose.size() > 0) write_matrix(series, "body_pose", s.body_pose, "m, rad");
 }
 
 }  // namespace seacable::io

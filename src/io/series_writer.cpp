@@ -29,13 +29,22 @@ SeriesWriter::Stream SeriesWriter::make_stream(const char* name, std::size_t col
   return s;
 }
 
-void SeriesWriter::begin(std::size_t segment_columns, std::size_t node_columns, bool payload) {
+void SeriesWriter::begin(std::size_t segment_columns, std::size_t node_columns, bool payload,
+                         std::size_t body_columns) {
   group_ = run_group_.create_group("time_series");
   group_->set_attribute("output_interval", output_interval_);
   streams_.clear();
   streams_.push_back(make_stream("tension", segment_columns, "N"));
   streams_.push_back(make_stream("node_positions", node_columns, "m"));
-  if (payload) streams_.push_back(make_stream("payload_position", 3, "m"));
+  payload_stream_ = body_stream_ = -1;
+  if (payload) {
+    payload_stream_ = static_cast<int>(streams_.size());
+    streams_.push_back(make_stream("payload_position", 3, "m"));
+  }
+  if (body_columns > 0) {
+    body_stream_ = static_cast<int>(streams_.size());
+    streams_.push_back(make_stream("body_pose", body_columns, "m, rad"));
+  }
 }
 
 void SeriesWriter::Stream::push(std::span<const double> row) {
@@ -56,7 +65,8 @@ void SeriesWriter::sample(const cable::SeriesSample& s) {
   line_length_.push_back(s.line_length);
   streams_[0].push(s.tension);
   streams_[1].push(s.node_positions);
-  if (streams_.size() > 2) streams_[2].push(s.payload_position);
+  if (payload_stream_ >= 0) streams_[static_cast<std::size_t>(payload_stream_)].push(s.payload_position);
+  if (body_stream_ >= 0) streams_[static_cast<std::size_t>(body_stream_)].push(s.body_pose);
 }
 
 void SeriesWriter::finish() {

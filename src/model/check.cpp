@@ -194,6 +194,7 @@ class Checker {
         add(key("end_b"), quoted(l.end_b), "a point other than end_a");
       if (l.payout) payout(l, i);
       if (l.winch) winch(l, i);
+      if (!l.drum.empty()) drum(l, i);
       const LineType* type = model_.find_line_type(l.line_type);
       const auto a = model_.end_position(l.end_a);
       const auto b = model_.end_position(l.end_b);
@@ -253,6 +254,32 @@ class Checker {
     for (const auto& b : model_.buoys)
       if (b.line == l.name)
         add(key("winch"), "", "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
+  }
+
+  /// A line spooled on another line's drum: that line has the [lines.winch], this one only its end B.
+  void drum(const Line& l, std::size_t i) {
+    const auto key = [&](const char* k) { return indexed("lines", i, k); };
+    const Line* owner = model_.find_line(l.drum);
+    if (owner == nullptr) {
+      reference(key("drum"), l.drum, model_.lines, "lines");
+    } else if (owner == &l) {
+      add(key("drum"), quoted(l.drum), "another line's name (the line with the [lines.winch])");
+    } else if (!owner->winch || !owner->drum.empty()) {
+      add(key("drum"), quoted(l.drum), "the name of a line with a [lines.winch] of its own");
+    }
+    if (l.payout || l.winch)
+      add(key("drum"), quoted(l.drum),
+          "no [lines.payout] or [lines.winch] on a line spooled on another's drum");
+    if (const Point* b = model_.find_point(l.end_b); b != nullptr && b->kind == PointKind::free)
+      add(key("end_b"), quoted(l.end_b), "a fixed or prescribed point at end B, where the drum is");
+    if (model_.find_connection(l.end_b).second != nullptr)
+      add(key("end_b"), quoted(l.end_b),
+          "a fixed or prescribed point at end B, where the drum is (a body connection goes at end A)");
+    if (model_.compensator && model_.compensator->line == l.name)
+      add(key("drum"), quoted(l.drum), "a line of its own drum for the compensator's line");
+    for (const auto& b : model_.buoys)
+      if (b.line == l.name)
+        add(key("drum"), quoted(l.drum), "no buoys on a line with a winch (" + quoted(b.name) + " is on it)");
   }
 
   void compensator() {

@@ -115,3 +115,48 @@ TEST_CASE("block solvers: a singular matrix is reported, not solved", "[cable][s
   Eigen::Matrix3Xd rhs = Eigen::Matrix3Xd::Ones(3, n);
   CHECK_THROWS(solver.solve(a, rhs));
 }
+
+TEST_CASE("chain solver eliminated from either end: the last node's block of the inverse is its pivot",
+          "[cable][solver]") {
+  // BlockSolver(n, edges, 0) eliminates from node n - 1 to node 0, so that node 0 (a body's border node)
+  // comes last: the solve must not change, the last inverse pivot must be node 0's 3 x 3 block of A^-1, and
+  // a right-hand side at node 0 alone must pass the forward sweep unchanged. Tridiagonal and banded,
+  // definite and indefinite; references from a dense LU (cond ~ 10 to 1e3: tolerance 1e-13 cond).
+  const int n = 20;
+  std::vector<std::pair<int, int>> tridiagonal, band;
+  for (int i = 0; i + 1 < n; ++i) {
+    tridiagonal.emplace_back(i, i + 1);
+    band.emplace_back(i, i + 1);
+    if (i + 2 < n && i % 4 != 1) band.emplace_back(i, i + 2);
+  }
+  const double shift = GENERATE(12.0, -1.0);
+  for (const auto& edges : {tridiagonal, band}) {
+    const auto [a, dense] = random_system(n, edges, 5, shift);
+    const Eigen::VectorXd lambda = testing::symmetric_eigenvalues(dense);
+    const double cond = lambda.cwiseAbs().maxCoeff() / lambda.cwiseAbs().minCoeff();
+    const Eigen::MatrixXd inverse = dense.partialPivLu().inverse();
+    for (const int last : {0, n - 1}) {
+      cable::BlockSolver solver(n, edges, last);
+      REQUIRE(solver.eliminates_last(last));
+      CHECK_FALSE(solver.eliminates_last(last == 0 ? n - 1 : 0));
+      REQUIRE_FALSE(solver.factorize(a).singular);
+      Eigen::Matrix3Xd rhs = Eigen::Matrix3Xd::Random(3, n);
+      const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n);
+      const Eigen::VectorXd exact = inverse * b;
+      solver.solve(rhs);
+      CHECK((Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n) - exact).norm() <
+            1e-13 * cond * exact.norm());
+      const Eigen::Matrix3d block = inverse.block<3, 3>(3 * last, 3 * last);
+      CHECK((solver.last_inverse_pivot() - block).norm() < 1e-13 * cond * inverse.norm());
+      Eigen::Matrix3Xd at_last = Eigen::Matrix3Xd::Zero(3, n);
+      at_last.col(last) = Eigen::Vector3d(1.0, -2.0, 0.5);
+      Eigen::Matrix3Xd swept = at_last;
+      solver.forward(swept);
+      CHECK(swept == at_last);
+      solver.backward(swept);  // forward then backward: the solve
+      Eigen::Matrix3Xd solved = at_last;
+      solver.solve(solved);
+      CHECK((swept - solved).norm() == 0.0);
+    }
+  }
+}

@@ -126,6 +126,11 @@ TEST_CASE("a submerged body pitches at 2 pi sqrt((I + Ia) / (B GB))", "[cable][b
   // Measured 3.02775 s against 3.02723 s (+0.017 %: the 3 degree amplitude, + 0.017 % by theta^2 / 16);
   // tolerance 0.1 %.
   CHECK_THAT(1.0 / hertz(d.t, d.pitch), WithinRel(period, 1e-3));
+  // The implicit scheme at 10 ms, 300 steps a period: generalised-alpha's period error (omega dt)^2 / 12 is
+  // 4e-5. Measured MEASURED_IMPLICIT; tolerance 0.1 %, within issue 18's 1 %.
+  const auto implicit =
+      free_decay(m, cable::Vector6::Zero(), 3.0 * std::numbers::pi / 180.0, 4.2 * period, 0.01, true);
+  CHECK_THAT(1.0 / hertz(implicit.t, implicit.pitch), WithinRel(period, 1e-3));
 }
 
 TEST_CASE("a body on two cables at offsets: static tensions and tilt against the closed form",
@@ -237,4 +242,37 @@ TEST_CASE("the implicit scheme couples the body: the same frequencies at steps 5
   // Still water, no damping: rho_inf = 0.8 damps only what the step does not resolve. Measured 7.8e-4 J
   // lost over 16.5 s of the kick's 2.4 J; tolerance twice that.
   CHECK(std::abs(swing.energy_end - swing.energy_start) < 1.6e-3);
+}
+
+TEST_CASE("the run records each body's pose, as its motion metrics see it", "[cable][body]") {
+  // Seed 004's platform, its four sheaves swaying 0.05 m in x at 5 s (ramped in over 2 s), 6 s implicit:
+  // the recorded surge (every 10 ms) is a sampling of what the metrics take at every 5 ms step, so its
+  // largest excursion after the ramp is below body_surge_max and, the swing being sampled 1000 times a
+  // period, within 1e-3 of it.
+  auto m = testing::seed004_platform();
+  for (auto& p : m.points) {
+    p.kind = model::PointKind::prescribed;
+    p.motion = model::RegularMotion{.amplitude = {0.05, 0, 0}, .period = 5.0};
+  }
+  m.simulation = {.duration = 6.0,
+                  .time_step = 0.005,
+                  .integrator = model::Integrator::implicit,
+                  .ramp = 2.0,
+                  .output_interval = 0.01};
+  const waves::StillWater water;
+  const auto r = cable::simulate(m, water);
+  REQUIRE(r.status == cable::RunStatus::ok);
+  const auto& pose = r.series.body_pose;
+  REQUIRE(pose.cols() == 6);
+  REQUIRE(pose.rows() == static_cast<Eigen::Index>(r.series.time.size()));
+  // Sample 0 is the static pose: the platform level, its CoG at the centre.
+  CHECK_THAT(pose(0, 0), WithinAbs(0.0, 1e-9));
+  CHECK_THAT(pose(0, 4), WithinAbs(0.0, 1e-9));
+  double surge = 0.0;
+  for (Eigen::Index k = 0; k < pose.rows(); ++k)
+    if (r.series.time[static_cast<std::size_t>(k)] >= 2.0)
+      surge = std::max(surge, std::abs(pose(k, 0) - pose(0, 0)));
+  REQUIRE(r.metrics.body_surge_max > 0.01);
+  CHECK(surge <= r.metrics.body_surge_max);
+  CHECK_THAT(surge, WithinRel(r.metrics.body_surge_max, 1e-3));
 }

@@ -109,3 +109,41 @@ TEST_CASE("the intermediate axis is unstable at Euler's rate, the other two are 
   }
   (void)s;
 }
+
+TEST_CASE("the implicit scheme's body tangents are the derivatives of C(nu) nu and of the damping",
+          "[cable][body]") {
+  // Central differences of the loads they linearise, on a submerged body with full added mass (Munk
+  // moments) and linear, quadratic and drag damping, moving in all six directions through a current.
+  // Central differences of a quadratic load are exact but for round-off: tolerance 1e-7 of the largest
+  // entry.
+  model::Body b{.name = "unit",
+                .kind = model::BodyKind::free,
+                .mass = 2000.0,
+                .inertia = {500.0, 700.0, 900.0},
+                .volume = 1.0,
+                .added_mass = {800, 1200, 1500, 100, 150, 200},
+                .linear_damping = {10, 20, 30, 4, 5, 6},
+                .quadratic_damping = {100, 200, 300, 40, 50, 60},
+                .drag_area = {1.0, 1.5, 2.0}};
+  b.position = {0, 0, -20};
+  const cable::RigidBody body(b, 1025.0, 9.81);
+  cable::RigidBodyState s = body.initial_state();
+  s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, -2, 1).normalized()));
+  s.velocity << 0.3, -0.2, 0.5, 0.05, -0.08, 0.11;
+  waves::WaterMotion water;
+  water.velocity = Eigen::Vector3d(0.4, 0.1, 0.0);
+  const cable::Matrix6 tangent = body.coriolis_tangent(s);
+  const cable::Vector6 damping = body.damping_tangent(s, water);
+  cable::Matrix6 coriolis_fd, damping_fd;
+  const double h = 1e-6;
+  for (int j = 0; j < 6; ++j) {
+    cable::RigidBodyState plus = s, minus = s;
+    plus.velocity[j] += h;
+    minus.velocity[j] -= h;
+    coriolis_fd.col(j) = (body.coriolis(plus) - body.coriolis(minus)) / (2.0 * h);
+    damping_fd.col(j) = -(body.own_load(plus, water) - body.own_load(minus, water)) / (2.0 * h);
+  }
+  CHECK((tangent - coriolis_fd).cwiseAbs().maxCoeff() < 1e-7 * coriolis_fd.cwiseAbs().maxCoeff());
+  CHECK((cable::Matrix6(damping.asDiagonal()) - damping_fd).cwiseAbs().maxCoeff() <
+        1e-7 * damping_fd.cwiseAbs().maxCoeff());
+}

@@ -44,7 +44,9 @@ struct Inertia {
 /// beam, snap-through) is factorised and reported, not refused.
 class BlockSolver {
  public:
-  BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges);
+  /// `last`: on a chain whose first node it is, the elimination runs from the other end so that its pivot
+  /// comes last (see eliminates_last); -1 or any other node: from node 0.
+  BlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges, int last = -1);
   /// Factorises `a` (which must have the constructor's pattern) for solve(rhs); allocates nothing.
   Inertia factorize(const BlockSystem& a);
   /// Overwrites `rhs` (3 x n, a column per node) with the solution, by the last factorize(), which must not
@@ -54,14 +56,36 @@ class BlockSolver {
   void solve(const BlockSystem& a, Eigen::Matrix3Xd& rhs);
   [[nodiscard]] bool is_chain() const noexcept { return chain_; }
 
+  // The halves of solve() on a chain, A^-1 = L^-T D^-1 L^-1: with L unit lower triangular in the order of
+  // elimination, the last eliminated node's block of A^-1 is its inverse pivot, and a right-hand side that
+  // lives at that node alone passes L^-1 unchanged. A rigid body bordered onto that node is then eliminated
+  // from the forward sweep's result at the cost of a 3 x 3 block (GeneralisedAlpha).
+  /// True on a chain whose elimination ends at `node`.
+  [[nodiscard]] bool eliminates_last(int node) const noexcept {
+    return chain_ && n_ > 0 && node == (reversed_ ? 0 : n_ - 1);
+  }
+  /// rhs <- L^-1 rhs (chain only).
+  void forward(Eigen::Matrix3Xd& rhs) const;
+  /// rhs <- L^-T D^-1 rhs (chain only): forward() then backward() is solve().
+  void backward(Eigen::Matrix3Xd& rhs) const;
+  /// D^-1 of the last eliminated node (chain only): its block of A^-1.
+  [[nodiscard]] const Matrix3& last_inverse_pivot() const { return inverse_pivot_.back(); }
+
  private:
   Inertia factorize_chain(const BlockSystem& a);
   Inertia factorize_sparse(const BlockSystem& a);
 
+  /// The node at elimination position p.
+  [[nodiscard]] int node_at(int p) const noexcept { return reversed_ ? n_ - 1 - p : p; }
+  /// The edge from the node at position p to the one d = 1 or 2 positions before it (-1: none).
+  [[nodiscard]] int edge_to_previous(int p, int d) const noexcept;
+
   int n_;
   bool chain_;
-  bool banded_ = false;  ///< chain with second-neighbour edges
-  // Chain: the edges (i, i+1) and (i, i+2) of row i (-1: none), and the factors L_{i,i-1}, L_{i,i-2}, D_i^-1.
+  bool banded_ = false;    ///< chain with second-neighbour edges
+  bool reversed_ = false;  ///< chain eliminated from node n - 1 to node 0
+  // Chain: the edges (i, i+1) and (i, i+2) of node i (-1: none), and per elimination position p the
+  // factors L_{p,p-1}, L_{p,p-2}, D_p^-1.
   std::vector<int> edge_next_, edge_skip_;
   std::vector<Matrix3> lower_1_, lower_2_, inverse_pivot_;
   // Sparse fallback

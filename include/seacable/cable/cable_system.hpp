@@ -31,6 +31,8 @@ struct Loads {
   /// [N; N m]: per body, its total load in body axes about its CoG: its own loads (weight, buoyancy, fluid)
   /// and the connection forces; the Newton-Euler right-hand side without the gyroscopic terms.
   std::vector<Vector6> body_load;
+  /// Per body, -d(own load)/d nu [N s/m; N m s], diagonal: its damping and drag (only with the tangent).
+  std::vector<Vector6> body_damping;
   /// The stiffness and damping (-dF/dx, -dF/dv, global axes) of each segment that ends at a body
   /// connection, with the free node at its other end (-1: none): what the implicit scheme borders onto the
   /// node blocks (only when the tangent is asked for).
@@ -124,7 +126,7 @@ class CableSystem {
  private:
   void apply_winches(double t);
   void place_nodes(double t, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double scale);
-  void add_body_loads(Loads& out);
+  void add_body_loads(bool tangent, Loads& out);
   [[nodiscard]] waves::WaterMotion body_water(const Eigen::Vector3d& r) const;
   void add_node_loads(bool tangent, Loads& out);
   [[nodiscard]] waves::WaterMotion water_at(int node, const Eigen::Vector3d& r);

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -39,6 +41,12 @@ class Integrator {
   /// Advances `state` by dt. The Loads of the end of the step (tensions) are left in `loads`.
   virtual void step(CableSystem& system, MotionState& state, double dt, Loads& loads) = 0;
   [[nodiscard]] virtual const char* name() const noexcept = 0;
+  /// Force evaluations of the steps taken so far (an implicit step's Newton iterations): the cost model of
+  /// a run, for the benches.
+  [[nodiscard]] std::int64_t evaluations() const noexcept { return evaluations_; }
+
+ protected:
+  std::int64_t evaluations_ = 0;
 };
 
 /// Semi-implicit (symplectic) Euler: v += dt M^-1 F(x, v); x += dt v, the damping at the old velocity; free
@@ -69,9 +77,13 @@ class GeneralisedAlpha final : public Integrator {
   [[nodiscard]] int last_iterations() const noexcept { return last_iterations_; }
 
  private:
-  /// The body unknowns' share of a Newton iteration: the Schur complement of the node blocks.
+  /// A Newton iteration's solve with the body unknowns: the Schur complement of the node blocks. Overwrites
+  /// residual_ (the nodes' residual) with the nodes' correction, and sets body_correction_.
   void solve_with_bodies(const CableSystem& system, const Loads& loads, const MotionState& s, double ck,
                          double cc);
+  /// The complement's dense solve, from schur_, schur_rhs_ (the bodies' blocks), basis_products_ and
+  /// basis_residual_: body_correction_ and border_step_ = W dnu'.
+  void solve_schur(const std::vector<RigidBody>& bodies);
 
   double alpha_m_, alpha_f_, gamma_, beta_, tolerance_;
   int max_iterations_, last_iterations_ = 0;
@@ -79,13 +91,24 @@ class GeneralisedAlpha final : public Integrator {
   BlockSystem jacobian_;
   Eigen::Matrix3Xd a_next_, x_next_, v_next_, x_mid_, v_mid_, residual_;
   // Free rigid bodies (one slot per body of the system; only free ones are used): the end-of-step
-  // acceleration nu' being solved for, the pose increment in body axes, the alpha-point state, and the
-  // Newton correction of nu'; the node blocks' solutions A^-1 B of the border, 6 per body.
+  // acceleration nu' being solved for, the pose increment in body axes, the alpha-point state and its
+  // rotation matrix, and the Newton correction of nu'.
   std::vector<Vector6> body_acceleration_, body_increment_, body_correction_;
   std::vector<RigidBodyState> body_mid_;
-  std::vector<Eigen::Matrix3Xd> border_solutions_, border_columns_;
+  std::vector<Eigen::Matrix3d> rotations_;
+  // The border B = E W of the bodies' unknowns on the node blocks: the free nodes next to connections;
+  // whether E is their unit vectors (else B itself, W = I); E's columns and A^-1 E; W; E^T A^-1 E,
+  // E^T A^-1 r, (E^T A^-1 E) W and W dnu'. All sized once: an iteration allocates nothing.
+  std::vector<int> border_nodes_;
+  bool node_border_ = false;
+  bool last_border_ =
+      false;  ///< one border node, eliminated last by the chain (BlockSolver::eliminates_last)
+  std::vector<Eigen::Matrix3Xd> border_basis_, border_solutions_;
+  Eigen::MatrixXd border_weights_, basis_products_, weighted_products_;
+  Eigen::VectorXd basis_residual_, border_step_;
   Eigen::MatrixXd schur_;
-  Eigen::VectorXd schur_rhs_;
+  Eigen::VectorXd schur_rhs_, schur_correction_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> schur_lu_;
 };
 
 }  // namespace seacable::cable

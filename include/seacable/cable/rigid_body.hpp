@@ -72,6 +72,12 @@ class RigidBody {
 
   /// The Coriolis-centripetal load C(nu) nu of acceleration() [N; N m].
   [[nodiscard]] Vector6 coriolis(const RigidBodyState& s) const;
+  /// d(C(nu) nu)/d nu: the gyroscopic terms' share of an implicit scheme's Jacobian [kg, kg m, kg m^2 / s].
+  [[nodiscard]] Matrix6 coriolis_tangent(const RigidBodyState& s) const;
+  /// -d(own_load)/d nu, diagonal: the linear and quadratic damping and drag on the velocity through the
+  /// water `water` (zero out of the water); `quadratic` false leaves the quadratic part out.
+  [[nodiscard]] Vector6 damping_tangent(const RigidBodyState& s, const waves::WaterMotion& water,
+                                        bool quadratic = true) const;
 
   /// Kinetic energy 1/2 nu^T M nu [J].
   [[nodiscard]] double kinetic_energy(const RigidBodyState& s) const;

@@ -4,13 +4,25 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
 namespace seacable::cable {
 
+/// One line's tension and slack after the ramp (all zero for a line the model does not have).
+struct LineMetrics {
+  double max_tension = 0;          ///< N: largest tension of any of its segments
+  double min_tension = 0;          ///< N: smallest tension of any of its segments (<= 0: it went slack)
+  double slack_time_fraction = 0;  ///< -: fraction of the time during which one of its segments was slack
+  std::int64_t slack_events = 0;   ///< times it went from taut all along to slack somewhere
+};
+
 /// All in SI units; tensions are effective tensions. Taken over the record after the ramp.
 struct RunMetrics {
+  /// The lines with their own metrics: the model's first four (the cables of seed 004's platform).
+  static constexpr int metric_lines = 4;
+
   double top_tension_max = 0, top_tension_min = 0, top_tension_mean = 0, top_tension_std = 0;  ///< N
   double max_tension = 0;          ///< N: largest segment tension anywhere, at any time
   double min_tension = 0;          ///< N: smallest segment tension anywhere (0 when something went slack)
@@ -44,6 +56,8 @@ struct RunMetrics {
   double body_roll_std = 0, body_pitch_std = 0, body_yaw_std = 0;    ///< rad: standard deviation
   double body_max_acceleration = 0;          ///< m/s^2: largest acceleration of the CoG
   double body_max_angular_acceleration = 0;  ///< rad/s^2
+  /// The model's first metric_lines lines, in the order of [[lines]].
+  std::array<LineMetrics, metric_lines> lines{};
 };
 
 /// Accumulates RunMetrics step by step, without allocating.
@@ -68,12 +82,14 @@ class MetricsRecorder {
   std::vector<int> segment_line_;
   double start_;
   double time_ = 0, slack_time_ = 0, sum_ = 0, sum_squares_ = 0;
+  std::array<double, RunMetrics::metric_lines> line_slack_time_{};
   double rate_squares_ = 0, previous_top_ = 0;  ///< of dT/dt, for top_tension_tz
   std::int64_t samples_ = 0;
   RunMetrics m_;
   std::vector<char> line_slack_;      ///< per line: slack at the previous step
   std::vector<double> snap_until_;    ///< per line: end of the open snap window, or -1
   std::vector<double> line_max_;      ///< per line: scratch, largest tension this step
+  std::vector<double> line_min_;      ///< per line: scratch, smallest tension this step
   std::vector<char> line_slack_now_;  ///< per line: scratch
 };
 

@@ -29,6 +29,9 @@ struct TimeSeries {
   SeriesMatrix tension;             ///< N: samples x segments
   SeriesMatrix node_positions;      ///< m: samples x (3 nodes), x y z of node 0, then node 1, ...
   SeriesMatrix payload_position;    ///< m: samples x 3 (empty when there is no payload)
+  /// m, rad: samples x 6 per rigid body of the model, in its order: x y z of the CoG, roll pitch yaw
+  /// (empty without bodies)
+  SeriesMatrix body_pose;
   std::vector<double> line_length;  ///< m: unstretched length of the first line with a winch (or line 0)
   // With a winch the node and segment counts change: `tension` and `node_positions` then have columns for
   // the most there will be, in line order from end A, NaN where a segment or node does not exist yet.
@@ -42,6 +45,7 @@ struct SeriesSample {
   std::span<const double> tension;           ///< N: one per segment column (NaN where none exists yet)
   std::span<const double> node_positions;    ///< m: x y z per node column
   std::span<const double> payload_position;  ///< m: x y z, empty without a payload
+  std::span<const double> body_pose;         ///< m, rad: 6 per body (TimeSeries::body_pose), or empty
 };
 
 /// Takes a run's samples as they are recorded, instead of TimeSeries holding them all: a writer streams
@@ -51,7 +55,8 @@ class SeriesSink {
  public:
   virtual ~SeriesSink() = default;
   /// Called once, before the first sample: the columns every sample will have.
-  virtual void begin(std::size_t segment_columns, std::size_t node_columns, bool payload) = 0;
+  virtual void begin(std::size_t segment_columns, std::size_t node_columns, bool payload,
+                     std::size_t body_columns) = 0;
   virtual void sample(const SeriesSample& sample) = 0;
 };
 
@@ -68,7 +73,10 @@ struct RunResult {
   double explicit_step_limit = 0;  ///< s: the stable explicit step of the model
   std::int64_t steps = 0;
   std::int64_t substeps = 0;  ///< steps that had to be split to converge (slack and snap events)
-  double wall_time = 0;       ///< s
+  std::int64_t evaluations =
+      0;                 ///< force evaluations of the steps (explicit: one a step; implicit: Newton's)
+  double wall_time = 0;  ///< s
+  double statics_wall_time = 0;  ///< s: the share of wall_time spent in statics, before the first step
   RunMetrics metrics;
   TimeSeries series;
 };

@@ -20,7 +20,8 @@ class SeriesWriter final : public cable::SeriesSink {
   /// `run_group` must outlive the writer.
   SeriesWriter(hdf5::Group& run_group, double output_interval);
 
-  void begin(std::size_t segment_columns, std::size_t node_columns, bool payload) override;
+  void begin(std::size_t segment_columns, std::size_t node_columns, bool payload,
+             std::size_t body_columns) override;
   void sample(const cable::SeriesSample& sample) override;
   /// Writes the rows still buffered and the 1-D series; call once, after the run, before the file closes.
   void finish();
@@ -39,7 +40,8 @@ class SeriesWriter final : public cable::SeriesSink {
   hdf5::Group& run_group_;
   double output_interval_;
   std::optional<hdf5::Group> group_;
-  std::vector<Stream> streams_;  ///< tension, node_positions, payload_position (when there is one)
+  std::vector<Stream> streams_;  ///< tension, node_positions, then payload_position and body_pose if any
+  int payload_stream_ = -1, body_stream_ = -1;  ///< their indices in streams_ (-1: none)
   std::vector<double> time_, top_tension_, line_length_;
 };
 

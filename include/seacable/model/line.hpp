@@ -33,6 +33,10 @@ struct Line {
   std::int64_t segments = 0;       ///< number of segments (nodes = segments + 1)
   std::optional<Payout> payout{};  ///< winch at end B; none = fixed length
   std::optional<Winch> winch{};    ///< drum winch at end B, instead of a prescribed payout
+  /// Name of the line whose [lines.winch] drum also spools this one at end B (empty: none): the drum turns
+  /// under the sum of its lines' tensions and pays each out by its rotation (seed 004's two drums of two
+  /// cables each).
+  std::string drum{};
 };
 
 /// A submerged buoy (or clump weight, with volume below mass/density) clamped on a line at an arc length.

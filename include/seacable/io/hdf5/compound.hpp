@@ -2,6 +2,7 @@
 // Describes a C++ row struct to HDF5 as a compound type, member by member, from member pointers.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -117,6 +118,26 @@ class CompoundType {
       copy.name = std::string(prefix) + m.name;
       copy.offset += base;
       layout_.add(std::move(copy));
+    }
+    return *this;
+  }
+
+  /// embed() for each element k of an array member, its columns named `prefix` + (k + 1) + "_" + the inner
+  /// name: the run metrics of each of the first lines, "line_1_max_tension".
+  template <class M, std::size_t N>
+  CompoundType& embed_each(std::array<M, N> Row::*member, const CompoundType<M>& inner,
+                           std::string_view prefix) {
+    const Row probe{};
+    for (std::size_t k = 0; k < N; ++k) {
+      const auto base =
+          static_cast<std::size_t>(reinterpret_cast<const std::byte*>(std::addressof((probe.*member)[k])) -
+                                   reinterpret_cast<const std::byte*>(std::addressof(probe)));
+      for (const auto& m : inner.layout().members()) {
+        CompoundMember copy = m;
+        copy.name = std::string(prefix) + std::to_string(k + 1) + "_" + m.name;
+        copy.offset += base;
+        layout_.add(std::move(copy));
+      }
     }
     return *this;
   }
