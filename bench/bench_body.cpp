@@ -77,50 +77,50 @@ struct Timing {
   double evaluations_per_step = 0;
 };
 
-/// The cost of a step, as the difference of a run of 2 `duration` and one of `duration` (statics, set-up
-/// and the ramp cancel), the fastest of five pairs.
-Timing time_steps(bool body, bool implicit) {
+/// One measurement of the cost of a step, as the difference of a run of 2 `duration` and one of
+/// `duration` (statics, set-up and the ramp cancel); keeps the fastest in `timing`.
+void time_steps(bool body, bool implicit, Timing& timing) {
   const waves::StillWater water;
   cable::SimulateOptions options;
   options.record_series = false;
-  Timing timing;
-  for (int repeat = 0; repeat < 5; ++repeat) {
-    double cpu[2] = {0.0, 0.0};
-    std::int64_t steps[2] = {0, 0}, evaluations[2] = {0, 0};
-    for (int k = 0; k < 2; ++k) {
-      model::Model m = lift(body, implicit);
-      m.simulation.duration *= 1 + k;
-      const double start = cpu_seconds();
-      const auto r = cable::simulate(m, water, options);
-      cpu[k] = cpu_seconds() - start;
-      if (r.status != cable::RunStatus::ok) {
-        std::printf("run failed: %s\n", r.message.c_str());
-        std::exit(1);
-      }
-      steps[k] = r.steps, evaluations[k] = r.evaluations;
-      timing.statics = std::min(timing.statics, r.statics_wall_time);
+  double cpu[2] = {0.0, 0.0};
+  std::int64_t steps[2] = {0, 0}, evaluations[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    model::Model m = lift(body, implicit);
+    m.simulation.duration *= 1 + k;
+    const double start = cpu_seconds();
+    const auto r = cable::simulate(m, water, options);
+    cpu[k] = cpu_seconds() - start;
+    if (r.status != cable::RunStatus::ok) {
+      std::printf("run failed: %s\n", r.message.c_str());
+      std::exit(1);
     }
-    const auto extra = static_cast<double>(steps[1] - steps[0]);
-    timing.per_step = std::min(timing.per_step, (cpu[1] - cpu[0]) / extra);
-    timing.evaluations_per_step = static_cast<double>(evaluations[1] - evaluations[0]) / extra;
+    steps[k] = r.steps, evaluations[k] = r.evaluations;
+    timing.statics = std::min(timing.statics, r.statics_wall_time);
   }
-  return timing;
+  const auto extra = static_cast<double>(steps[1] - steps[0]);
+  timing.per_step = std::min(timing.per_step, (cpu[1] - cpu[0]) / extra);
+  timing.evaluations_per_step = static_cast<double>(evaluations[1] - evaluations[0]) / extra;
 }
 
 }  // namespace
 
 int main() {
+  // The four cases in turn, seven times, each the fastest of its seven: a load that comes and goes on a
+  // shared machine then meets them all alike.
+  Timing timings[2][2];
+  for (int repeat = 0; repeat < 7; ++repeat)
+    for (const bool implicit : {false, true})
+      for (const bool body : {false, true})
+        time_steps(body, implicit, timings[implicit][body]);
   std::printf("%-10s %-12s %12s %14s %10s %12s\n", "scheme", "payload", "evals/step", "us per step", "ratio",
               "statics ms");
-  for (const bool implicit : {false, true}) {
-    double reference = 0.0;
+  for (const bool implicit : {false, true})
     for (const bool body : {false, true}) {
-      const Timing t = time_steps(body, implicit);
-      if (!body) reference = t.per_step;
+      const Timing& t = timings[implicit][body];
       std::printf("%-10s %-12s %12.3f %14.3f %10.3f %12.3f\n", implicit ? "implicit" : "explicit",
                   body ? "6-DOF body" : "point mass", t.evaluations_per_step, 1e6 * t.per_step,
-                  t.per_step / reference, 1e3 * t.statics);
+                  t.per_step / timings[implicit][0].per_step, 1e3 * t.statics);
     }
-  }
   return 0;
 }
