@@ -8,6 +8,7 @@
 
 #include "body_test_support.hpp"
 #include "cable_test_support.hpp"
+#include "seacable/cable/simulation.hpp"
 #include "seacable/cable/statics.hpp"
 #include "seacable/waves/water_kinematics.hpp"
 
@@ -127,7 +128,8 @@ TEST_CASE("a submerged body pitches at 2 pi sqrt((I + Ia) / (B GB))", "[cable][b
   // tolerance 0.1 %.
   CHECK_THAT(1.0 / hertz(d.t, d.pitch), WithinRel(period, 1e-3));
   // The implicit scheme at 10 ms, 300 steps a period: generalised-alpha's period error (omega dt)^2 / 12 is
-  // 4e-5. Measured MEASURED_IMPLICIT; tolerance 0.1 %, within issue 18's 1 %.
+  // 4e-5. Measured 3.02787 s (+0.021 %: the amplitude's 0.017 % and the scheme's); tolerance 0.1 %,
+  // within issue 18's 1 %.
   const auto implicit =
       free_decay(m, cable::Vector6::Zero(), 3.0 * std::numbers::pi / 180.0, 4.2 * period, 0.01, true);
   CHECK_THAT(1.0 / hertz(implicit.t, implicit.pitch), WithinRel(period, 1e-3));
@@ -247,8 +249,8 @@ TEST_CASE("the implicit scheme couples the body: the same frequencies at steps 5
 TEST_CASE("the run records each body's pose, as its motion metrics see it", "[cable][body]") {
   // Seed 004's platform, its four sheaves swaying 0.05 m in x at 5 s (ramped in over 2 s), 6 s implicit:
   // the recorded surge (every 10 ms) is a sampling of what the metrics take at every 5 ms step, so its
-  // largest excursion after the ramp is below body_surge_max and, the swing being sampled 1000 times a
-  // period, within 1e-3 of it.
+  // largest excursion after the ramp is below body_surge_max and, the swing being sampled 500 times a
+  // period, within 1e-3 of it (measured: equal, the peak fell on a sample).
   auto m = testing::seed004_platform();
   for (auto& p : m.points) {
     p.kind = model::PointKind::prescribed;

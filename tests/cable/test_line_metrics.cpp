@@ -85,7 +85,7 @@ TEST_CASE("per-line metrics of a body on two cables at offsets: the closed-form 
   const double t1 = weight * b / (a + b), t2 = weight * a / (a + b);
   // The statics' force tolerance, 1e-6 of the weight, is 3e-6 of T2, and the run from it stays at rest
   // within that; the closed form leaves out the cables' lean (1e-5 rad, cos - 1 = 5e-11). Measured
-  // MEASURED_STATIC; tolerance 1e-5.
+  // within 5e-8; tolerance 1e-5.
   CHECK_THAT(r.metrics.lines[0].min_tension, WithinRel(t1 + 0.5 * segment_weight, 1e-5));
   CHECK_THAT(r.metrics.lines[0].max_tension, WithinRel(t1 + 9.5 * segment_weight, 1e-5));
   CHECK_THAT(r.metrics.lines[1].min_tension, WithinRel(t2 + 0.5 * segment_weight, 1e-5));

@@ -46,7 +46,7 @@ const BadCase bad_cases[] = {
     {"ramp_longer_than_run", 35, "simulation.ramp", "expected a ramp <= simulation.duration"},
     {"buoy_beyond_line_end", 39, "buoys[0].arc_length", "expected < 60 m, the length of line \"lift_wire\""},
     {"buoy_on_unknown_line", 38, "buoys[0].line", "did you mean \"lift_wire\"?"},
-    {"drum_without_winch", 39, "lines[1].drum",
+    {"drum_without_winch", 40, "lines[1].drum",
      "expected the name of a line with a [lines.winch] of its own"},
     {"toml_syntax_error", 31, "", "TOML syntax error"},
     {"angle_out_of_range", 38, "current.heading_deg", "expected a number in [-360, 360] (deg)"},

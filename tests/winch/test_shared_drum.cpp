@@ -73,33 +73,43 @@ TEST_CASE("a drum holding two wires carries their sum: equal tensions, eta G tau
   // Held at zero speed (no brake: the speed loop holds it), the motor's torque balances the load:
   // eta G tau = r (T1 + T2), and T1 + T2 is the wet weight of payload and wires (vertical, at rest).
   const model::Winch w = shared_drum_winch();
-  const auto r = testing::run_in_still_water(shared_drum_lift(true, w));
-  const double g = 9.81, area = std::numbers::pi / 4.0 * 0.047 * 0.047;
+  const auto m = shared_drum_lift(true, w);
+  const auto r = testing::run_in_still_water(m);
+  const double g = m.environment.gravity, area = std::numbers::pi / 4.0 * 0.047 * 0.047;
   const double wet = (5000.0 - shared_drum_rho * 0.5) * g + 2.0 * (7.2 - shared_drum_rho * area) * 60.0 * g;
-  // By symmetry the wires' tensions are equal to round-off (measured MEASURED_SYMMETRY).
+  // By symmetry the wires' tensions are equal to round-off (measured: identical).
   CHECK_THAT(r.metrics.lines[1].max_tension, WithinRel(r.metrics.lines[0].max_tension, 1e-12));
   CHECK_THAT(r.metrics.lines[1].min_tension, WithinRel(r.metrics.lines[0].min_tension, 1e-12));
   CHECK(r.metrics.lines[2].max_tension == 0.0);  // no third line
-  // The statics' force tolerance is 1e-6 of the load; measured MEASURED_TORQUE; tolerance 1e-5.
+  // At rest the end tensions add up to the wet weight within the statics' force tolerance, 1e-6 of it
+  // (measured 2e-13); tolerance 1e-6.
+  INFO("eta G tau " << w.efficiency * w.gear_ratio * r.metrics.winch_max_motor_torque << " N m, r W "
+                    << w.drum_radius * wet << " N m; lines " << r.metrics.lines[0].max_tension << ", "
+                    << r.metrics.lines[1].max_tension << " N");
   CHECK_THAT(w.efficiency * w.gear_ratio * r.metrics.winch_max_motor_torque,
-             WithinRel(w.drum_radius * wet, 1e-5));
+             WithinRel(w.drum_radius * wet, 1e-6));
   CHECK(std::abs(r.metrics.winch_payout) < 1e-9);  // held (m)
 }
 
 TEST_CASE("two wires on one drum run as one wire of twice their EA and mass", "[winch][body]") {
   // Paying out at 1 m/s after 0.5 s: each wire is paid out by the drum's rotation, and the pair is the
-  // single wire's system split in two (no drag), so the runs agree to round-off (measured
-  // MEASURED_PAIR); tolerance 1e-9.
+  // single wire's system split in two (no drag), so the runs agree to round-off (measured 2e-14 over
+  // 3600 explicit steps); tolerance 1e-10.
   model::Winch w = shared_drum_winch();
   w.speed = 1.0;
   w.start_time = 0.5;
-  const auto pair = testing::run_in_still_water(shared_drum_lift(true, w));
-  const auto single = testing::run_in_still_water(shared_drum_lift(false, w));
+  // Explicit: no Newton tolerance between the two runs, only round-off.
+  auto pair_model = shared_drum_lift(true, w), single_model = shared_drum_lift(false, w);
+  for (auto* m : {&pair_model, &single_model})
+    m->simulation.integrator = model::Integrator::explicit_;
+  const auto pair = testing::run_in_still_water(pair_model);
+  const auto single = testing::run_in_still_water(single_model);
   REQUIRE(single.metrics.winch_payout > 2.0);  // the winch did pay out, and regridded the wire ends
-  CHECK_THAT(pair.metrics.winch_payout, WithinRel(single.metrics.winch_payout, 1e-9));
-  CHECK_THAT(pair.metrics.winch_max_motor_torque, WithinRel(single.metrics.winch_max_motor_torque, 1e-9));
-  CHECK_THAT(pair.metrics.payload_max_displacement, WithinRel(single.metrics.payload_max_displacement, 1e-9));
-  CHECK_THAT(2.0 * pair.metrics.lines[0].max_tension, WithinRel(single.metrics.lines[0].max_tension, 1e-9));
-  CHECK_THAT(2.0 * pair.metrics.lines[1].min_tension, WithinRel(single.metrics.lines[0].min_tension, 1e-9));
-  CHECK_THAT(2.0 * pair.metrics.top_tension_max, WithinRel(single.metrics.top_tension_max, 1e-9));
+  CHECK_THAT(pair.metrics.winch_payout, WithinRel(single.metrics.winch_payout, 1e-10));
+  CHECK_THAT(pair.metrics.winch_max_motor_torque, WithinRel(single.metrics.winch_max_motor_torque, 1e-10));
+  CHECK_THAT(pair.metrics.payload_max_displacement,
+             WithinRel(single.metrics.payload_max_displacement, 1e-10));
+  CHECK_THAT(2.0 * pair.metrics.lines[0].max_tension, WithinRel(single.metrics.lines[0].max_tension, 1e-10));
+  CHECK_THAT(2.0 * pair.metrics.lines[1].min_tension, WithinRel(single.metrics.lines[0].min_tension, 1e-10));
+  CHECK_THAT(2.0 * pair.metrics.top_tension_max, WithinRel(single.metrics.top_tension_max, 1e-10));
 }
