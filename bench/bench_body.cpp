@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Issue 18's performance target: a free 6-DOF body at the end of issue 3's 50-segment line against the
 // point-mass payload it replaces, per step of either scheme (processor time, statics apart).
-// Prints a table; run: build/bench/bench_body
+// Prints a table; run: build/bench/bench_body (or one run, for callgrind: see main)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <string>
 
 #include "seacable/cable/simulation.hpp"
 #include "seacable/waves/water_kinematics.hpp"
@@ -105,7 +106,22 @@ void time_steps(bool body, bool implicit, Timing& timing) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // bench_body SCHEME PAYLOAD SECONDS (implicit|explicit, body|point): one run, nothing printed but its
+  // steps, for an instruction count that a shared machine's load does not disturb, e.g.
+  //   valgrind --tool=callgrind build/bench/bench_body implicit body 40   (minus the same at 20).
+  if (argc == 4) {
+    const bool implicit = std::string(argv[1]) == "implicit", body = std::string(argv[2]) == "body";
+    model::Model m = lift(body, implicit);
+    m.simulation.duration = std::atof(argv[3]);
+    m.simulation.ramp = std::min(m.simulation.ramp, 0.5 * m.simulation.duration);
+    cable::SimulateOptions options;
+    options.record_series = false;
+    const auto r = cable::simulate(m, waves::StillWater{}, options);
+    std::printf("%lld steps, %lld evaluations\n", static_cast<long long>(r.steps),
+                static_cast<long long>(r.evaluations));
+    return r.status == cable::RunStatus::ok ? 0 : 1;
+  }
   // The four cases in turn, seven times, each the fastest of its seven: a load that comes and goes on a
   // shared machine then meets them all alike.
   Timing timings[2][2];
