@@ -20,6 +20,15 @@ void write_vector(hdf5::Group& g, const char* name, std::span<const double> v, c
   g.write_dataset(name, v).set_attribute("units", units);
 }
 
+hdf5::CompoundType<cable::LineMetrics> line_metrics_type() {
+  using L = cable::LineMetrics;
+  return hdf5::CompoundType<L>{}
+      .add("max_tension", &L::max_tension, "N")
+      .add("min_tension", &L::min_tension, "N")
+      .add("slack_time_fraction", &L::slack_time_fraction, "1")
+      .add("slack_events", &L::slack_events, "");
+}
+
 }  // namespace
 
 hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
@@ -67,7 +76,9 @@ hdf5::CompoundType<cable::RunMetrics> run_metrics_type() {
       .add("anchor_vertical_force_max", &M::anchor_vertical_force_max, "N")
       .add("anchor_vertical_force_min", &M::anchor_vertical_force_min, "N")
       .add("anchor_vertical_force_mean", &M::anchor_vertical_force_mean, "N")
-      .add("seabed_clearance_min", &M::seabed_clearance_min, "m");
+      .add("seabed_clearance_min", &M::seabed_clearance_min, "m")
+
+      .embed_each(&M::lines, line_metrics_type(), "line_");
 }
 
 void write_run(hdf5::Group& group, const model::Model& model, const cable::RunResult& run) {
@@ -104,6 +115,7 @@ void write_run(hdf5::Group& group, const model::Model& model, const cable::RunRe
   write_matrix(series, "tension", s.tension, "N");
   write_matrix(series, "node_positions", s.node_positions, "m");
   if (s.payload_position.size() > 0) write_matrix(series, "payload_position", s.payload_position, "m");
+  if (s.body_pose.size() > 0) write_matrix(series, "body_pose", s.body_pose, "m, rad");
 }
 
 }  // namespace seacable::io
