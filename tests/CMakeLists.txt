@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # One Catch2 executable per module (tests/<module>/ mirrors src/<module>/), each test case registered
 # with ctest. Test cases tagged [slow] are left out of the sanitizer build, which runs the rest under
-# the ctest label `sanitize`.
+# the ctest label `sanitize` (scripts/test runs the Release build's tests without that label).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -56,11 +56,22 @@ foreach(module IN ITEMS model io waves vessel cable winch frequency study envelo
     target_precompile_headers(${target} PRIVATE ${SEACABLE_TEST_PCH})
     set(SEACABLE_TEST_PCH_OWNER ${target})
   endif()
+  # The test cases not tagged [slow] are the ones the sanitizer build runs (label `sanitize` in both builds),
+  # so scripts/test runs them there only, and in Release the rest (ctest -LE sanitize): no test twice.
   if(SEACABLE_SANITIZE)
     catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "sanitize.${module}."
                          PROPERTIES LABELS sanitize)
   else()
-    catch_discover_tests(${target} TEST_PREFIX "${module}." PROPERTIES LABELS ${module})
+    catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "${module}." TEST_LIST ${target}_fast
+                         PROPERTIES LABELS ${module})
+    catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "${module}." PROPERTIES LABELS ${module})
+    # A second label cannot pass through catch_discover_tests' PROPERTIES (the list is split on the way),
+    # so a ctest include read after the discovered tests' adds it.
+    set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+    file(WRITE "${labels_file}" "foreach(test IN LISTS ${target}_fast)\n"
+                                "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"${module};sanitize\")\n"
+                                "endforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
   endif()
 endforeach()
 
