@@ -68,13 +68,21 @@ EnvelopeJournal::EnvelopeJournal(const std::filesystem::path& output, const std:
       throw ResultsError("cannot truncate '" + path_.string() + "': " + std::strerror(errno));
     return;
   }
-  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0644);
-  if (fd_ < 0) throw ResultsError("cannot create '" + path_.string() + "': " + std::strerror(errno));
+  // The header is written under another name and the file renamed once it is whole: a kill in the middle
+  // of the header would otherwise leave a journal that --resume must refuse.
+  const std::filesystem::path staged = path_.string() + ".new";
+  fd_ = ::open(staged.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0644);
+  if (fd_ < 0) throw ResultsError("cannot create '" + staged.string() + "': " + std::strerror(errno));
   const std::uint64_t row_size = sizeof(study::RunRow);
-  write_all(fd_, magic.data(), magic.size(), path_);
-  write_all(fd_, d.data(), d.size(), path_);
-  write_all(fd_, &row_size, sizeof row_size, path_);
+  std::array<char, header_size> header{};
+  std::memcpy(header.data(), magic.data(), magic.size());
+  std::memcpy(header.data() + magic.size(), d.data(), digest_size);
+  std::memcpy(header.data() + magic.size() + digest_size, &row_size, sizeof row_size);
+  write_all(fd_, header.data(), header.size(), staged);
   ::fsync(fd_);
+  if (::rename(staged.c_str(), path_.c_str()) != 0)
+    throw ResultsError("cannot rename '" + staged.string() + "' to '" + path_.string() +
+                       "': " + std::strerror(errno));
 }
 
 EnvelopeJournal::~EnvelopeJournal() {
