@@ -163,8 +163,12 @@ grep -q "^tp = \[8.0, 10.0\]" envelope.toml && grep -q "rao_file = \"$src/" enve
   { echo "FAIL: the envelope test study's tp or rao_file line changed; update this script"; exit 1; }
 "$exe" run study.toml -q --threads 1 -o serial.h5 > /dev/null
 "$exe" envelope envelope.toml -q --threads 1 -o envelope_serial.h5 > /dev/null
-# The shipped buoy optimisation (2 starts of COBYLA, runs of 0.03 s: a few seconds on one core).
-"$exe" optimize "$src/studies/optimize_buoys.toml" -q --threads 1 -o optimize_serial.h5 > /dev/null
+# The shipped buoy optimisation (three cases x 2 starts of COBYLA, runs of 0.03 s), at 8 evaluations per
+# start instead of its 40: a few seconds on one core, and still several rounds of every case.
+sed -e "s/^max_evaluations = 40$/max_evaluations = 8/" "$src/studies/optimize_buoys.toml" > optimize_buoys.toml
+grep -q "^max_evaluations = 8$" optimize_buoys.toml ||
+  { echo "FAIL: the buoy optimisation's max_evaluations line changed; update this script"; exit 1; }
+"$exe" optimize optimize_buoys.toml -q --threads 1 -o optimize_serial.h5 > /dev/null
 # The long reference runs beside the first jobs, which mostly wait; it must be done before its comparison.
 "$exe" run long.toml -q --threads 1 -o long_serial.h5 > /dev/null &
 long_reference=$!
@@ -212,7 +216,7 @@ check "the envelope job ran 2 MPI ranks and printed its table" envelope_log
 
 # 5. optimize.sbatch on 2 ranks x 1 thread: every evaluation's runs split over the ranks.
 sbatch --wait --quiet --nodes=1 --ntasks=2 --ntasks-per-node=2 --cpus-per-task=1 --time=10 \
-  --output="$D/log/optimize.log" "$src/slurm/optimize.sbatch" "$src/studies/optimize_buoys.toml" \
+  --output="$D/log/optimize.log" "$src/slurm/optimize.sbatch" optimize_buoys.toml \
   optimize_ranks.h5 || true
 check "optimize.sbatch, 2 ranks x 1 thread: /optimization identical to the serial optimisation" \
   "$python" "$src/tests/slurm/same_group.py" optimization optimize_serial.h5 optimize_ranks.h5
