@@ -24,9 +24,25 @@ set_target_properties(seacable_test_main PROPERTIES UNITY_BUILD OFF)
 # the build type's -O2 or -O1 on the command line, and the last -O wins).
 set_source_files_properties(test_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 
+# scripts/test runs the unit test cases not tagged [slow] under the sanitizers only (label `sanitize`), so its
+# Release build compiles just the test files that hold a [slow] case and registers just those cases: a
+# quarter of the test code. Editing any test file re-runs the configuration, so a new tag is seen.
+option(SEACABLE_SLOW_TESTS_ONLY "Build and register only the unit test cases tagged [slow]" OFF)
+
 set(SEACABLE_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(module IN ITEMS model io waves vessel cable winch frequency study envelope optimize cli)
   file(GLOB module_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp")
+  if(SEACABLE_SLOW_TESTS_ONLY AND NOT SEACABLE_SANITIZE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${module_tests})
+    set(slow_tests "")
+    foreach(file IN LISTS module_tests)
+      file(STRINGS "${file}" slow_tag REGEX "\\[slow\\]" LIMIT_COUNT 1)
+      if(slow_tag)
+        list(APPEND slow_tests "${file}")
+      endif()
+    endforeach()
+    set(module_tests ${slow_tests})
+  endif()
   if(NOT module_tests)
     continue()
   endif()
@@ -61,6 +77,8 @@ foreach(module IN ITEMS model io waves vessel cable winch frequency study envelo
   if(SEACABLE_SANITIZE)
     catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "sanitize.${module}."
                          PROPERTIES LABELS sanitize)
+  elseif(SEACABLE_SLOW_TESTS_ONLY)
+    catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "${module}." PROPERTIES LABELS ${module})
   else()
     catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "${module}." TEST_LIST ${target}_fast
                          PROPERTIES LABELS ${module})
