@@ -14,6 +14,7 @@
 #include "seacable/io/hdf5/group.hpp"
 #include "seacable/io/run_output.hpp"
 #include "seacable/io/study_runs.hpp"
+#include "seacable/study/digest.hpp"
 #include "seacable/study/statistics.hpp"
 
 namespace seacable::io {
@@ -127,17 +128,12 @@ bool is_maximum_metric(const std::string& name) {
 
 std::string study_digest(const StudyInput& input, const study::Plan& plan) {
   // FNV-1a, 64 bit: not cryptographic, only a guard against resuming another study's file.
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i)
-      h = (h ^ p[i]) * 1099511628211ULL;
-  };
-  mix(input.text.data(), input.text.size());
+  study::Digest digest;
+  digest.mix(input.text.data(), input.text.size());
   const std::int64_t runs = plan.runs();
-  mix(&runs, sizeof runs);
+  digest.mix(&runs, sizeof runs);
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(digest.value()));
   return text;
 }
 

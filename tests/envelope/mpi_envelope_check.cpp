@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "analytic_case.hpp"
+#include "seacable/study/digest.hpp"
 
 using namespace seacable;
 using namespace seacable::envelope;
@@ -18,29 +19,24 @@ namespace {
 
 /// FNV-1a over everything the search decided and estimated.
 std::uint64_t checksum(const SearchResult& r) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i)
-      h = (h ^ p[i]) * 1099511628211ULL;
-  };
+  study::Digest digest;
   for (const auto& c : r.cells) {
-    mix(&c.last_pass, sizeof c.last_pass);
-    mix(&c.first_fail, sizeof c.first_fail);
-    mix(&c.governing, sizeof c.governing);
-    mix(&c.runs, sizeof c.runs);
+    digest.mix(&c.last_pass, sizeof c.last_pass);
+    digest.mix(&c.first_fail, sizeof c.first_fail);
+    digest.mix(&c.governing, sizeof c.governing);
+    digest.mix(&c.runs, sizeof c.runs);
   }
   for (const auto& st : r.sea_states) {
-    mix(&st.query.hs, sizeof st.query.hs);
-    mix(&st.realisations, sizeof st.realisations);
+    digest.mix(&st.query.hs, sizeof st.query.hs);
+    digest.mix(&st.realisations, sizeof st.realisations);
     for (const auto& o : st.criteria) {
-      mix(&o.estimate, sizeof o.estimate);
-      mix(&o.low, sizeof o.low);
-      mix(&o.high, sizeof o.high);
+      digest.mix(&o.estimate, sizeof o.estimate);
+      digest.mix(&o.low, sizeof o.low);
+      digest.mix(&o.high, sizeof o.high);
     }
   }
-  mix(&r.rounds, sizeof r.rounds);
-  return h;
+  digest.mix(&r.rounds, sizeof r.rounds);
+  return digest.value();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "seacable/io/envelope_runs.hpp"
 #include "seacable/io/load_study.hpp"
+#include "seacable/study/digest.hpp"
 
 using namespace seacable;
 
@@ -19,23 +20,18 @@ namespace {
 
 /// FNV-1a over every run's analysis and figures and every cell's limit.
 std::uint64_t checksum(const envelope::SearchResult& r) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i)
-      h = (h ^ p[i]) * 1099511628211ULL;
-  };
+  study::Digest digest;
   for (const auto& c : r.cells) {
-    mix(&c.last_pass, sizeof c.last_pass);
-    mix(&c.first_fail, sizeof c.first_fail);
+    digest.mix(&c.last_pass, sizeof c.last_pass);
+    digest.mix(&c.first_fail, sizeof c.first_fail);
   }
   for (const auto& st : r.sea_states)
     for (const auto& run : st.runs) {
-      mix(&run.analysis, sizeof run.analysis);
-      mix(&run.sea_seed, sizeof run.sea_seed);
-      mix(&run.metrics, sizeof run.metrics);
+      digest.mix(&run.analysis, sizeof run.analysis);
+      digest.mix(&run.sea_seed, sizeof run.sea_seed);
+      digest.mix(&run.metrics, sizeof run.metrics);
     }
-  return h;
+  return digest.value();
 }
 
 std::int64_t time_domain_runs(const envelope::SearchResult& r) {

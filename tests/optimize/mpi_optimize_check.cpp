@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "analytic_problem.hpp"
+#include "seacable/study/digest.hpp"
 
 using namespace seacable;
 using namespace seacable::optimize;
@@ -17,24 +18,19 @@ namespace {
 
 /// FNV-1a over every evaluated design and figure.
 std::uint64_t checksum(const Result& r) {
-  std::uint64_t h = 1469598103934665603ULL;
-  const auto mix = [&h](const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i)
-      h = (h ^ p[i]) * 1099511628211ULL;
-  };
+  study::Digest digest;
   for (const auto* list : {&r.history, &r.validation})
     for (const auto& e : *list) {
-      mix(e.x.data(), e.x.size() * sizeof(double));
-      mix(&e.objective, sizeof e.objective);
-      mix(e.constraints.data(), e.constraints.size() * sizeof(double));
-      mix(&e.start, sizeof e.start);
-      mix(&e.design, sizeof e.design);
-      mix(&e.round, sizeof e.round);
+      digest.mix(e.x.data(), e.x.size() * sizeof(double));
+      digest.mix(&e.objective, sizeof e.objective);
+      digest.mix(e.constraints.data(), e.constraints.size() * sizeof(double));
+      digest.mix(&e.start, sizeof e.start);
+      digest.mix(&e.design, sizeof e.design);
+      digest.mix(&e.round, sizeof e.round);
     }
-  mix(&r.best, sizeof r.best);
-  mix(r.design_best.data(), r.design_best.size() * sizeof(std::int64_t));
-  return h;
+  digest.mix(&r.best, sizeof r.best);
+  digest.mix(r.design_best.data(), r.design_best.size() * sizeof(std::int64_t));
+  return digest.value();
 }
 
 }  // namespace
