@@ -17,6 +17,7 @@
 #include "seacable/io/modes_results.hpp"
 #include "seacable/io/optimize_results.hpp"
 #include "seacable/io/results_file.hpp"
+#include "seacable/io/text_format.hpp"
 #include "study_summary.hpp"
 
 namespace seacable::cli {
@@ -51,12 +52,6 @@ io::hdf5::CompoundType<LineRow> line_row_type() {
       .add("breaking_strain", &LineRow::breaking_strain, "-");
 }
 
-std::string format(const char* spec, double x) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, spec, x);
-  return buffer;
-}
-
 std::vector<LineRow> describe_lines(const model::Model& m) {
   std::vector<LineRow> rows;
   for (const auto& line : m.lines) {
@@ -65,14 +60,16 @@ std::vector<LineRow> describe_lines(const model::Model& m) {
                     p.wet_weight_per_length, p.wet_weight, p.segment_length, p.axial_stiffness,
                     p.segment_stiffness, p.axial_wave_speed, p.highest_axial_frequency,
                     p.highest_mode_damping_ratio, p.explicit_step_limit, p.breaking_strain});
-    std::cout << "  line " << line.name << ": " << format("%.6g", line.length) << " m of " << line.line_type
-              << " in " << line.segments << " segments of " << format("%.3g", p.segment_length)
-              << " m; wet weight " << format("%.4g", p.wet_weight_per_length) << " N/m ("
-              << format("%.4g", p.wet_weight / 1e3) << " kN); axial wave speed "
-              << format("%.4g", p.axial_wave_speed) << " m/s; explicit step limit "
-              << format("%.3g", p.explicit_step_limit * 1e3) << " ms (damping ratio "
-              << format("%.3g", p.highest_mode_damping_ratio) << " at the top axial mode); breaks at strain "
-              << format("%.3g", p.breaking_strain) << "\n";
+    std::cout << "  line " << line.name << ": " << io::format_number(line.length, "%.6g") << " m of "
+              << line.line_type << " in " << line.segments << " segments of "
+              << io::format_number(p.segment_length, "%.3g") << " m; wet weight "
+              << io::format_number(p.wet_weight_per_length, "%.4g") << " N/m ("
+              << io::format_number(p.wet_weight / 1e3, "%.4g") << " kN); axial wave speed "
+              << io::format_number(p.axial_wave_speed, "%.4g") << " m/s; explicit step limit "
+              << io::format_number(p.explicit_step_limit * 1e3, "%.3g") << " ms (damping ratio "
+              << io::format_number(p.highest_mode_damping_ratio, "%.3g")
+              << " at the top axial mode); breaks at strain " << io::format_number(p.breaking_strain, "%.3g")
+              << "\n";
   }
   return rows;
 }
@@ -90,10 +87,10 @@ int describe_model(const std::string& file, const std::optional<std::string>& ou
   const model::Model& m = input.model;
   std::cout << file << ": " << (m.title.empty() ? "(untitled)" : "\"" + m.title + "\"") << ", "
             << m.lines.size() << " line(s), " << m.points.size() << " point(s), " << m.buoys.size()
-            << " buoy(s), water depth " << format("%.6g", m.environment.water_depth) << " m\n";
+            << " buoy(s), water depth " << io::format_number(m.environment.water_depth, "%.6g") << " m\n";
   const auto rows = describe_lines(m);
   const double dt = cable::explicit_step_limit(m);
-  std::cout << "  explicit time step limit of the model: " << format("%.3g", dt * 1e3) << " ms\n";
+  std::cout << "  explicit time step limit of the model: " << io::format_number(dt * 1e3, "%.3g") << " ms\n";
   if (!output) return exit_ok;
 
   io::Provenance provenance{

@@ -13,15 +13,14 @@
 #include "seacable/io/hdf5/file.hpp"
 #include "seacable/io/hdf5/group.hpp"
 #include "seacable/io/study_results.hpp"
+#include "seacable/io/text_format.hpp"
 
 namespace seacable::cli {
 namespace {
 
-std::string number(double x, const char* spec = "%.4g") {
-  if (!std::isfinite(x)) return "-";
-  char text[48];
-  std::snprintf(text, sizeof text, spec, x);
-  return text;
+/// A figure of the summary; "-" where a statistic has no value (no runs, no finite sample).
+std::string shown(double x, const char* spec = "%.4g") {
+  return std::isfinite(x) ? io::format_number(x, spec) : "-";
 }
 
 struct StudyView {
@@ -135,7 +134,7 @@ void print_study_summary(const std::filesystem::path& results, std::ostream& out
       const auto values = design_values.read(static_cast<std::uint64_t>(c.design), 1);
       design += " (";
       for (std::size_t k = 0; k < nf; ++k)
-        design += (k ? ", " : "") + number(values[k]);
+        design += (k ? ", " : "") + shown(values[k]);
       design += ")";
     }
     char line[512];
@@ -143,12 +142,12 @@ void print_study_summary(const std::filesystem::path& results, std::ostream& out
     const auto p = i < payload.size() ? payload[i] : io::StatisticsRow{};
     std::snprintf(line, sizeof line,
                   "  %4lld  %-12s %5s  %5s  %7s   %3lld/%-4lld  %12s  %11s [%s, %s]  %13s   %8s  %7s\n",
-                  static_cast<long long>(c.case_id), design.c_str(), number(c.hs, "%.3g").c_str(),
-                  number(c.tp, "%.3g").c_str(), number(c.heading * 180.0 / std::numbers::pi, "%.0f").c_str(),
+                  static_cast<long long>(c.case_id), design.c_str(), shown(c.hs, "%.3g").c_str(),
+                  shown(c.tp, "%.3g").c_str(), shown(c.heading * 180.0 / std::numbers::pi, "%.0f").c_str(),
                   static_cast<long long>(c.runs_ok), static_cast<long long>(c.runs),
-                  number(t.mean / 1e3).c_str(), number(t.mpm / 1e3).c_str(), number(t.mpm_low / 1e3).c_str(),
-                  number(t.mpm_high / 1e3).c_str(), number(p.mean, "%.3g").c_str(),
-                  number(c.slack_probability, "%.2f").c_str(), number(c.snap_probability, "%.2f").c_str());
+                  shown(t.mean / 1e3).c_str(), shown(t.mpm / 1e3).c_str(), shown(t.mpm_low / 1e3).c_str(),
+                  shown(t.mpm_high / 1e3).c_str(), shown(p.mean, "%.3g").c_str(),
+                  shown(c.slack_probability, "%.2f").c_str(), shown(c.snap_probability, "%.2f").c_str());
     out << line;
   }
 }
@@ -179,10 +178,10 @@ void write_case_csv(const std::filesystem::path& results, std::ostream& out) {
     for (const char* f : fields)
       out << "," << m << "." << f;
     for (double l : levels)
-      out << "," << m << ".p" << number(l, "%g");
+      out << "," << m << ".p" << shown(l, "%g");
   }
   out << "\n";
-  const auto csv = [](double x) { return std::isfinite(x) ? number(x, "%.10g") : std::string(); };
+  const auto csv = [](double x) { return std::isfinite(x) ? shown(x, "%.10g") : std::string(); };
   for (std::size_t i = 0; i < v.cases.size(); ++i) {
     const auto& c = v.cases[i];
     out << c.case_id << "," << c.design << "," << c.sea_state;

@@ -8,6 +8,7 @@
 #include "seacable/io/envelope_results.hpp"
 #include "seacable/io/hdf5/file.hpp"
 #include "seacable/io/hdf5/group.hpp"
+#include "seacable/io/text_format.hpp"
 
 namespace seacable::io {
 namespace {
@@ -16,12 +17,6 @@ using detail::limit_type;
 using detail::LimitRow;
 using detail::window_type;
 using detail::WindowRow;
-
-std::string number(double x, const char* spec) {
-  char text[48];
-  std::snprintf(text, sizeof text, spec, x);
-  return text;
-}
 
 std::string right(const std::string& text, int width) {
   char out[64];
@@ -57,7 +52,7 @@ struct TableContext {
 void print_grid_header(const TableContext& c, int width, std::ostream& out) {
   out << "  Tp s \\ heading deg";
   for (double h : c.headings)
-    out << right(number(h * 180.0 / std::numbers::pi, "%.0f"), width);
+    out << right(format_number(h * 180.0 / std::numbers::pi, "%.0f"), width);
   out << "\n";
 }
 
@@ -66,16 +61,16 @@ void print_design_grid(const TableContext& c, std::int64_t d, bool& undecided, b
                        std::ostream& out) {
   print_grid_header(c, 12, out);
   for (std::size_t t = 0; t < c.tp.size(); ++t) {
-    out << number(c.tp[t], "  %17.1f");
+    out << format_number(c.tp[t], "  %17.1f");
     for (std::size_t h = 0; h < c.headings.size(); ++h) {
       std::string text = "?";
       if (const auto* l = find_limit(c.limits, d, t, h)) {
         if (std::isnan(l->last_pass))
-          text = "<" + number(c.hs_min, "%.2f");
+          text = "<" + format_number(c.hs_min, "%.2f");
         else if (std::isnan(l->first_fail))
-          text = ">=" + number(l->last_pass, "%.2f");
+          text = ">=" + format_number(l->last_pass, "%.2f");
         else
-          text = number(l->last_pass, "%.2f");
+          text = format_number(l->last_pass, "%.2f");
         if (l->governing >= 0) text += " " + std::string(1, static_cast<char>('a' + l->governing));
         if (l->undecided) text += "?", undecided = true;
         if (l->non_monotone) text += "!", non_monotone = true;
@@ -89,18 +84,18 @@ void print_design_grid(const TableContext& c, std::int64_t d, bool& undecided, b
 /// The forecast limits OP_WF = alpha x OP_LIM, each with its alpha.
 void print_forecast_grid(const TableContext& c, std::int64_t d, std::ostream& out) {
   out << "  forecast limit OP_WF = alpha x OP_LIM [m] (DNV-ST-N001, T_R = "
-      << number(c.reference_period / 3600, "%g") << " h; alpha in brackets):\n";
+      << format_number(c.reference_period / 3600, "%g") << " h; alpha in brackets):\n";
   print_grid_header(c, 15, out);
   for (std::size_t t = 0; t < c.tp.size(); ++t) {
-    out << number(c.tp[t], "  %17.1f");
+    out << format_number(c.tp[t], "  %17.1f");
     for (std::size_t h = 0; h < c.headings.size(); ++h) {
       std::string text = "?";
       if (const auto* l = find_limit(c.limits, d, t, h)) {
         if (std::isnan(l->forecast_hs))
           text = "-";
         else
-          text = (std::isnan(l->first_fail) ? ">=" : "") + number(l->forecast_hs, "%.2f") + " (" +
-                 number(l->alpha, "%.2f") + ")";
+          text = (std::isnan(l->first_fail) ? ">=" : "") + format_number(l->forecast_hs, "%.2f") + " (" +
+                 format_number(l->alpha, "%.2f") + ")";
       }
       out << right(text, 15);
     }
@@ -114,7 +109,7 @@ void print_windows_by_month(const TableContext& c, std::int64_t designs, std::os
   static const char* const names[] = {"all", "Jan", "Feb", "Mar", "Apr", "May", "Jun",
                                       "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
   out << "\n  weather windows by month of the start (" << c.hindcast << ", "
-      << number(c.operation / 3600, "%g") << " h + " << number(c.contingency / 3600, "%g")
+      << format_number(c.operation / 3600, "%g") << " h + " << format_number(c.contingency / 3600, "%g")
       << " h contingency): per design, the start times, the share with a window, the mean and P90 wait\n"
       << "       ";
   for (std::int64_t d = 0; d < designs; ++d) {
@@ -138,9 +133,10 @@ void print_windows_by_month(const TableContext& c, std::int64_t designs, std::os
         continue;
       }
       any = true;
-      line += right(std::to_string(w->starts), 8) + right(number(100 * w->share_with_window, "%.1f"), 10) +
-              right(std::isnan(w->mean_wait) ? "-" : number(w->mean_wait / 3600, "%.1f"), 8) +
-              right(std::isnan(w->p90_wait) ? "-" : number(w->p90_wait / 3600, "%.1f"), 8);
+      line += right(std::to_string(w->starts), 8) +
+              right(format_number(100 * w->share_with_window, "%.1f"), 10) +
+              right(std::isnan(w->mean_wait) ? "-" : format_number(w->mean_wait / 3600, "%.1f"), 8) +
+              right(std::isnan(w->p90_wait) ? "-" : format_number(w->p90_wait / 3600, "%.1f"), 8);
     }
     if (any) out << line << "\n";
   }
@@ -184,10 +180,10 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
   const std::int64_t designs = g.int_attribute("designs");
   const auto design_values = g.open_row_matrix("design_values");
   out << "envelope \"" << g.string_attribute("name") << "\" (" << results.string() << "): limiting Hs [m] at "
-      << number(100 * g.double_attribute("confidence"), "%g") << " % confidence, Hs "
-      << number(c.hs_min, "%g") << " to " << number(c.hs_max, "%g") << " m in steps of "
-      << number(g.double_attribute("hs_step"), "%g") << " m; " << g.int_attribute("runs") << " runs in "
-      << g.int_attribute("rounds") << " rounds"
+      << format_number(100 * g.double_attribute("confidence"), "%g") << " % confidence, Hs "
+      << format_number(c.hs_min, "%g") << " to " << format_number(c.hs_max, "%g") << " m in steps of "
+      << format_number(g.double_attribute("hs_step"), "%g") << " m; " << g.int_attribute("runs")
+      << " runs in " << g.int_attribute("rounds") << " rounds"
       << (g.int_attribute("complete") ? "" : " (INCOMPLETE: stopped)") << "\n";
   bool any_undecided = false, any_non_monotone = false;
   for (std::int64_t d = 0; d < designs; ++d) {
@@ -196,7 +192,7 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
       const auto v = design_values.read(static_cast<std::uint64_t>(d), 1);
       out << " (";
       for (std::size_t k = 0; k < factors.size(); ++k)
-        out << (k ? ", " : "") << factors[k] << " = " << number(v[k], "%g");
+        out << (k ? ", " : "") << factors[k] << " = " << format_number(v[k], "%g");
       out << ")";
     }
     out << "\n";
@@ -204,19 +200,20 @@ void print_envelope_table(const std::filesystem::path& results, std::ostream& ou
     if (c.alpha) print_forecast_grid(c, d, out);
     for (const auto& w : c.windows)
       if (w.design == d && w.month == 0)
-        out << "  weather windows (" << c.hindcast << ", " << number(c.operation / 3600, "%g") << " h + "
-            << number(c.contingency / 3600, "%g")
-            << " h contingency): " << number(100 * w.share_with_window, "%.1f")
-            << " % of start times have one; wait mean " << number(w.mean_wait / 3600, "%.1f") << " h, P90 "
-            << number(w.p90_wait / 3600, "%.1f") << " h" << (w.censored ? " (some starts see none)" : "")
-            << "\n";
+        out << "  weather windows (" << c.hindcast << ", " << format_number(c.operation / 3600, "%g")
+            << " h + " << format_number(c.contingency / 3600, "%g")
+            << " h contingency): " << format_number(100 * w.share_with_window, "%.1f")
+            << " % of start times have one; wait mean " << format_number(w.mean_wait / 3600, "%.1f")
+            << " h, P90 " << format_number(w.p90_wait / 3600, "%.1f") << " h"
+            << (w.censored ? " (some starts see none)" : "") << "\n";
     if (!c.workability.empty()) {
       out << "  workable at the site (scatter diagram, ";
       if (c.distribution_headings > 0)
         out << c.distribution_headings << " wave headings by their distribution";
       else
-        out << "waves heading " << number(c.workability_heading, "%.0f") << " deg";
-      out << "): " << number(100 * c.workability[static_cast<std::size_t>(d)], "%.1f") << " % of the time\n";
+        out << "waves heading " << format_number(c.workability_heading, "%.0f") << " deg";
+      out << "): " << format_number(100 * c.workability[static_cast<std::size_t>(d)], "%.1f")
+          << " % of the time\n";
     }
   }
   out << "\n  governing criterion (the one failing at the first failing Hs):\n";
@@ -242,7 +239,7 @@ void write_envelope_csv(const std::filesystem::path& results, std::ostream& out)
       g.has_attribute("factors") ? g.strings_attribute("factors") : std::vector<std::string>{};
   const auto limits = g.open_row_table("limits", limit_type()).read_all();
   const auto design_values = g.open_row_matrix("design_values");
-  const auto csv = [](double x) { return std::isfinite(x) ? number(x, "%.10g") : std::string(); };
+  const auto csv = [](double x) { return std::isfinite(x) ? format_number(x, "%.10g") : std::string(); };
   out << "cell,design";
   for (const auto& f : factors)
     out << "," << f;

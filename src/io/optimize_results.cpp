@@ -10,6 +10,7 @@
 #include "seacable/io/hdf5/group.hpp"
 #include "seacable/io/results_file.hpp"
 #include "seacable/io/study_results.hpp"
+#include "seacable/io/text_format.hpp"
 
 namespace seacable::io {
 namespace {
@@ -81,12 +82,6 @@ void write_evaluations(hdf5::Group& g, const std::string& name, const std::vecto
   g.write_table(name, evaluation_type(), std::span<const EvaluationRow>(rows));
   g.write_dataset(name + "_x", x, {list.size(), variables});
   if (constraints > 0) g.write_dataset(name + "_constraints", c, {list.size(), constraints});
-}
-
-std::string number(double x, const char* spec = "%.6g") {
-  char text[48];
-  std::snprintf(text, sizeof text, spec, x);
-  return text;
 }
 
 }  // namespace
@@ -213,19 +208,19 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
   const auto row = [&](const StartRow& st, std::int64_t h, std::int64_t v, const char* which) {
     if (h < 0) return;
     const auto& e = history[static_cast<std::size_t>(h)];
-    std::string line = number(static_cast<double>(st.start), "  %5.0f") +
-                       number(static_cast<double>(st.design), " %6.0f") + "  " + which;
+    std::string line = format_number(static_cast<double>(st.start), "  %5.0f") +
+                       format_number(static_cast<double>(st.design), " %6.0f") + "  " + which;
     for (double x : hx.read(static_cast<std::uint64_t>(h), 1))
-      line += "  " + number(x, "%.6g");
-    line += "  " + number(e.objective, "%14.6g");
-    line += "  " + (v >= 0 ? number(validation[static_cast<std::size_t>(v)].objective, "%21.6g")
+      line += "  " + format_number(x, "%.6g");
+    line += "  " + format_number(e.objective, "%14.6g");
+    line += "  " + (v >= 0 ? format_number(validation[static_cast<std::size_t>(v)].objective, "%21.6g")
                            : std::string(21, '-'));
     if (constrained) {
       const auto hc = g.open_row_matrix("history_constraints").read(static_cast<std::uint64_t>(h), 1);
       std::vector<double> vc(hc.size(), NAN);
       if (v >= 0) vc = g.open_row_matrix("validation_constraints").read(static_cast<std::uint64_t>(v), 1);
       for (std::size_t k = 0; k < hc.size(); ++k)
-        line += "  " + number(hc[k], "%.4g") + " " + number(vc[k], "%.4g");
+        line += "  " + format_number(hc[k], "%.4g") + " " + format_number(vc[k], "%.4g");
     }
     line += e.feasible ? "  yes" : e.failed ? "  FAILED" : "  no";
     out << line << "\n";
@@ -241,7 +236,7 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
       if (dr.best < 0) continue;
       const auto& e = history[static_cast<std::size_t>(dr.best)];
       out << "  best of " << design_text(dr.design) << ": evaluation " << dr.best << ", objective "
-          << number(e.objective) << (e.feasible ? "" : " (INFEASIBLE)") << "\n";
+          << format_number(e.objective) << (e.feasible ? "" : " (INFEASIBLE)") << "\n";
     }
   }
   if (best >= 0) {
@@ -250,8 +245,8 @@ void print_optimization_table(const std::filesystem::path& results, std::ostream
         << "):";
     const auto x = hx.read(static_cast<std::uint64_t>(best), 1);
     for (std::size_t i = 0; i < paths.size(); ++i)
-      out << " " << paths[i] << " = " << number(x[i]);
-    out << "; objective " << number(e.objective) << (e.feasible ? "" : " (INFEASIBLE)") << "\n";
+      out << " " << paths[i] << " = " << format_number(x[i]);
+    out << "; objective " << format_number(e.objective) << (e.feasible ? "" : " (INFEASIBLE)") << "\n";
   }
   out << "  fit: the realisations the optimiser saw (common random numbers); validation: fresh ones\n";
 }
