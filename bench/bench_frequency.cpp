@@ -6,6 +6,7 @@
 //   build/bench/bench_frequency [--realisations N]      (default 4)
 //   build/bench/bench_frequency --large-amplitude      also (3) seed 001's Fig. 12, frequency against time
 //   domain at 1 m and 10 m of fairlead motion (24 time-domain runs)
+//   build/bench/bench_frequency --profile-runs N       only N study evaluations of the lift (for perf)
 // Prints tables. Asserts nothing.
 #include <algorithm>
 #include <chrono>
@@ -217,12 +218,27 @@ void cost(int realisations) {
       "sigma and mean maximum)\n");
 }
 
+/// Only `runs` study evaluations of the lift, nothing else: a loop for a profiler (perf record).
+void profile_runs(int runs) {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  const double wall =
+      timed(runs, [&] { (void)frequency::evaluate_frequency_run(input.model, file.parent_path()); });
+  std::printf("evaluate_frequency_run on studies/lift_in_waves.toml: %.4g ms per run (%d runs)\n", 1e3 * wall,
+              runs);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int realisations = 4;
-  for (int i = 1; i + 1 < argc; ++i)
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--realisations") == 0) realisations = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--profile-runs") == 0) {
+      profile_runs(std::atoi(argv[i + 1]));
+      return 0;
+    }
+  }
   buoy_study();
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--large-amplitude") == 0) large_amplitude();

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "seacable/frequency/drag_linearisation.hpp"
-#include "seacable/vessel/rao_table.hpp"
+#include "seacable/vessel/vessel_from_model.hpp"
 #include "seacable/waves/random_sea.hpp"
 
 namespace seacable::frequency {
@@ -29,10 +29,8 @@ std::vector<double> weights(const std::vector<double>& x) {
 PointTransfer vessel_point_transfer(const model::Model& model, const std::filesystem::path& base_directory,
                                     double wave_heading) {
   const model::Vessel& v = *model.vessel;
-  std::filesystem::path file = v.rao_file;
-  if (file.is_relative()) file = base_directory / file;
-  const auto rao = std::make_shared<vessel::RaoTable>(
-      vessel::read_rao_csv(file, v.rao_phase, v.rao_heading, v.rao_rotation_unit));
+  // The time domain's cache: parsing the CSV per run was a third of a study's frequency-domain run.
+  const auto rao = vessel::vessel_rao_table(v, base_directory);
   const double heading = v.heading;
   const Eigen::Vector3d offset = v.point_offset;
   return [rao, heading, offset, wave_heading](double omega) {

@@ -36,6 +36,12 @@ std::shared_ptr<const RaoTable> cached_rao(const std::filesystem::path& file, co
 
 }  // namespace
 
+std::shared_ptr<const RaoTable> vessel_rao_table(const model::Vessel& vessel,
+                                                 const std::filesystem::path& base_directory) {
+  const std::filesystem::path file(vessel.rao_file);
+  return cached_rao(file.is_absolute() ? file : base_directory / file, vessel);
+}
+
 std::shared_ptr<const PointMotion> make_vessel_motion(const model::Vessel& vessel,
                                                       const std::filesystem::path& base_directory,
                                                       const waves::WaveComponents& sea,
@@ -48,7 +54,7 @@ std::shared_ptr<const PointMotion> make_vessel_motion(const model::Vessel& vesse
   if (!vessel.motion_file.empty())
     return std::make_shared<SampledPointMotion>(read_motion_csv(resolve(vessel.motion_file), point_position));
   if (vessel.rao_file.empty()) throw std::invalid_argument("vessel: a rao_file or a motion_file is needed");
-  const auto table = cached_rao(resolve(vessel.rao_file), vessel);
+  const auto table = vessel_rao_table(vessel, base_directory);
   const RaoTable& rao = *table;
   const ShipPlacement placement{vessel.position, vessel.heading};
   if (sea.components.size() <= 1)  // still water or a regular wave: exact and cheap at any time

@@ -8,6 +8,7 @@
 
 #include "seacable/model/sea.hpp"
 #include "seacable/vessel/point_motion.hpp"
+#include "seacable/vessel/rao_table.hpp"
 #include "seacable/waves/wave_components.hpp"
 
 namespace seacable::vessel {
@@ -22,5 +23,12 @@ namespace seacable::vessel {
     const model::Vessel& vessel, const std::filesystem::path& base_directory,
     const waves::WaveComponents& sea, const Eigen::Vector3d& point_position, double duration,
     std::optional<double> dt = std::nullopt);
+
+/// The vessel's RAO table (vessel.rao_file, relative names from `base_directory`), read once per process
+/// and shared read-only by every run and thread: keyed by the absolute file name, the conventions it is read
+/// with and its modification time (an edited file is read anew). Throws std::runtime_error for an
+/// unreadable file.
+[[nodiscard]] std::shared_ptr<const RaoTable> vessel_rao_table(const model::Vessel& vessel,
+                                                               const std::filesystem::path& base_directory);
 
 }  // namespace seacable::vessel
