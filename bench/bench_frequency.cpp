@@ -9,6 +9,7 @@
 //   build/bench/bench_frequency --profile-runs N       only N study evaluations of the lift (for perf)
 // Prints tables. Asserts nothing.
 #include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -168,7 +169,8 @@ void cost(int realisations) {
   frequency::PointTransfer transfer;
   const double rao_time =
       timed(repeats, [&] { transfer = frequency::vessel_point_transfer(m, file.parent_path(), heading); });
-  const double band_time = timed(repeats, [&] { (void)waves::energy_band(*spectrum, 1e-4); });
+  const double band_time =
+      timed(repeats, [&] { (void)frequency::excitation_band(*spectrum, transfer, 1e-4); });
   frequency::LinearModel lm;
   const double linearise_time = timed(repeats, [&] { lm = frequency::linearise(m); });
   frequency::HarmonicSolver solver(lm);
@@ -196,7 +198,7 @@ void cost(int realisations) {
   std::printf("\nOne sea state of studies/lift_in_waves.toml (Hs 2.5 m, Tp 9 s; %zu frequencies)\n",
               fd.omega.size());
   std::printf(
-      "phases: RAO file %.3g ms, statics and linearisation %.3g ms, the spectrum's energy band %.3g ms, one "
+      "phases: RAO table %.3g ms, statics and linearisation %.3g ms, the excitation's band %.3g ms, one "
       "complex solve %.3g us\n",
       1e3 * rao_time, 1e3 * linearise_time, 1e3 * band_time, 1e6 * solve_time);
   std::printf("%-58s %10s %9s %9s %9s %8s %8s\n", "", "wall s", "speed-up", "sigma kN", "MPM kN", "sigma %",
@@ -209,13 +211,132 @@ void cost(int realisations) {
   row("FD: linearisation + " + std::to_string(fd.omega.size()) + " frequencies x " +
           std::to_string(fd.iterations + 1) + " drag passes",
       linearise_time + spectral_time, fd);
-  row("FD as a study runs it (evaluate_frequency_run: + RAO file)", run_time, fd);
+  row("FD as a study runs it (evaluate_frequency_run)", run_time, fd);
   std::printf("%-58s %10.4g %9s %9.4g %9.4g\n",
               ("time domain, mean of " + std::to_string(realisations) + " x 600 s").c_str(), td_time, "1",
               sigma / 1e3, max_mean / 1e3);
   std::printf(
       "(speed-up: the time-domain run's wall over the row's; errors against the time domain's mean "
       "sigma and mean maximum)\n");
+}
+
+/// Composite Gauss-Legendre of `per_panel` points on the panels between `edges`.
+template <int N>
+void gauss_panels(const std::vector<double>& edges, std::vector<double>& x, std::vector<double>& w) {
+  using rule = boost::math::quadrature::gauss<double, N>;
+  x.clear();
+  w.clear();
+  for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
+    const double c = 0.5 * (edges[p] + edges[p + 1]), h = 0.5 * (edges[p + 1] - edges[p]);
+    std::vector<std::pair<double, double>> pts;
+    for (std::size_t k = 0; k < rule::abscissa().size(); ++k) {
+      const double a = rule::abscissa()[k], wk = rule::weights()[k];
+      pts.emplace_back(c - h * a, h * wk);
+      if (a != 0.0) pts.emplace_back(c + h * a, h * wk);
+    }
+    std::sort(pts.begin(), pts.end());
+    for (const auto& [a, b] : pts)
+      x.push_back(a), w.push_back(b);
+  }
+}
+
+/// Sigma of the lift's top tension on several frequency grids against a converged uniform reference.
+void grid_study() {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  const model::Model& m = input.model;
+  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  const auto lm = frequency::linearise(m);
+  frequency::HarmonicSolver solver(lm);
+  const int tip = point_index(m, m.vessel->point);
+  const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+  const auto run = [&](const std::vector<double>& x, const std::vector<double>& w) {
+    return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x, .weights = w});
+  };
+  std::vector<double> fine;  // the converged reference: 512 points over the wave spectrum's whole band
+  for (int k = 0; k < 512; ++k)
+    fine.push_back(lo + (hi - lo) * k / 511.0);
+  const auto ref = frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine});
+  if (std::getenv("DUMP_SPECTRUM"))
+    for (std::size_t k = 0; k < ref.omega.size(); k += 4)
+      std::printf("%.4f %.6g %.6g\n", ref.omega[k], ref.top_tension_spectrum[k], ref.wave_spectrum[k]);
+  std::printf("band %.4f-%.4f rad/s; reference sigma %.2f N (512 uniform), passes %d\n", lo, hi,
+              ref.top_tension.sigma, ref.iterations + 1);
+  const auto report = [&](const char* label, const std::vector<double>& x, const std::vector<double>& w) {
+    const auto r = run(x, w);
+    std::printf("%-34s n %3zu passes %d sigma %+8.3f %% tz %+8.3f %% heave %+8.3f %%\n", label, x.size(),
+                r.iterations + 1, 100 * (r.top_tension.sigma / ref.top_tension.sigma - 1),
+                100 * (r.top_tension.tz / ref.top_tension.tz - 1),
+                100 * (r.payload_sigma.z() / ref.payload_sigma.z() - 1));
+  };
+  if (std::getenv("ALL"))
+    for (const int n : {16, 24, 32, 48, 64, 128}) {
+      std::vector<double> x;
+      for (int k = 0; k < n; ++k)
+        x.push_back(lo + (hi - lo) * k / (n - 1));
+      report("uniform trapezoid", x, {});
+      std::vector<double> lx;
+      for (int k = 0; k < n; ++k)
+        lx.push_back(lo * std::pow(hi / lo, double(k) / (n - 1)));
+      report("log-uniform trapezoid", lx, {});
+    }
+  for (const int n : {24, 32, 40, 48, 64})
+    report(("default grid, " + std::to_string(n)).c_str(),
+           frequency::spectral_response(solver, tip, *spectrum, transfer, {.frequencies = n}).omega, {});
+  // The band of the excitation: the crane tip's displacement spectrum below, its acceleration's above.
+  std::vector<double> pre, disp, acc;
+  for (int k = 0; k <= 256; ++k) {
+    const double wk = lo + (hi - lo) * k / 256.0;
+    const double e = transfer(wk).squaredNorm() * spectrum->density(wk);
+    pre.push_back(wk), disp.push_back(e), acc.push_back(wk * wk * wk * wk * e);
+  }
+  const auto quantile = [&](const std::vector<double>& f, double q) {
+    std::vector<double> c(f.size(), 0.0);
+    for (std::size_t k = 1; k < f.size(); ++k)
+      c[k] = c[k - 1] + 0.5 * (f[k] + f[k - 1]) * (pre[k] - pre[k - 1]);
+    const double t = q * c.back();
+    for (std::size_t k = 1; k < f.size(); ++k)
+      if (c[k] >= t) return pre[k - 1] + (pre[k] - pre[k - 1]) * (t - c[k - 1]) / (c[k] - c[k - 1]);
+    return pre.back();
+  };
+  for (const double tail : {1e-4, 1e-5, 1e-6}) {
+    const double tlo = quantile(disp, tail), thi = quantile(acc, 1.0 - tail);
+    std::printf("tip band (tail %g) %.4f-%.4f\n", tail, tlo, thi);
+    for (const int n : {16, 24, 32, 40, 48}) {
+      std::vector<double> x;
+      for (int k = 0; k < n; ++k)
+        x.push_back(tlo + (thi - tlo) * k / (n - 1));
+      report("tip band uniform trapezoid", x, {});
+    }
+    for (const int panels : {2, 3, 4, 5, 6}) {
+      std::vector<double> e, le;
+      for (int p = 0; p <= panels; ++p) {
+        e.push_back(tlo + (thi - tlo) * p / panels);
+        le.push_back(tlo * std::pow(thi / tlo, double(p) / panels));
+      }
+      std::vector<double> x, w;
+      gauss_panels<8>(e, x, w);
+      report("tip band GL8 uniform panels", x, w);
+      gauss_panels<8>(le, x, w);
+      report("tip band GL8 log panels", x, w);
+    }
+  }
+  if (std::getenv("ALL"))
+    for (const int panels : {2, 3, 4, 6, 8, 12}) {
+      std::vector<double> e, le;
+      for (int p = 0; p <= panels; ++p) {
+        e.push_back(lo + (hi - lo) * p / panels);
+        le.push_back(lo * std::pow(hi / lo, double(p) / panels));
+      }
+      std::vector<double> x, w;
+      gauss_panels<8>(e, x, w);
+      report("GL8 uniform panels", x, w);
+      gauss_panels<8>(le, x, w);
+      report("GL8 log panels", x, w);
+      gauss_panels<4>(le, x, w);
+      report("GL4 log panels", x, w);
+    }
 }
 
 /// Only `runs` study evaluations of the lift, nothing else: a loop for a profiler (perf record).
@@ -232,10 +353,14 @@ void profile_runs(int runs) {
 
 int main(int argc, char** argv) {
   int realisations = 4;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (std::strcmp(argv[i], "--realisations") == 0) realisations = std::atoi(argv[i + 1]);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--realisations") == 0 && i + 1 < argc) realisations = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--grid-study") == 0) {
+      grid_study();
+      return 0;
+    }
     if (std::strcmp(argv[i], "--profile-runs") == 0) {
-      profile_runs(std::atoi(argv[i + 1]));
+      profile_runs(i + 1 < argc ? std::atoi(argv[i + 1]) : 100);
       return 0;
     }
   }

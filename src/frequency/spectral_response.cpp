@@ -24,7 +24,40 @@ std::vector<double> weights(const std::vector<double>& x) {
   return w;
 }
 
+/// The share of the excitation's energy left out below and above the automatic grid.
+constexpr double band_tail = 1e-4;
+
+/// Where along an ascending grid x the trapezoidal cumulative integral of f reaches `share` of its total.
+double cumulative_quantile(const std::vector<double>& x, const std::vector<double>& f, double share) {
+  std::vector<double> c(x.size(), 0.0);
+  for (std::size_t k = 1; k < x.size(); ++k)
+    c[k] = c[k - 1] + 0.5 * (f[k] + f[k - 1]) * (x[k] - x[k - 1]);
+  const double target = share * c.back();
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (c[k] >= target && c[k] > c[k - 1])
+      return x[k - 1] + (x[k] - x[k - 1]) * (target - c[k - 1]) / (c[k] - c[k - 1]);
+  return x.back();
+}
+
 }  // namespace
+
+std::pair<double, double> excitation_band(const waves::Spectrum& spectrum, const PointTransfer& transfer,
+                                          double tail) {
+  const auto closed = spectrum.band_in_closed_form(tail);
+  const auto [lo, hi] = closed ? *closed : waves::energy_band(spectrum, tail);
+  constexpr int n = 129;
+  std::vector<double> x(n), displacement(n), acceleration(n);
+  for (int k = 0; k < n; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    x[u] = lo + (hi - lo) * k / (n - 1);
+    displacement[u] = transfer(x[u]).squaredNorm() * spectrum.density(x[u]);
+    acceleration[u] = x[u] * x[u] * x[u] * x[u] * displacement[u];
+  }
+  const double low = cumulative_quantile(x, displacement, tail);
+  const double high = cumulative_quantile(x, acceleration, 1.0 - tail);
+  if (!(high > low)) return {lo, hi};
+  return {low, high};
+}
 
 PointTransfer vessel_point_transfer(const model::Model& model, const std::filesystem::path& base_directory,
                                     double wave_heading) {
@@ -47,7 +80,11 @@ PointTransfer vessel_point_transfer(const model::Model& model, const std::filesy
 
 ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& s,
                                        double mean, double duration) {
-  const auto w = weights(omega);
+  return response_statistics(omega, weights(omega), s, mean, duration);
+}
+
+ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& w,
+                                       const std::vector<double>& s, double mean, double duration) {
   double m0 = 0.0, m2 = 0.0;
   for (std::size_t k = 0; k < omega.size(); ++k) {
     m0 += w[k] * s[k];
@@ -69,13 +106,13 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   SpectralResponse out;
   out.omega = options.omega;
   if (out.omega.empty()) {
-    const auto [lo, hi] = waves::energy_band(spectrum, 1e-4);
+    const auto [lo, hi] = excitation_band(spectrum, transfer, band_tail);
     const int n = std::max(options.frequencies, 8);
     for (int k = 0; k < n; ++k)
       out.omega.push_back(lo + (hi - lo) * k / (n - 1));
   }
   const std::size_t nw = out.omega.size();
-  const auto w = weights(out.omega);
+  const auto w = options.weights.size() == nw ? options.weights : weights(out.omega);
   out.wave_spectrum.resize(nw);
   std::vector<PointExcitation> excitation(nw);
   for (std::size_t k = 0; k < nw; ++k) {
@@ -147,7 +184,7 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   out.payload_acceleration_sigma = acceleration_variance.cwiseSqrt();
   // The static top tension as the time domain measures it: the load cell of end B of the first line.
   const double static_top = static_end_tension(lm, 0, true);
-  out.top_tension = response_statistics(out.omega, out.top_tension_spectrum, static_top, options.duration);
+  out.top_tension = response_statistics(out.omega, w, out.top_tension_spectrum, static_top, options.duration);
   out.tension_mean = lm.statics.tension;
   out.tension_sigma = variance.cwiseSqrt();
   for (Eigen::Index s = 0; s < segments; ++s)

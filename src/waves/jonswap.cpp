@@ -65,6 +65,25 @@ double Jonswap::density(double omega) const {
   return pm * std::pow(gamma_, std::exp(-0.5 * d * d));
 }
 
+std::optional<std::pair<double, double>> Jonswap::band_in_closed_form(double tail_fraction) const {
+  // Energy below omega of the PM part: E exp(-1.25 x^-4), E = A_g Hs^2 / 16 (its integral to infinity).
+  const double e = normalisation_ / (5.0 * std::pow(omega_p_, 4));
+  const double m0 = gamma_ == 1.0 ? e : spectral_moment(*this, 0);
+  const double share = tail_fraction * m0 / e;
+  if (!(share > 0.0 && share < 0.5)) return std::nullopt;
+  const double x_low = std::pow(-1.25 / std::log(share), 0.25);
+  const double x_high = std::pow(-1.25 / std::log1p(-share), 0.25);
+  // The peak factor g^exp(-d^2 / 2) must be 1 over each tail; it falls monotonically away from the peak, so
+  // its excess at the edge bounds the tail energy's relative error, and the edge moves by less than a
+  // tenth of that (the log of the tail energy changes by 5 x^-5 per unit x at the low edge, more above).
+  const auto excess = [this](double x) {
+    const double d = (x - 1.0) / (x <= 1.0 ? 0.07 : 0.09);
+    return std::exp(-0.5 * d * d) * std::log(gamma_);
+  };
+  if (excess(x_low) > 1e-5 || excess(x_high) > 1e-5) return std::nullopt;
+  return std::pair{x_low * omega_p_, x_high * omega_p_};
+}
+
 Jonswap pierson_moskowitz(double hs, double period, PeriodKind kind) {
   switch (kind) {
     case PeriodKind::tp:

@@ -7,6 +7,8 @@
 #include "seacable/frequency/spectral_response.hpp"
 #include "seacable/io/load_model.hpp"
 #include "seacable/study/run_case.hpp"
+#include "seacable/waves/jonswap.hpp"
+#include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/sea_from_model.hpp"
 
 using Catch::Matchers::WithinRel;
@@ -50,4 +52,54 @@ TEST_CASE("irregular sea: the top tension's sigma against the mean over time-dom
   // finite rotations (sigma 0.273 against 0.282 m), and the wave kinematics on the wire in the splash zone
   // are left out. 8 % holds it with a margin of 2, inside the issue's 10 %.
   CHECK_THAT(fd.top_tension.sigma, WithinRel(sigma, 0.08));
+}
+
+TEST_CASE("irregular sea: the automatic frequency grid against a converged one", "[frequency]") {
+  // studies/lift_in_waves.toml. The reference: 512 frequencies over the whole wave band (0.42-7.4 rad/s),
+  // where 128 already agree to 5e-5; the automatic grid: 40 over the crane tip's band (0.42-1.68 rad/s).
+  // Measured -0.041 % in sigma and +0.036 % in Tz; held at 0.1 % (a margin of 2.5).
+  const std::filesystem::path file =
+      std::filesystem::path(SEACABLE_SOURCE_DIR) / "studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  const model::Model& m = input.model;
+  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+  const auto lm = frequency::linearise(m);
+  frequency::HarmonicSolver solver(lm);
+  int tip = -1;
+  for (std::size_t p = 0; p < m.points.size(); ++p)
+    if (m.points[p].name == m.vessel->point) tip = static_cast<int>(p);
+  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+  std::vector<double> fine;
+  for (int k = 0; k < 512; ++k)
+    fine.push_back(lo + (hi - lo) * k / 511.0);
+  const auto reference = frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine});
+  const auto automatic = frequency::spectral_response(solver, tip, *spectrum, transfer);
+  REQUIRE(reference.converged);
+  REQUIRE(automatic.converged);
+  CHECK(automatic.omega.size() == 40);
+  CHECK_THAT(automatic.top_tension.sigma, WithinRel(reference.top_tension.sigma, 1e-3));
+  CHECK_THAT(automatic.top_tension.tz, WithinRel(reference.top_tension.tz, 1e-3));
+  CHECK_THAT(automatic.payload_sigma.z(), WithinRel(reference.payload_sigma.z(), 1e-3));
+}
+
+TEST_CASE("the excitation band is where the point moves", "[frequency]") {
+  // A point that moves 1 m per metre of wave between 0.6 and 1.0 rad/s only, in a PM sea of Tp 9 s (band
+  // 0.42-7.4 rad/s, 129 points 0.054 rad/s apart): the band lies within a point spacing of [0.6, 1.0].
+  const auto spectrum = waves::pierson_moskowitz(2.5, 9.0);
+  const frequency::PointTransfer box = [](double omega) {
+    return Eigen::Vector3cd(0.0, 0.0, omega >= 0.6 && omega <= 1.0 ? 1.0 : 0.0);
+  };
+  const auto [lo, hi] = frequency::excitation_band(spectrum, box, 1e-4);
+  const double spacing = (7.3818 - 0.4237) / 128.0;
+  CHECK(lo > 0.6 - spacing);
+  CHECK(lo < 0.6 + spacing);
+  CHECK(hi > 1.0 - spacing);
+  CHECK(hi < 1.0 + spacing);
+  // No motion at all: the wave band.
+  const frequency::PointTransfer still = [](double) { return Eigen::Vector3cd::Zero().eval(); };
+  const auto band = frequency::excitation_band(spectrum, still, 1e-4);
+  const auto wave = waves::energy_band(spectrum, 1e-4);
+  CHECK_THAT(band.first, WithinRel(wave.first, 1e-6));
+  CHECK_THAT(band.second, WithinRel(wave.second, 1e-6));
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "seacable/waves/jonswap.hpp"
+#include "seacable/waves/random_sea.hpp"
 #include "seacable/waves/tabulated_spectrum.hpp"
 #include "seacable/waves/torsethaugen.hpp"
 
@@ -112,4 +113,30 @@ TEST_CASE("a tabulated spectrum interpolates linearly and integrates exactly", "
   // Trapezoids: 0.2 * 1 + 0.4 * 1.5 + 0.5 * 0.5 = 1.05.
   CHECK_THAT(spectral_moment(s, 0), WithinRel(1.05, 1e-12));
   CHECK_THROWS(TabulatedSpectrum({{0.4, 1.0}, {0.4, 2.0}}));
+}
+
+TEST_CASE("JONSWAP's energy band in closed form equals the band found by quadrature and bisection",
+          "[waves][spectrum]") {
+  // The reference: energy_band's bisection to 1e-7 of the frequency on adaptive integrals (1e-10); the
+  // closed form leaves out the peak factor in the tails, within 1e-5 of 1 there, which moves an edge by
+  // under 1e-6 (jonswap.cpp). Checked at 1e-6.
+  const double gamma = GENERATE(1.0, 2.0, 3.3, 5.0);
+  const double tail = GENERATE(1e-4, 1e-5, 1e-6);  // 1e-4: the frequency domain's
+  const Jonswap s(2.5, 9.0, gamma);
+  const auto closed = s.band_in_closed_form(tail);
+  INFO("gamma = " << gamma << ", tail = " << tail);
+  REQUIRE(closed);
+  const auto [lo, hi] = energy_band(s, tail);
+  CHECK_THAT(closed->first, WithinRel(lo, 1e-6));
+  CHECK_THAT(closed->second, WithinRel(hi, 1e-6));
+}
+
+TEST_CASE("JONSWAP gives no closed-form band where its tails reach into the peak", "[waves][spectrum]") {
+  // 30 % of m0 below the low edge: the peak factor (gamma 5) is far from 1 there.
+  CHECK_FALSE(Jonswap(2.5, 9.0, 5.0).band_in_closed_form(0.3));
+  // A plain PM spectrum has no peak factor: its band is closed form for any share below one half.
+  const auto pm = Jonswap(2.5, 9.0, 1.0);
+  const auto [lo, hi] = energy_band(pm, 0.3);
+  CHECK_THAT(pm.band_in_closed_form(0.3)->first, WithinRel(lo, 1e-6));
+  CHECK_THAT(pm.band_in_closed_form(0.3)->second, WithinRel(hi, 1e-6));
 }

@@ -26,14 +26,30 @@ using PointTransfer = std::function<Eigen::Vector3cd(double omega)>;
                                                   double wave_heading);
 
 struct SpectralOptions {
-  std::vector<double> omega{};  ///< rad/s ascending; empty: `frequencies` points over the spectrum's band
-  /// -: points of the automatic grid, uniform over the band that leaves 1e-4 of m0 in each tail
-  int frequencies = 64;
+  std::vector<double> omega{};  ///< rad/s ascending; empty: `frequencies` points over the excitation band
+  /// rad/s: quadrature weights of `omega` (its size); empty: the trapezoidal rule on `omega`
+  std::vector<double> weights{};
+  /// -: points of the automatic grid, uniform over the band of the excited point's motion that leaves 1e-4
+  /// of its displacement variance below and of its acceleration variance above. 40 put sigma of the top
+  /// tension on studies/lift_in_waves.toml within 0.04 % of a converged grid (bench_frequency
+  /// --grid-study); the trapezoid's error wanders with the kinks of a linearly interpolated RAO table, so
+  /// the spacing should not exceed the table's (0.05 rad/s there: 0.032).
+  int frequencies = 40;
   double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
   /// The stochastic fixed point converges without relaxation (the RMS velocity falls smoothly as the
   /// damping grows); 1e-3 of the damping changes sigma by less than 1e-4.
   DragIteration iteration{.tolerance = 1e-3, .max_iterations = 200, .relaxation = 1.0};
 };
+
+/// The band of the excited point's motion [rad/s]: from where its displacement spectrum |X|^2 S leaves
+/// `tail` of its variance below, to where its acceleration spectrum w^4 |X|^2 S leaves `tail` above (a
+/// line's tension follows its top's acceleration at high frequency, its displacement at low), found on 129
+/// points over the wave spectrum's own band (Spectrum::band_in_closed_form, else waves::energy_band). A
+/// vessel filters the short waves out: on studies/lift_in_waves.toml the wave band is 0.42-7.4 rad/s, the
+/// crane tip's 0.42-1.68, where the response is (its spectrum is below 1e-7 of its peak above 2.2 rad/s).
+/// Without motion: the wave band.
+[[nodiscard]] std::pair<double, double> excitation_band(const waves::Spectrum& spectrum,
+                                                        const PointTransfer& transfer, double tail);
 
 /// Statistics of one Gaussian response about its static value.
 struct ResponseStatistics {
@@ -68,6 +84,11 @@ struct SpectralResponse {
 
 /// Statistics of a response spectrum s on the grid omega (trapezoidal moments).
 [[nodiscard]] ResponseStatistics response_statistics(const std::vector<double>& omega,
+                                                     const std::vector<double>& s, double mean,
+                                                     double duration);
+/// The same with quadrature weights w [rad/s] of the grid.
+[[nodiscard]] ResponseStatistics response_statistics(const std::vector<double>& omega,
+                                                     const std::vector<double>& w,
                                                      const std::vector<double>& s, double mean,
                                                      double duration);
 

@@ -43,6 +43,10 @@ class Jonswap final : public Spectrum {
 
   [[nodiscard]] double density(double omega) const override;
   [[nodiscard]] std::vector<double> features() const override { return {omega_p_}; }
+  /// The tails are Pierson-Moskowitz's (the peak factor g^r is within 1e-5 of 1 there, checked; none
+  /// otherwise), whose energy below omega is A_g Hs^2 / 16 exp(-5/4 (omega_p / omega)^4).
+  [[nodiscard]] std::optional<std::pair<double, double>> band_in_closed_form(
+      double tail_fraction) const override;
   [[nodiscard]] double hs() const { return hs_; }
   [[nodiscard]] double tp() const { return tp_; }
   [[nodiscard]] double gamma() const { return gamma_; }

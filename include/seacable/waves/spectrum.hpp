@@ -2,6 +2,8 @@
 // The one-sided wave elevation spectrum S(omega) and what is computed from any spectrum: moments and periods.
 #pragma once
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace seacable::waves {
@@ -16,6 +18,12 @@ class Spectrum {
   /// Frequencies where the density changes character (peaks, table nodes) [rad/s], ascending. Quadrature
   /// splits its intervals there, so that a narrow peak is never stepped over.
   [[nodiscard]] virtual std::vector<double> features() const = 0;
+  /// energy_band (random_sea.hpp) where the spectrum knows its cumulative energy in its tails in closed
+  /// form [rad/s]; none otherwise.
+  [[nodiscard]] virtual std::optional<std::pair<double, double>> band_in_closed_form(
+      double /*tail_fraction*/) const {
+    return std::nullopt;
+  }
 };
 
 /// m_n = integral of omega^n S(omega) over (0, inf) [m^2 (rad/s)^n], by adaptive Gauss-Kronrod quadrature
