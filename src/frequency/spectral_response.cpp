@@ -126,19 +126,42 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     if (node.point >= 0 && node.body_mass > heaviest) heaviest = node.body_mass, out.payload_node = i;
   }
 
-  // First guess of each drag term's RMS relative velocity: the excited point's RMS velocity.
-  double point_velocity = 0.0;
-  for (std::size_t k = 0; k < nw; ++k)
-    point_velocity +=
-        w[k] * out.omega[k] * out.omega[k] * excitation[k].amplitude.squaredNorm() * out.wave_spectrum[k];
+  // First guess of each drag term's RMS relative velocity: the excited point's RMS velocity along the
+  // term's direction (the line moving with its top).
+  Eigen::Matrix3d point_velocity = Eigen::Matrix3d::Zero();  // covariance
+  for (std::size_t k = 0; k < nw; ++k) {
+    const Eigen::Vector3cd& x = excitation[k].amplitude;
+    point_velocity += (w[k] * out.omega[k] * out.omega[k] * out.wave_spectrum[k]) * (x * x.adjoint()).real();
+  }
   std::vector<double> c(lm.drag.size());
-  for (std::size_t j = 0; j < c.size(); ++j)
-    c[j] = lm.drag[j].coefficient * stochastic_drag_damping(lm.drag[j].current, std::sqrt(point_velocity));
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    const Eigen::Vector3d& e = lm.drag[j].direction;
+    c[j] = lm.drag[j].coefficient *
+           stochastic_drag_damping(lm.drag[j].current, std::sqrt(std::max(0.0, e.dot(point_velocity * e))));
+  }
+
+  // The first pass only sets the drag's damping for the second, from the relative velocities' variance, and
+  // every fourth frequency does for that: on studies/lift_in_waves.toml the damping it gives is within 0.19 %
+  // (of the largest term) of the converged one, 0.18 % after a first pass on the whole grid (the first guess
+  // is 33 % off), and two passes on the whole grid follow either. Those passes, and the test of
+  // convergence, take the whole grid.
+  std::vector<std::size_t> all(nw), quarter;
+  for (std::size_t k = 0; k < nw; ++k)
+    all[k] = k;
+  for (std::size_t k = 0; k < nw; k += 4)
+    quarter.push_back(k);
+  if (quarter.back() != nw - 1) quarter.push_back(nw - 1);
+  std::vector<double> quarter_omega;
+  for (const std::size_t k : quarter)
+    quarter_omega.push_back(out.omega[k]);
+  const auto quarter_weights = weights(quarter_omega);
 
   std::vector<HarmonicResponse> h(nw);
   out.converged = lm.drag.empty();
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
-    for (std::size_t k = 0; k < nw; ++k)
+    const bool on_quarter = it == 0 && nw >= 16;
+    const std::vector<std::size_t>& grid = on_quarter ? quarter : all;
+    for (const std::size_t k : grid)
       h[k] = solver.solve_linear(out.omega[k], {excitation[k]}, c);
     out.iterations = it;
     if (lm.drag.empty()) break;
@@ -147,15 +170,17 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       const DragTerm& term = lm.drag[j];
       const int node = lm.discretisation.free_nodes[static_cast<std::size_t>(term.free)];
       double variance = 0.0;  // of the relative velocity: still water apart from the current
-      for (std::size_t k = 0; k < nw; ++k)
-        variance += w[k] * out.wave_spectrum[k] *
+      for (std::size_t g = 0; g < grid.size(); ++g) {
+        const std::size_t k = grid[g];
+        variance += (on_quarter ? quarter_weights[g] : w[k]) * out.wave_spectrum[k] *
                     std::norm(out.omega[k] * term.direction.cast<Complex>().dot(h[k].node_motion.col(node)));
+      }
       const double target = term.coefficient * stochastic_drag_damping(term.current, std::sqrt(variance));
       change = std::max(change, std::abs(target - c[j]));
       scale = std::max(scale, target);
       c[j] += options.iteration.relaxation * (target - c[j]);
     }
-    if (change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
+    if (!on_quarter && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
       out.converged = true;
       break;
     }
