@@ -24,6 +24,24 @@ double half_weight(const cable::Discretisation& d, const cable::Segment& s, doub
   return 0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
 }
 
+/// Whether no matrix of the linear model couples two global axes (exact zeros off every block's diagonal
+/// and every drag term along an axis): a line straight along an axis, as a lift hanging plumb in still
+/// water, whose three directions then move independently.
+bool axes_apart(const LinearModel& lm) {
+  const auto diagonal = [](const Matrix3& m) {
+    return m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 0) == 0.0 && m(1, 2) == 0.0 && m(2, 0) == 0.0 &&
+           m(2, 1) == 0.0;
+  };
+  const auto all = [&](const std::vector<Matrix3>& blocks) {
+    return std::all_of(blocks.begin(), blocks.end(), diagonal);
+  };
+  if (!all(lm.mass) || !all(lm.stiffness.diagonal) || !all(lm.stiffness.coupling) ||
+      !all(lm.damping.diagonal) || !all(lm.damping.coupling))
+    return false;
+  return std::all_of(lm.drag.begin(), lm.drag.end(),
+                     [](const DragTerm& t) { return (t.direction.array() != 0.0).count() <= 1; });
+}
+
 }  // namespace
 
 double static_end_tension(const LinearModel& model, int line, bool end_b) {
@@ -58,7 +76,7 @@ Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b, co
 }
 
 HarmonicSolver::HarmonicSolver(const LinearModel& model)
-    : model_(model), solver_(model.free_count(), model.stiffness.edges) {
+    : model_(model), solver_(model.free_count(), model.stiffness.edges), axes_apart_(axes_apart(model)) {
   const auto n = static_cast<std::size_t>(model.free_count());
   a_.diagonal.assign(n, Matrix3c::Zero());
   a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
@@ -100,7 +118,10 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
       r.node_motion.col(pc.node) = x.amplitude;
     }
   Matrix3Xc free_motion = Eigen::Map<Matrix3Xc>(rhs.data(), 3, n);
-  solver_.solve(a_, free_motion);
+  if (axes_apart_)
+    solver_.solve_axes(a_, free_motion);
+  else
+    solver_.solve(a_, free_motion);
   for (int f = 0; f < n; ++f)
     r.node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]) = free_motion.col(f);
 

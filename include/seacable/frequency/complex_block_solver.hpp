@@ -30,6 +30,10 @@ class ComplexBlockSolver {
   /// Factorises and solves A x = rhs in place (3 x n, a column per node); throws std::runtime_error when
   /// A is singular (undamped resonance at exactly omega).
   void solve(const ComplexBlockSystem& a, Matrix3Xc& rhs);
+  /// The same for a system whose blocks are all diagonal (no entry couples two axes): three scalar
+  /// chains, a ninth of the block elimination's work. Falls back to solve() where the nodes do not form
+  /// a chain.
+  void solve_axes(const ComplexBlockSystem& a, Matrix3Xc& rhs);
   [[nodiscard]] bool is_chain() const noexcept { return chain_; }
 
  private:
@@ -41,6 +45,7 @@ class ComplexBlockSolver {
   bool banded_ = false;
   std::vector<int> edge_next_, edge_skip_;
   std::vector<Matrix3c> lower_1_, lower_2_, inverse_pivot_;
+  std::vector<Complex> axis_lower_1_, axis_lower_2_, axis_inverse_pivot_;
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<Complex>>> lu_;
   Eigen::SparseMatrix<Complex> sparse_;
 };

@@ -49,6 +49,7 @@ class HarmonicSolver {
   const LinearModel& model_;
   ComplexBlockSolver solver_;
   ComplexBlockSystem a_;
+  bool axes_apart_ = false;  ///< no block couples two axes: three scalar chains (solve_axes)
   int top_segment_ = -1;
 };
 

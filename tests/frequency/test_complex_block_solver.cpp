@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// The complex block chain solver (block and per-axis paths) against a dense LU of the same system.
+#include <Eigen/LU>
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "seacable/frequency/complex_block_solver.hpp"
+
+using namespace seacable::frequency;
+
+namespace {
+
+/// A complex symmetric, diagonally dominant chain of `n` nodes (skip edges i -> i + 2 when `banded`),
+/// with blocks that couple the axes unless `diagonal`: shaped as K - w^2 M + i w C.
+ComplexBlockSystem chain(int n, bool banded, bool diagonal, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto block = [&](double scale, bool symmetric) {
+    Matrix3c b;
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q)
+        b(p, q) = diagonal && p != q ? Complex(0.0) : scale * Complex(u(rng), u(rng));
+    if (symmetric) b = (0.5 * (b + b.transpose())).eval();
+    return b;
+  };
+  ComplexBlockSystem a;
+  for (int i = 0; i + 1 < n; ++i) {
+    a.edges.emplace_back(i, i + 1);
+    a.coupling.push_back(block(1.0, false));
+    if (banded && i + 2 < n) {
+      a.edges.emplace_back(i, i + 2);
+      a.coupling.push_back(block(0.3, false));
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    a.diagonal.push_back(block(1.0, true) + Complex(12.0, 3.0) * Matrix3c::Identity());
+  return a;
+}
+
+Eigen::MatrixXcd dense(const ComplexBlockSystem& a, int n) {
+  Eigen::MatrixXcd d = Eigen::MatrixXcd::Zero(3 * n, 3 * n);
+  for (int i = 0; i < n; ++i)
+    d.block<3, 3>(3 * i, 3 * i) = a.diagonal[static_cast<std::size_t>(i)];
+  for (std::size_t e = 0; e < a.edges.size(); ++e) {
+    const auto [i, j] = a.edges[e];
+    d.block<3, 3>(3 * i, 3 * j) = a.coupling[e];
+    d.block<3, 3>(3 * j, 3 * i) = a.coupling[e].transpose();
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("complex block chain: the block and per-axis eliminations against a dense LU", "[frequency]") {
+  const bool banded = GENERATE(false, true);
+  const bool diagonal = GENERATE(false, true);
+  constexpr int n = 40;
+  std::mt19937 rng(17);
+  const ComplexBlockSystem a = chain(n, banded, diagonal, rng);
+  Matrix3Xc rhs(3, n);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int p = 0; p < 3; ++p)
+      rhs(p, i) = Complex(u(rng), u(rng));
+  const Eigen::VectorXcd b = Eigen::Map<const Eigen::VectorXcd>(rhs.data(), 3 * n);
+  const Eigen::VectorXcd reference = dense(a, n).partialPivLu().solve(b);
+  ComplexBlockSolver solver(n, a.edges);
+  REQUIRE(solver.is_chain());
+  Matrix3Xc x = rhs;
+  if (diagonal)
+    solver.solve_axes(a, x);
+  else
+    solver.solve(a, x);
+  // Diagonally dominant (condition number about 10): both eliminations are backward stable, so the
+  // solutions agree to a few round-offs; 1e-12 of the largest component leaves a margin of 100.
+  const Eigen::VectorXcd got = Eigen::Map<const Eigen::VectorXcd>(x.data(), 3 * n);
+  INFO("banded " << banded << ", diagonal blocks " << diagonal);
+  CHECK((got - reference).cwiseAbs().maxCoeff() <= 1e-12 * reference.cwiseAbs().maxCoeff());
+}
