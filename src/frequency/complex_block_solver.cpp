@@ -27,7 +27,7 @@ ComplexBlockSolver::ComplexBlockSolver(int nodes, const std::vector<std::pair<in
     for (auto* m : {&lower_1_, &lower_2_, &inverse_pivot_})
       m->assign(static_cast<std::size_t>(nodes), Matrix3c::Zero());
     for (auto* v : {&axis_lower_1_, &axis_lower_2_, &axis_inverse_pivot_})
-      v->assign(static_cast<std::size_t>(nodes), Complex(0.0));
+      v->assign(static_cast<std::size_t>(nodes), Eigen::Vector3cd::Zero());
     return;
   }
   std::vector<Eigen::Triplet<Complex>> pattern;
@@ -102,44 +102,50 @@ void ComplexBlockSolver::solve_axes(const ComplexBlockSystem& a, Matrix3Xc& rhs)
     solve(a, rhs);
     return;
   }
-  for (int d = 0; d < 3; ++d) {
-    // factorize_chain's recurrences with 1 x 1 blocks: the (d, d) entries.
-    for (int i = 0; i < n_; ++i) {
-      const auto u = static_cast<std::size_t>(i);
+  // factorize_chain's recurrences with 1 x 1 blocks, the (d, d) entries. The axes are the inner loop: each
+  // axis's recurrence is a chain of dependent divisions and products, and three side by side overlap.
+  for (int i = 0; i < n_; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    const int e2 = i >= 2 ? edge_skip_[u - 2] : -1;
+    const int e1 = i >= 1 ? edge_next_[u - 1] : -1;
+    for (int d = 0; d < 3; ++d) {
       Complex pivot = a.diagonal[u](d, d);
-      const int e2 = i >= 2 ? edge_skip_[u - 2] : -1;
-      const int e1 = i >= 1 ? edge_next_[u - 1] : -1;
       Complex g1 = e1 >= 0 ? a.coupling[static_cast<std::size_t>(e1)](d, d) : Complex(0.0);
       if (e2 >= 0) {
         const Complex c2 = a.coupling[static_cast<std::size_t>(e2)](d, d);
-        axis_lower_2_[u] = c2 * axis_inverse_pivot_[u - 2];
-        pivot -= axis_lower_2_[u] * c2;
-        g1 -= c2 * axis_lower_1_[u - 1];
+        axis_lower_2_[u][d] = c2 * axis_inverse_pivot_[u - 2][d];
+        pivot -= axis_lower_2_[u][d] * c2;
+        g1 -= c2 * axis_lower_1_[u - 1][d];
       } else {
-        axis_lower_2_[u] = 0.0;
+        axis_lower_2_[u][d] = 0.0;
       }
       if (i >= 1) {
-        axis_lower_1_[u] = g1 * axis_inverse_pivot_[u - 1];
-        pivot -= axis_lower_1_[u] * g1;
+        axis_lower_1_[u][d] = g1 * axis_inverse_pivot_[u - 1][d];
+        pivot -= axis_lower_1_[u][d] * g1;
       } else {
-        axis_lower_1_[u] = 0.0;
+        axis_lower_1_[u][d] = 0.0;
       }
       // conj(p) / |p|^2 without the overflow care of std::complex division (libgcc's __divdc3).
       const double size = pivot.real() * pivot.real() + pivot.imag() * pivot.imag();
       if (!(size > 1e-300) || !std::isfinite(size))
         throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
-      axis_inverse_pivot_[u] = Complex(pivot.real() / size, -pivot.imag() / size);
+      const double inverse_size = 1.0 / size;
+      axis_inverse_pivot_[u][d] = Complex(pivot.real() * inverse_size, -pivot.imag() * inverse_size);
     }
-    for (int i = 1; i < n_; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      rhs(d, i) -= axis_lower_1_[u] * rhs(d, i - 1);
-      if (banded_ && i >= 2) rhs(d, i) -= axis_lower_2_[u] * rhs(d, i - 2);
+  }
+  for (int i = 1; i < n_; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    for (int d = 0; d < 3; ++d) {
+      rhs(d, i) -= axis_lower_1_[u][d] * rhs(d, i - 1);
+      if (banded_ && i >= 2) rhs(d, i) -= axis_lower_2_[u][d] * rhs(d, i - 2);
     }
-    for (int i = n_ - 1; i >= 0; --i) {
-      const auto u = static_cast<std::size_t>(i);
-      Complex z = axis_inverse_pivot_[u] * rhs(d, i);
-      if (i + 1 < n_) z -= axis_lower_1_[u + 1] * rhs(d, i + 1);
-      if (banded_ && i + 2 < n_) z -= axis_lower_2_[u + 2] * rhs(d, i + 2);
+  }
+  for (int i = n_ - 1; i >= 0; --i) {
+    const auto u = static_cast<std::size_t>(i);
+    for (int d = 0; d < 3; ++d) {
+      Complex z = axis_inverse_pivot_[u][d] * rhs(d, i);
+      if (i + 1 < n_) z -= axis_lower_1_[u + 1][d] * rhs(d, i + 1);
+      if (banded_ && i + 2 < n_) z -= axis_lower_2_[u + 2][d] * rhs(d, i + 2);
       rhs(d, i) = z;
     }
   }

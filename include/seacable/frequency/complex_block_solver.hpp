@@ -45,7 +45,7 @@ class ComplexBlockSolver {
   bool banded_ = false;
   std::vector<int> edge_next_, edge_skip_;
   std::vector<Matrix3c> lower_1_, lower_2_, inverse_pivot_;
-  std::vector<Complex> axis_lower_1_, axis_lower_2_, axis_inverse_pivot_;
+  std::vector<Eigen::Vector3cd> axis_lower_1_, axis_lower_2_, axis_inverse_pivot_;  // per node, per axis
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<Complex>>> lu_;
   Eigen::SparseMatrix<Complex> sparse_;
 };
