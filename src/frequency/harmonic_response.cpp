@@ -11,8 +11,6 @@
 namespace seacable::frequency {
 namespace {
 
-const Complex i_unit(0.0, 1.0);
-
 /// The wet half weight the lumping hangs on a segment's end node [N] (as CableSystem::end_tension).
 double half_weight(const cable::Discretisation& d, const cable::Segment& s, double za, double zb) {
   const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
@@ -81,6 +79,23 @@ HarmonicSolver::HarmonicSolver(const LinearModel& model)
   a_.diagonal.assign(n, Matrix3c::Zero());
   a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
   a_.edges = model.stiffness.edges;
+  // What every frequency shares, computed once: each solve was a third assembly and bookkeeping.
+  for (const DragTerm& term : model.drag)
+    drag_outer_.push_back(term.direction * term.direction.transpose());
+  for (const PrescribedCoupling& pc : model.prescribed) {
+    std::vector<int> rows;  // the free nodes the point pulls on: its neighbours along the line
+    for (int f = 0; f < static_cast<int>(n); ++f)
+      if (!pc.force.middleRows(3 * f, 3).isZero(0.0) || !pc.damping.middleRows(3 * f, 3).isZero(0.0))
+        rows.push_back(f);
+    coupled_rows_.push_back(std::move(rows));
+  }
+  const auto& d = model.discretisation;
+  segment_tangent_.resize(3, static_cast<Eigen::Index>(d.segments.size()));
+  for (std::size_t si = 0; si < d.segments.size(); ++si) {
+    const cable::Segment& s = d.segments[si];
+    const Eigen::Vector3d dr = model.positions.col(s.b) - model.positions.col(s.a);
+    segment_tangent_.col(static_cast<Eigen::Index>(si)) = dr / dr.norm();
+  }
 }
 
 HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
@@ -98,26 +113,27 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
     a_.coupling[e].real() = lm.stiffness.coupling[e];
     a_.coupling[e].imag() = omega * lm.damping.coupling[e];
   }
-  for (std::size_t j = 0; j < lm.drag.size(); ++j) {
-    const DragTerm& term = lm.drag[j];
-    a_.diagonal[static_cast<std::size_t>(term.free)].imag() +=
-        (omega * drag_damping[j]) * (term.direction * term.direction.transpose());
-  }
+  for (std::size_t j = 0; j < lm.drag.size(); ++j)
+    a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
+        (omega * drag_damping[j]) * drag_outer_[j];
   HarmonicResponse r;
   r.omega = omega;
   r.drag_damping = drag_damping;
   r.node_motion = Matrix3Xc::Zero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
-  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(3 * n);
+  Matrix3Xc free_motion = Matrix3Xc::Zero(3, n);
   for (const PointExcitation& x : excitation)
-    for (const PrescribedCoupling& pc : lm.prescribed) {
+    for (std::size_t p = 0; p < lm.prescribed.size(); ++p) {
+      const PrescribedCoupling& pc = lm.prescribed[p];
       if (pc.point != x.point) continue;
-      // Real matrices times the real and imaginary parts: no complex copy of the 3n x 3 couplings.
+      // Real matrices times the real and imaginary parts, on the rows the point pulls on only.
       const Eigen::Vector3d re = x.amplitude.real(), im = x.amplitude.imag();
-      rhs.real() += pc.force * re - omega * (pc.damping * im);
-      rhs.imag() += pc.force * im + omega * (pc.damping * re);
+      for (const int f : coupled_rows_[p]) {
+        const auto force = pc.force.middleRows<3>(3 * f), damping = pc.damping.middleRows<3>(3 * f);
+        free_motion.col(f).real() += force * re - omega * (damping * im);
+        free_motion.col(f).imag() += force * im + omega * (damping * re);
+      }
       r.node_motion.col(pc.node) = x.amplitude;
     }
-  Matrix3Xc free_motion = Eigen::Map<Matrix3Xc>(rhs.data(), 3, n);
   if (axes_apart_)
     solver_.solve_axes(a_, free_motion);
   else
@@ -129,12 +145,13 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
   r.tension.resize(static_cast<Eigen::Index>(d.segments.size()));
   for (std::size_t si = 0; si < d.segments.size(); ++si) {
     const cable::Segment& s = d.segments[si];
-    const Eigen::Vector3d dr = lm.positions.col(s.b) - lm.positions.col(s.a);
-    const Complex stretch =
-        (dr / dr.norm()).cast<Complex>().dot(r.node_motion.col(s.b) - r.node_motion.col(s.a));
+    const auto column = static_cast<Eigen::Index>(si);
+    const Eigen::Vector3cd du = r.node_motion.col(s.b) - r.node_motion.col(s.a);
+    const Eigen::Vector3d t = segment_tangent_.col(column);
+    const Complex stretch = t.x() * du.x() + t.y() * du.y() + t.z() * du.z();
     const double stiffness = lm.segment_slope[si] / s.unstretched_length;
     const double damping = lm.segment_slope[si] > 0.0 ? s.damping / s.unstretched_length : 0.0;
-    r.tension[static_cast<Eigen::Index>(si)] = (stiffness + i_unit * omega * damping) * stretch;
+    r.tension[column] = Complex(stiffness, omega * damping) * stretch;
   }
   r.top_tension = end_tension_amplitude(lm, 0, true, r.node_motion, r.tension);
   return r;
