@@ -126,12 +126,25 @@ Loads CableSystem::make_loads() const {
   return l;
 }
 
+/// -: the strain below 0 within which a cable counts as at its length (round-off of l / L - 1).
+constexpr double taut_round_off = 1e-12;
+
 std::pair<double, double> CableSystem::tension(const Segment& s, double strain, double strain_rate) {
   // A line with bending stiffness (umbilical, jumper, rod) carries compression with its initial axial
   // stiffness, as a beam does: without it nothing would hold its nodes apart while it bends. A cable
   // without bending stiffness goes slack and carries none.
   if (strain <= 0.0) {
-    if (s.ei <= 0.0) return {0.0, 0.0};
+    // A cable within round-off of its length is taut in the tangent (the slope of the side it stretches
+    // to): a straight line from one end to the other at exactly its length (a lift) is the statics' first
+    // guess, and with a slack tangent its first step was a free fall that stretched the top segment by
+    // g h^2 (17 % strain) and took 30 more iterations to undo. It carries no tension there.
+    if (s.ei <= 0.0) {
+      if (strain <= -taut_round_off) return {0.0, 0.0};
+      const double first_slope =
+          s.curve == nullptr ? s.ea
+                             : ((*s.curve)[1][1] - (*s.curve)[0][1]) / ((*s.curve)[1][0] - (*s.curve)[0][0]);
+      return {0.0, first_slope};
+    }
     return {s.ea * strain + s.damping * strain_rate, s.ea};
   }
   double elastic, slope;
@@ -248,7 +261,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
                                rho * area * wet * (s.ca_normal * (identity - tt) + s.ca_tangential * tt));
     const Eigen::Vector3d axial = tension_value * t_hat;
     Matrix3 k_seg = Matrix3::Zero(), c_seg = Matrix3::Zero();
-    if (tangent && (tension_value > 0.0 || s.ei > 0.0)) {
+    if (tangent && (tension_value > 0.0 || s.ei > 0.0 || slope > 0.0)) {  // slope: at its length (tension())
       k_seg = (slope / s.unstretched_length) * tt + (tension_value / l) * (identity - tt);
       c_seg = (s.damping / s.unstretched_length) * tt;
     }

@@ -66,4 +66,8 @@ TEST_CASE("vertical line with payload: top tension = wet weight, elongation = in
   const double elongation = (payload * L + 0.5 * w * L * L) / 1.57e7;
   const double payload_depth = -result.x(2, 0);
   CHECK_THAT(payload_depth - 1.0 - L, WithinRel(elongation, vertical_line_tolerance));
+  // The straight guess has the line at exactly its length: taut in the tangent, Newton's few steps find
+  // the (nearly linear) equilibrium: measured 9, 5 and 5 iterations for 1, 10 and 50 segments. With a
+  // slack tangent the first step was a free fall that overstretched the top segment: 9, 17 and 46.
+  CHECK(result.iterations <= 12);
 }
