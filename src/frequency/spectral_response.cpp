@@ -140,27 +140,32 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
            stochastic_drag_damping(lm.drag[j].current, std::sqrt(std::max(0.0, e.dot(point_velocity * e))));
   }
 
-  // The first pass only sets the drag's damping for the second, from the relative velocities' variance, and
-  // every fourth frequency does for that: on studies/lift_in_waves.toml the damping it gives is within 0.19 %
-  // (of the largest term) of the converged one, 0.18 % after a first pass on the whole grid (the first guess
-  // is 33 % off), and two passes on the whole grid follow either. Those passes, and the test of
-  // convergence, take the whole grid.
-  std::vector<std::size_t> all(nw), quarter;
-  for (std::size_t k = 0; k < nw; ++k)
-    all[k] = k;
-  for (std::size_t k = 0; k < nw; k += 4)
-    quarter.push_back(k);
-  if (quarter.back() != nw - 1) quarter.push_back(nw - 1);
-  std::vector<double> quarter_omega;
-  for (const std::size_t k : quarter)
-    quarter_omega.push_back(out.omega[k]);
-  const auto quarter_weights = weights(quarter_omega);
+  // The first passes only set the drag's damping for the next, from the relative velocities' variance, and
+  // coarser grids do for that: the first pass takes every fourth frequency, the second every other, the
+  // rest the whole grid, on which alone convergence is tested. On studies/lift_in_waves.toml the first
+  // guess is 33 % off, the damping after the quarter grid 0.19 % (of the largest term; 0.18 % after a
+  // pass on the whole grid), after the half grid 0.05 %, within the tolerance of 0.1 %: 10 + 21 + 40
+  // solves instead of 3 x 40, and sigma within 1e-5 of it.
+  std::vector<std::vector<std::size_t>> grids(3);  // every 4th, every 2nd, all; each ends at the last
+  std::vector<std::vector<double>> grid_weights(3);
+  for (std::size_t level = 0; level < 3; ++level) {
+    const std::size_t stride = std::size_t{4} >> level;
+    std::vector<double> x;
+    for (std::size_t k = 0; k < nw; k += stride)
+      grids[level].push_back(k);
+    if (grids[level].back() != nw - 1) grids[level].push_back(nw - 1);
+    for (const std::size_t k : grids[level])
+      x.push_back(out.omega[k]);
+    grid_weights[level] = level == 2 ? w : weights(x);
+  }
 
   std::vector<HarmonicResponse> h(nw);
   out.converged = lm.drag.empty();
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
-    const bool on_quarter = it == 0 && nw >= 16;
-    const std::vector<std::size_t>& grid = on_quarter ? quarter : all;
+    const std::size_t level =
+        lm.drag.empty() || nw < 16 ? 2 : std::min<std::size_t>(2, static_cast<std::size_t>(it));
+    const std::vector<std::size_t>& grid = grids[level];
+    const std::vector<double>& grid_w = grid_weights[level];
     for (const std::size_t k : grid)
       h[k] = solver.solve_linear(out.omega[k], {excitation[k]}, c);
     out.iterations = it;
@@ -172,7 +177,7 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       double variance = 0.0;  // of the relative velocity: still water apart from the current
       for (std::size_t g = 0; g < grid.size(); ++g) {
         const std::size_t k = grid[g];
-        variance += (on_quarter ? quarter_weights[g] : w[k]) * out.wave_spectrum[k] *
+        variance += grid_w[g] * out.wave_spectrum[k] *
                     std::norm(out.omega[k] * term.direction.cast<Complex>().dot(h[k].node_motion.col(node)));
       }
       const double target = term.coefficient * stochastic_drag_damping(term.current, std::sqrt(variance));
@@ -180,7 +185,7 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       scale = std::max(scale, target);
       c[j] += options.iteration.relaxation * (target - c[j]);
     }
-    if (!on_quarter && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
+    if (level == 2 && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
       out.converged = true;
       break;
     }
