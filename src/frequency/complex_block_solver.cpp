@@ -97,11 +97,8 @@ void ComplexBlockSolver::solve_chain(Matrix3Xc& rhs) const {
   }
 }
 
-void ComplexBlockSolver::solve_axes(const ComplexBlockSystem& a, Matrix3Xc& rhs) {
-  if (!chain_) {
-    solve(a, rhs);
-    return;
-  }
+void ComplexBlockSolver::solve_axes(const ComplexAxisSystem& a, Matrix3Xc& rhs) {
+  if (!chain_) throw std::logic_error("ComplexBlockSolver::solve_axes: the nodes are not a chain");
   // factorize_chain's recurrences with 1 x 1 blocks, the (d, d) entries. The axes are the inner loop: each
   // axis's recurrence is a chain of dependent divisions and products, and three side by side overlap.
   for (int i = 0; i < n_; ++i) {
@@ -109,10 +106,10 @@ void ComplexBlockSolver::solve_axes(const ComplexBlockSystem& a, Matrix3Xc& rhs)
     const int e2 = i >= 2 ? edge_skip_[u - 2] : -1;
     const int e1 = i >= 1 ? edge_next_[u - 1] : -1;
     for (int d = 0; d < 3; ++d) {
-      Complex pivot = a.diagonal[u](d, d);
-      Complex g1 = e1 >= 0 ? a.coupling[static_cast<std::size_t>(e1)](d, d) : Complex(0.0);
+      Complex pivot = a.diagonal[u][d];
+      Complex g1 = e1 >= 0 ? a.coupling[static_cast<std::size_t>(e1)][d] : Complex(0.0);
       if (e2 >= 0) {
-        const Complex c2 = a.coupling[static_cast<std::size_t>(e2)](d, d);
+        const Complex c2 = a.coupling[static_cast<std::size_t>(e2)][d];
         axis_lower_2_[u][d] = c2 * axis_inverse_pivot_[u - 2][d];
         pivot -= axis_lower_2_[u][d] * c2;
         g1 -= c2 * axis_lower_1_[u - 1][d];

@@ -74,14 +74,25 @@ Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b, co
 }
 
 HarmonicSolver::HarmonicSolver(const LinearModel& model)
-    : model_(model), solver_(model.free_count(), model.stiffness.edges), axes_apart_(axes_apart(model)) {
+    : model_(model),
+      solver_(model.free_count(), model.stiffness.edges),
+      axes_apart_(solver_.is_chain() && axes_apart(model)) {
   const auto n = static_cast<std::size_t>(model.free_count());
-  a_.diagonal.assign(n, Matrix3c::Zero());
-  a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
-  a_.edges = model.stiffness.edges;
+  if (axes_apart_) {
+    axes_.diagonal.assign(n, Eigen::Vector3cd::Zero());
+    axes_.coupling.assign(model.stiffness.edges.size(), Eigen::Vector3cd::Zero());
+  } else {
+    a_.diagonal.assign(n, Matrix3c::Zero());
+    a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
+    a_.edges = model.stiffness.edges;
+  }
   // What every frequency shares, computed once: each solve was a third assembly and bookkeeping.
-  for (const DragTerm& term : model.drag)
+  for (const DragTerm& term : model.drag) {
     drag_outer_.push_back(term.direction * term.direction.transpose());
+    Eigen::Index axis = 0;
+    term.direction.cwiseAbs().maxCoeff(&axis);
+    drag_axis_.push_back(static_cast<int>(axis));
+  }
   for (const PrescribedCoupling& pc : model.prescribed) {
     std::vector<int> rows;  // the free nodes the point pulls on: its neighbours along the line
     for (int f = 0; f < static_cast<int>(n); ++f)
@@ -104,18 +115,35 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
   const int n = lm.free_count();
   // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
   // their work.
-  for (int f = 0; f < n; ++f) {
-    const auto u = static_cast<std::size_t>(f);
-    a_.diagonal[u].real() = lm.stiffness.diagonal[u] - omega * omega * lm.mass[u];
-    a_.diagonal[u].imag() = omega * lm.damping.diagonal[u];
+  if (axes_apart_) {
+    for (int f = 0; f < n; ++f) {
+      const auto u = static_cast<std::size_t>(f);
+      axes_.diagonal[u].real() = lm.stiffness.diagonal[u].diagonal() - omega * omega * lm.mass[u].diagonal();
+      axes_.diagonal[u].imag() = omega * lm.damping.diagonal[u].diagonal();
+    }
+    for (std::size_t e = 0; e < axes_.coupling.size(); ++e) {
+      axes_.coupling[e].real() = lm.stiffness.coupling[e].diagonal();
+      axes_.coupling[e].imag() = omega * lm.damping.coupling[e].diagonal();
+    }
+    for (std::size_t j = 0; j < lm.drag.size(); ++j) {
+      const int axis = drag_axis_[j];
+      axes_.diagonal[static_cast<std::size_t>(lm.drag[j].free)][axis] +=
+          Complex(0.0, (omega * drag_damping[j]) * drag_outer_[j](axis, axis));
+    }
+  } else {
+    for (int f = 0; f < n; ++f) {
+      const auto u = static_cast<std::size_t>(f);
+      a_.diagonal[u].real() = lm.stiffness.diagonal[u] - omega * omega * lm.mass[u];
+      a_.diagonal[u].imag() = omega * lm.damping.diagonal[u];
+    }
+    for (std::size_t e = 0; e < a_.coupling.size(); ++e) {
+      a_.coupling[e].real() = lm.stiffness.coupling[e];
+      a_.coupling[e].imag() = omega * lm.damping.coupling[e];
+    }
+    for (std::size_t j = 0; j < lm.drag.size(); ++j)
+      a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
+          (omega * drag_damping[j]) * drag_outer_[j];
   }
-  for (std::size_t e = 0; e < a_.coupling.size(); ++e) {
-    a_.coupling[e].real() = lm.stiffness.coupling[e];
-    a_.coupling[e].imag() = omega * lm.damping.coupling[e];
-  }
-  for (std::size_t j = 0; j < lm.drag.size(); ++j)
-    a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
-        (omega * drag_damping[j]) * drag_outer_[j];
   HarmonicResponse r;
   r.omega = omega;
   r.drag_damping = drag_damping;
@@ -135,7 +163,7 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
       r.node_motion.col(pc.node) = x.amplitude;
     }
   if (axes_apart_)
-    solver_.solve_axes(a_, free_motion);
+    solver_.solve_axes(axes_, free_motion);
   else
     solver_.solve(a_, free_motion);
   for (int f = 0; f < n; ++f)

@@ -66,9 +66,14 @@ TEST_CASE("complex block chain: the block and per-axis eliminations against a de
   ComplexBlockSolver solver(n, a.edges);
   REQUIRE(solver.is_chain());
   Matrix3Xc x = rhs;
-  if (diagonal)
-    solver.solve_axes(a, x);
-  else
+  if (diagonal) {
+    ComplexAxisSystem axes;
+    for (const Matrix3c& block : a.diagonal)
+      axes.diagonal.push_back(block.diagonal());
+    for (const Matrix3c& block : a.coupling)
+      axes.coupling.push_back(block.diagonal());
+    solver.solve_axes(axes, x);
+  } else
     solver.solve(a, x);
   // Diagonally dominant (condition number about 10): both eliminations are backward stable, so the
   // solutions agree to a few round-offs; 1e-12 of the largest component leaves a margin of 100.

@@ -24,16 +24,22 @@ struct ComplexBlockSystem {
   std::vector<std::pair<int, int>> edges;
 };
 
+/// A ComplexBlockSystem whose blocks are all diagonal (no entry couples two axes), by those diagonals:
+/// per node and per edge the x, y and z entries.
+struct ComplexAxisSystem {
+  std::vector<Eigen::Vector3cd> diagonal;
+  std::vector<Eigen::Vector3cd> coupling;
+};
+
 class ComplexBlockSolver {
  public:
   ComplexBlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges);
   /// Factorises and solves A x = rhs in place (3 x n, a column per node); throws std::runtime_error when
   /// A is singular (undamped resonance at exactly omega).
   void solve(const ComplexBlockSystem& a, Matrix3Xc& rhs);
-  /// The same for a system whose blocks are all diagonal (no entry couples two axes): three scalar
-  /// chains, a ninth of the block elimination's work. Falls back to solve() where the nodes do not form
-  /// a chain.
-  void solve_axes(const ComplexBlockSystem& a, Matrix3Xc& rhs);
+  /// The same for a system whose blocks are all diagonal, on a chain (is_chain()): three scalar chains, a
+  /// ninth of the block elimination's work. Throws std::logic_error where the nodes are not a chain.
+  void solve_axes(const ComplexAxisSystem& a, Matrix3Xc& rhs);
   [[nodiscard]] bool is_chain() const noexcept { return chain_; }
 
  private:

@@ -49,8 +49,10 @@ class HarmonicSolver {
   const LinearModel& model_;
   ComplexBlockSolver solver_;
   ComplexBlockSystem a_;
-  bool axes_apart_ = false;          ///< no block couples two axes: three scalar chains (solve_axes)
-  std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
+  bool axes_apart_ = false;  ///< no block couples two axes, on a chain: three scalar chains (solve_axes)
+  ComplexAxisSystem axes_;   ///< the system by its diagonals, where axes_apart_
+  std::vector<Matrix3> drag_outer_;             ///< e e^T of each drag term
+  std::vector<int> drag_axis_;                  ///< where axes_apart_: the axis of each drag term
   std::vector<std::vector<int>> coupled_rows_;  ///< per prescribed coupling: the free nodes it pulls on
   Eigen::Matrix3Xd segment_tangent_;            ///< unit tangent of each segment at equilibrium
   int top_segment_ = -1;
