@@ -164,7 +164,7 @@ void cost(int realisations) {
   const double heading = m.sea->spectrum->heading;
   const double duration = m.simulation.duration - m.simulation.metrics_start();
   const int tip = point_index(m, m.vessel->point);
-  constexpr int repeats = 20;
+  constexpr int repeats = 200;  // 0.1 s of each phase: a loaded machine's noise averages out
   // The phases of one evaluation, each timed on its own.
   frequency::PointTransfer transfer;
   const double rao_time =
@@ -178,7 +178,7 @@ void cost(int realisations) {
   const double spectral_time = timed(repeats, [&] {
     fd = frequency::spectral_response(solver, tip, *spectrum, transfer, {.duration = duration});
   });
-  const double solve_time = timed(repeats * 10, [&] {
+  const double solve_time = timed(repeats * 5, [&] {
     (void)solver.solve_linear(fd.omega[fd.omega.size() / 2], {{tip, transfer(fd.omega[fd.omega.size() / 2])}},
                               std::vector<double>(lm.drag.size(), 1.0));
   });
@@ -208,8 +208,8 @@ void cost(int realisations) {
                 r.top_tension.sigma / 1e3, r.top_tension.mpm / 1e3,
                 100.0 * (r.top_tension.sigma / sigma - 1.0), 100.0 * (r.top_tension.mpm / max_mean - 1.0));
   };
-  row("FD: linearisation + " + std::to_string(fd.omega.size()) + " frequencies x " +
-          std::to_string(fd.iterations + 1) + " drag passes",
+  row("FD: linearisation + " + std::to_string(fd.omega.size()) + " frequencies, " +
+          std::to_string(fd.iterations + 1) + " drag passes, " + std::to_string(fd.solves) + " solves",
       linearise_time + spectral_time, fd);
   row("FD as a study runs it (evaluate_frequency_run)", run_time, fd);
   std::printf("%-58s %10.4g %9s %9.4g %9.4g\n",

@@ -36,6 +36,7 @@ CableSystem::CableSystem(Discretisation discretisation, const model::Environment
   const double a = environment.seabed.slope, h = environment.seabed.slope_heading;
   // The seabed deepens along the heading, so its upward normal leans back against it.
   seabed_normal_ = Eigen::Vector3d(std::sin(a) * std::cos(h), std::sin(a) * std::sin(h), std::cos(a));
+  seabed_plane_ = {std::cos(h), std::sin(h), std::tan(a)};
   for (const auto& b : discretisation_.bodies)
     body_states_.push_back(b.initial_state());
   rebuild();
@@ -455,7 +456,10 @@ void CableSystem::add_seabed(int node, int f, const Eigen::Vector3d& tangent_dir
                              bool tangent, Loads& out) const {
   const auto& bed = environment_.seabed;
   const Eigen::Vector3d r = position_.col(node), v = velocity_.col(node);
-  const double z_bed = environment_.seabed_z(r.x(), r.y());
+  // Environment::seabed_z with its cos, sin and tan taken once: this runs for every node at every
+  // evaluation, and the three were a tenth of a linearisation's statics.
+  const double along = r.x() * seabed_plane_[0] + r.y() * seabed_plane_[1];
+  const double z_bed = -environment_.water_depth - along * seabed_plane_[2];
   // Penetration measured along the normal of the (planar) seabed.
   const double penetration = (z_bed - r.z()) * seabed_normal_.z();
   if (penetration <= 0.0) return;

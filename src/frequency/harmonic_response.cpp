@@ -111,6 +111,13 @@ HarmonicSolver::HarmonicSolver(const LinearModel& model)
 
 HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                                               const std::vector<double>& drag_damping) {
+  HarmonicResponse r;
+  solve_linear(omega, excitation, drag_damping, r);
+  return r;
+}
+
+void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
+                                  const std::vector<double>& drag_damping, HarmonicResponse& r) {
   const LinearModel& lm = model_;
   const int n = lm.free_count();
   // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
@@ -144,11 +151,14 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
       a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
           (omega * drag_damping[j]) * drag_outer_[j];
   }
-  HarmonicResponse r;
+  // Into r's own buffers: a pass over the frequencies reuses those of the pass before.
   r.omega = omega;
-  r.drag_damping = drag_damping;
-  r.node_motion = Matrix3Xc::Zero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
-  Matrix3Xc free_motion = Matrix3Xc::Zero(3, n);
+  r.drag_damping.assign(drag_damping.begin(), drag_damping.end());
+  r.iterations = 0;
+  r.converged = true;
+  r.node_motion.setZero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
+  Matrix3Xc& free_motion = free_motion_;
+  free_motion.setZero(3, n);
   for (const PointExcitation& x : excitation)
     for (std::size_t p = 0; p < lm.prescribed.size(); ++p) {
       const PrescribedCoupling& pc = lm.prescribed[p];
@@ -182,7 +192,6 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
     r.tension[column] = Complex(stiffness, omega * damping) * stretch;
   }
   r.top_tension = end_tension_amplitude(lm, 0, true, r.node_motion, r.tension);
-  return r;
 }
 
 HarmonicResponse HarmonicSolver::solve(double omega, const std::vector<PointExcitation>& excitation,

@@ -64,16 +64,15 @@ PointTransfer vessel_point_transfer(const model::Model& model, const std::filesy
   const model::Vessel& v = *model.vessel;
   // The time domain's cache: parsing the CSV per run was a third of a study's frequency-domain run.
   const auto rao = vessel::vessel_rao_table(v, base_directory);
-  const double heading = v.heading;
+  const double heading = v.heading, c = std::cos(heading), s = std::sin(heading);
   const Eigen::Vector3d offset = v.point_offset;
-  return [rao, heading, offset, wave_heading](double omega) {
+  return [rao, heading, c, s, offset, wave_heading](double omega) {
     const vessel::Rao6 h = rao->at(omega, wave_heading - heading);
     const Eigen::Vector3cd xi(h[0], h[1], h[2]), theta(h[3], h[4], h[5]);
     // theta x r written out: Eigen's cross of complex vectors is not needed and its conventions vary.
     const Eigen::Vector3cd local = xi + Eigen::Vector3cd(theta[1] * offset[2] - theta[2] * offset[1],
                                                          theta[2] * offset[0] - theta[0] * offset[2],
                                                          theta[0] * offset[1] - theta[1] * offset[0]);
-    const double c = std::cos(heading), s = std::sin(heading);
     return Eigen::Vector3cd(c * local[0] - s * local[1], s * local[0] + c * local[1], local[2]);
   };
 }
@@ -115,9 +114,11 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   const auto w = options.weights.size() == nw ? options.weights : weights(out.omega);
   out.wave_spectrum.resize(nw);
   std::vector<PointExcitation> excitation(nw);
+  std::vector<std::vector<PointExcitation>> excite(nw);  // each alone, as solve_linear takes them
   for (std::size_t k = 0; k < nw; ++k) {
     out.wave_spectrum[k] = spectrum.density(out.omega[k]);
     excitation[k] = {point, transfer(out.omega[k])};
+    excite[k] = {excitation[k]};
   }
   // The payload: the heaviest free body that is a model point.
   double heaviest = 0.0;
@@ -167,7 +168,8 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     const std::vector<std::size_t>& grid = grids[level];
     const std::vector<double>& grid_w = grid_weights[level];
     for (const std::size_t k : grid)
-      h[k] = solver.solve_linear(out.omega[k], {excitation[k]}, c);
+      solver.solve_linear(out.omega[k], excite[k], c, h[k]);
+    out.solves += static_cast<int>(grid.size());
     out.iterations = it;
     if (lm.drag.empty()) break;
     double change = 0.0, scale = 0.0;
@@ -177,8 +179,10 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       double variance = 0.0;  // of the relative velocity: still water apart from the current
       for (std::size_t g = 0; g < grid.size(); ++g) {
         const std::size_t k = grid[g];
-        variance += grid_w[g] * out.wave_spectrum[k] *
-                    std::norm(out.omega[k] * term.direction.cast<Complex>().dot(h[k].node_motion.col(node)));
+        // |omega e . u|^2 with e real: the projections of the real and imaginary parts.
+        const auto u = h[k].node_motion.col(node);
+        const double re = term.direction.dot(u.real()), im = term.direction.dot(u.imag());
+        variance += grid_w[g] * out.wave_spectrum[k] * (out.omega[k] * out.omega[k]) * (re * re + im * im);
       }
       const double target = term.coefficient * stochastic_drag_damping(term.current, std::sqrt(variance));
       change = std::max(change, std::abs(target - c[j]));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -167,6 +168,7 @@ class CableSystem {
   Eigen::Matrix3Xd node_tangent_;   ///< sum of adjacent unit tangents
   Eigen::VectorXd contact_length_;  ///< half lengths of adjacent segments [m]
   Eigen::Vector3d seabed_normal_;
+  std::array<double, 3> seabed_plane_{};  ///< cos, sin of the slope heading, tan of the slope
 };
 
 }  // namespace seacable::cable

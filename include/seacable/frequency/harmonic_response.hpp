@@ -43,6 +43,9 @@ class HarmonicSolver {
   /// One linear solve with given drag damping per term (the stochastic iteration's step).
   [[nodiscard]] HarmonicResponse solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                                               const std::vector<double>& drag_damping);
+  /// The same into `out`, whose buffers are reused (no allocation when it holds a response of this model).
+  void solve_linear(double omega, const std::vector<PointExcitation>& excitation,
+                    const std::vector<double>& drag_damping, HarmonicResponse& out);
   [[nodiscard]] const LinearModel& model() const noexcept { return model_; }
 
  private:
@@ -50,7 +53,9 @@ class HarmonicSolver {
   ComplexBlockSolver solver_;
   ComplexBlockSystem a_;
   bool axes_apart_ = false;  ///< no block couples two axes, on a chain: three scalar chains (solve_axes)
-  ComplexAxisSystem axes_;   ///< the system by its diagonals, where axes_apart_
+  ComplexAxisSystem axes_;
+  Matrix3Xc free_motion_;  ///< workspace: the right-hand side, then the free nodes' motion   ///< the system
+                           ///< by its diagonals, where axes_apart_
   std::vector<Matrix3> drag_outer_;             ///< e e^T of each drag term
   std::vector<int> drag_axis_;                  ///< where axes_apart_: the axis of each drag term
   std::vector<std::vector<int>> coupled_rows_;  ///< per prescribed coupling: the free nodes it pulls on

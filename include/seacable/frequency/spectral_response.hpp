@@ -73,6 +73,7 @@ struct SpectralResponse {
   Eigen::Vector3d payload_velocity_sigma = Eigen::Vector3d::Zero();      ///< m/s: per global axis
   Eigen::Vector3d payload_acceleration_sigma = Eigen::Vector3d::Zero();  ///< m/s^2: per global axis
   int iterations = 0;
+  int solves = 0;  ///< complex solves over all drag passes (the first passes take coarser grids)
   bool converged = true;
 };
 
