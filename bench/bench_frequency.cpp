@@ -339,6 +339,54 @@ void grid_study() {
     }
 }
 
+/// The automatic grid's error in sigma of the top tension against a converged one (512 frequencies over the
+/// wave band) for the lift in other sea states.
+void grid_sea_states() {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  std::printf("\nautomatic grid against 512 frequencies over the wave band: error of sigma [%%]\n");
+  std::printf("%6s %6s %6s %10s |", "Hs m", "Tp s", "dir", "sigma kN");
+  const std::vector<int> counts{24, 32, 40, 48, 64};
+  for (const int n : counts)
+    std::printf(" %7d", n);
+  std::printf("\n");
+  for (const double tp : {6.0, 8.0, 9.0, 11.0, 14.0})
+    for (const double heading : {0.0, 30.0, 90.0}) {
+      model::Model m = input.model;
+      m.sea->spectrum->tp = tp;
+      m.sea->spectrum->heading = heading * std::numbers::pi / 180.0;
+      const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+      const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+      const auto lm = frequency::linearise(m);
+      frequency::HarmonicSolver solver(lm);
+      const int tip = point_index(m, m.vessel->point);
+      const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+      std::vector<double> fine;
+      for (int k = 0; k < 512; ++k)
+        fine.push_back(lo + (hi - lo) * k / 511.0);
+      const double ref =
+          frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine}).top_tension.sigma;
+      const auto wave_grid = [&](int n) {
+        std::vector<double> x;
+        for (int k = 0; k < n; ++k)
+          x.push_back(lo + (hi - lo) * k / (n - 1.0));
+        return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x}).top_tension.sigma;
+      };
+      const auto band = frequency::excitation_band(*spectrum, transfer, 1e-4);
+      std::printf(
+          "%6.1f %6.1f %6.0f %10.4g | wave band %5.2f-%5.2f: 64 %+7.3f 256 %+7.3f | tip band %5.2f-%5.2f:",
+          m.sea->spectrum->hs, tp, heading, ref / 1e3, lo, hi, 100.0 * (wave_grid(64) / ref - 1.0),
+          100.0 * (wave_grid(256) / ref - 1.0), band.low, band.high);
+      for (const int n : counts)
+        std::printf(" %+7.3f", 100.0 * (frequency::spectral_response(solver, tip, *spectrum, transfer,
+                                                                     {.frequencies = n})
+                                                .top_tension.sigma /
+                                            ref -
+                                        1.0));
+      std::printf("\n");
+    }
+}
+
 /// Only `runs` study evaluations of the lift, nothing else: a loop for a profiler (perf record).
 void profile_runs(int runs) {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
@@ -357,6 +405,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--realisations") == 0 && i + 1 < argc) realisations = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--grid-study") == 0) {
       grid_study();
+      grid_sea_states();
       return 0;
     }
     if (std::strcmp(argv[i], "--profile-runs") == 0) {

@@ -26,6 +26,8 @@ std::vector<double> weights(const std::vector<double>& x) {
 
 /// The share of the excitation's energy left out below and above the automatic grid.
 constexpr double band_tail = 1e-4;
+/// The most points the automatic grid takes (its spacing rule on a very wide band).
+constexpr int max_frequencies = 512;
 
 /// Where along an ascending grid x the trapezoidal cumulative integral of f reaches `share` of its total.
 double cumulative_quantile(const std::vector<double>& x, const std::vector<double>& f, double share) {
@@ -41,22 +43,28 @@ double cumulative_quantile(const std::vector<double>& x, const std::vector<doubl
 
 }  // namespace
 
-std::pair<double, double> excitation_band(const waves::Spectrum& spectrum, const PointTransfer& transfer,
-                                          double tail) {
+ExcitationBand excitation_band(const waves::Spectrum& spectrum, const PointTransfer& transfer, double tail) {
   const auto closed = spectrum.band_in_closed_form(tail);
   const auto [lo, hi] = closed ? *closed : waves::energy_band(spectrum, tail);
   constexpr int n = 129;
   std::vector<double> x(n), displacement(n), acceleration(n);
+  ExcitationBand out{lo, hi, lo};
+  double largest = -1.0;
   for (int k = 0; k < n; ++k) {
     const auto u = static_cast<std::size_t>(k);
     x[u] = lo + (hi - lo) * k / (n - 1);
-    displacement[u] = transfer(x[u]).squaredNorm() * spectrum.density(x[u]);
+    const double density = spectrum.density(x[u]);
+    if (density > largest) largest = density, out.peak = x[u];
+    displacement[u] = transfer(x[u]).squaredNorm() * density;
     acceleration[u] = x[u] * x[u] * x[u] * x[u] * displacement[u];
   }
+  // A spectrum's features are its peaks (or a table's nodes, where its largest value is): exact peaks.
+  for (const double f : spectrum.features())
+    if (f >= lo && f <= hi && spectrum.density(f) > largest) largest = spectrum.density(f), out.peak = f;
   const double low = cumulative_quantile(x, displacement, tail);
   const double high = cumulative_quantile(x, acceleration, 1.0 - tail);
-  if (!(high > low)) return {lo, hi};
-  return {low, high};
+  if (high > low) out.low = low, out.high = high;
+  return out;
 }
 
 PointTransfer vessel_point_transfer(const model::Model& model, const std::filesystem::path& base_directory,
@@ -105,10 +113,15 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   SpectralResponse out;
   out.omega = options.omega;
   if (out.omega.empty()) {
-    const auto [lo, hi] = excitation_band(spectrum, transfer, band_tail);
-    const int n = std::max(options.frequencies, 8);
+    const ExcitationBand band = excitation_band(spectrum, transfer, band_tail);
+    // The spacing must resolve the response where the excitation reaches far above the peak (a vessel
+    // that still moves at short waves, or an RAO table that ends): bench_frequency --grid-study.
+    const double spacing = options.spacing * band.peak;
+    const int n =
+        std::clamp(static_cast<int>(std::ceil((band.high - band.low) / spacing)) + 1,
+                   std::max(options.frequencies, 8), std::max(options.frequencies, max_frequencies));
     for (int k = 0; k < n; ++k)
-      out.omega.push_back(lo + (hi - lo) * k / (n - 1));
+      out.omega.push_back(band.low + (band.high - band.low) * k / (n - 1));
   }
   const std::size_t nw = out.omega.size();
   const auto w = options.weights.size() == nw ? options.weights : weights(out.omega);

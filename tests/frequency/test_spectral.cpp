@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "seacable/frequency/spectral_response.hpp"
 #include "seacable/io/load_model.hpp"
@@ -56,8 +57,9 @@ TEST_CASE("irregular sea: the top tension's sigma against the mean over time-dom
 
 TEST_CASE("irregular sea: the automatic frequency grid against a converged one", "[frequency]") {
   // studies/lift_in_waves.toml. The reference: 512 frequencies over the whole wave band (0.42-7.4 rad/s),
-  // where 128 already agree to 5e-5; the automatic grid: 40 over the crane tip's band (0.42-1.68 rad/s).
-  // Measured -0.041 % in sigma and +0.036 % in Tz; held at 0.1 % (a margin of 2.5).
+  // where 128 already agree to 5e-5; the automatic grid: 42 over the crane tip's band (0.42-1.68 rad/s).
+  // Measured -0.021 % in sigma, +0.010 % in Tz, -0.014 % in the payload's heave; held at 0.1 % (a margin
+  // of 5; the grid's error wanders with the spacing by about 0.05 %, bench_frequency --grid-study).
   const std::filesystem::path file =
       std::filesystem::path(SEACABLE_SOURCE_DIR) / "studies/lift_in_waves.toml";
   const auto input = io::load_model(file);
@@ -77,7 +79,7 @@ TEST_CASE("irregular sea: the automatic frequency grid against a converged one",
   const auto automatic = frequency::spectral_response(solver, tip, *spectrum, transfer);
   REQUIRE(reference.converged);
   REQUIRE(automatic.converged);
-  CHECK(automatic.omega.size() == 40);
+  CHECK(automatic.omega.size() >= 40);
   CHECK_THAT(automatic.top_tension.sigma, WithinRel(reference.top_tension.sigma, 1e-3));
   CHECK_THAT(automatic.top_tension.tz, WithinRel(reference.top_tension.tz, 1e-3));
   CHECK_THAT(automatic.payload_sigma.z(), WithinRel(reference.payload_sigma.z(), 1e-3));
@@ -90,7 +92,7 @@ TEST_CASE("the excitation band is where the point moves", "[frequency]") {
   const frequency::PointTransfer box = [](double omega) {
     return Eigen::Vector3cd(0.0, 0.0, omega >= 0.6 && omega <= 1.0 ? 1.0 : 0.0);
   };
-  const auto [lo, hi] = frequency::excitation_band(spectrum, box, 1e-4);
+  const auto [lo, hi, peak] = frequency::excitation_band(spectrum, box, 1e-4);
   const double spacing = (7.3818 - 0.4237) / 128.0;
   CHECK(lo > 0.6 - spacing);
   CHECK(lo < 0.6 + spacing);
@@ -100,6 +102,8 @@ TEST_CASE("the excitation band is where the point moves", "[frequency]") {
   const frequency::PointTransfer still = [](double) { return Eigen::Vector3cd::Zero().eval(); };
   const auto band = frequency::excitation_band(spectrum, still, 1e-4);
   const auto wave = waves::energy_band(spectrum, 1e-4);
-  CHECK_THAT(band.first, WithinRel(wave.first, 1e-6));
-  CHECK_THAT(band.second, WithinRel(wave.second, 1e-6));
+  CHECK_THAT(band.low, WithinRel(wave.first, 1e-6));
+  CHECK_THAT(band.high, WithinRel(wave.second, 1e-6));
+  // The PM peak, 2 pi / 9 s, within half the 129 points' spacing.
+  CHECK(std::abs(peak - 2.0 * std::numbers::pi / 9.0) <= 0.5 * spacing);
 }

@@ -29,12 +29,17 @@ struct SpectralOptions {
   std::vector<double> omega{};  ///< rad/s ascending; empty: `frequencies` points over the excitation band
   /// rad/s: quadrature weights of `omega` (its size); empty: the trapezoidal rule on `omega`
   std::vector<double> weights{};
-  /// -: points of the automatic grid, uniform over the band of the excited point's motion that leaves 1e-4
-  /// of its displacement variance below and of its acceleration variance above. 40 put sigma of the top
-  /// tension on studies/lift_in_waves.toml within 0.04 % of a converged grid (bench_frequency
-  /// --grid-study); the trapezoid's error wanders with the kinks of a linearly interpolated RAO table, so
-  /// the spacing should not exceed the table's (0.05 rad/s there: 0.032).
+  /// -: the fewest points of the automatic grid, uniform over the band of the excited point's motion
+  /// (excitation_band, 1e-4 in each tail), and more where `spacing` asks (up to 512). The trapezoid's error
+  /// wanders with the kinks of a linearly interpolated RAO table, so the spacing should stay under the
+  /// table's (0.05 rad/s for studies/data/generic_ocv_rao.csv).
   int frequencies = 40;
+  /// -: the largest spacing of the automatic grid over the wave spectrum's peak frequency. With 40 points
+  /// at least, sigma of the lift's top tension in 15 sea states (Tp 6-14 s, 0-90 degrees) is within 0.2 % of
+  /// a converged grid but at Tp 6 s in head seas (-1.7 %, where the crane tip's band reaches 8.5 rad/s:
+  /// the RAO table ends at 3), against up to 5.4 % off with the 64 points over the wave band of before;
+  /// 0.03 holds all 15 within 0.14 % (bench_frequency --grid-study).
+  double spacing = 0.045;
   double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
   /// The stochastic fixed point converges without relaxation (the RMS velocity falls smoothly as the
   /// damping grows); 1e-3 of the damping changes sigma by less than 1e-4.
@@ -48,8 +53,12 @@ struct SpectralOptions {
 /// vessel filters the short waves out: on studies/lift_in_waves.toml the wave band is 0.42-7.4 rad/s, the
 /// crane tip's 0.42-1.68, where the response is (its spectrum is below 1e-7 of its peak above 2.2 rad/s).
 /// Without motion: the wave band.
-[[nodiscard]] std::pair<double, double> excitation_band(const waves::Spectrum& spectrum,
-                                                        const PointTransfer& transfer, double tail);
+struct ExcitationBand {
+  double low = 0.0, high = 0.0;  ///< rad/s
+  double peak = 0.0;  ///< rad/s: where the wave spectrum is largest, of the 129 points and its features
+};
+[[nodiscard]] ExcitationBand excitation_band(const waves::Spectrum& spectrum, const PointTransfer& transfer,
+                                             double tail);
 
 /// Statistics of one Gaussian response about its static value.
 struct ResponseStatistics {
