@@ -118,8 +118,8 @@ LinearModel linearise(const model::Model& model) {
     lm.segment_slope[si] = (t > 0.0 || s.ei > 0.0) ? slope : 0.0;
   }
 
-  // The coupling to each prescribed point by central differences of the nodal forces: exact for the
-  // damping (linear in the velocity), O(h^2) for the stiffness, which is smooth about a taut equilibrium.
+  // The coupling to each prescribed point by differences of the nodal forces: exact for the damping
+  // (linear in the velocity), O(h^2) (central) for the stiffness, smooth about a taut equilibrium.
   const double h = 1e-5;  // m, m/s
   for (std::size_t i = 0; i < dd.nodes.size(); ++i) {
     if (dd.nodes[i].kind != cable::NodeKind::prescribed) continue;
@@ -134,11 +134,14 @@ LinearModel linearise(const model::Model& model) {
       return Eigen::Map<const Eigen::VectorXd>(loads.force.data(), loads.force.size()).eval();
     };
     const Eigen::Vector3d r0 = dd.nodes[i].initial_position;
+    // The damping from one side of the point at rest: the forces are linear in its velocity (axial
+    // damping of the strain rate; the nodes' drag sees their own), so no central difference is needed.
+    const Eigen::VectorXd at_rest = force_at({r0, {0, 0, 0}, {0, 0, 0}});
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
       pc.force.col(k) =
           (force_at({r0 + e, {0, 0, 0}, {0, 0, 0}}) - force_at({r0 - e, {0, 0, 0}, {0, 0, 0}})) / (2 * h);
-      pc.damping.col(k) = (force_at({r0, e, {0, 0, 0}}) - force_at({r0, -e, {0, 0, 0}})) / (2 * h);
+      pc.damping.col(k) = (force_at({r0, e, {0, 0, 0}}) - at_rest) / h;
     }
     motion = held;
     lm.prescribed.push_back(std::move(pc));
