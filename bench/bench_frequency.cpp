@@ -344,7 +344,9 @@ void grid_study() {
 void grid_sea_states() {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
   const auto input = io::load_model(file);
-  std::printf("\nautomatic grid against 512 frequencies over the wave band: error of sigma [%%]\n");
+  std::printf(
+      "\nautomatic grid against 512 frequencies over the wave band: error of sigma [%%]; the 64 and 256 "
+      "points over the wave band, then the automatic grid with at least 24 ... 64 points (default 40)\n");
   std::printf("%6s %6s %6s %10s |", "Hs m", "Tp s", "dir", "sigma kN");
   const std::vector<int> counts{24, 32, 40, 48, 64};
   for (const int n : counts)

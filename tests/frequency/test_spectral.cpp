@@ -49,9 +49,10 @@ TEST_CASE("irregular sea: the top tension's sigma against the mean over time-dom
   // The same statics: the time domain's mean differs by the drag's rectified mean force and the finite
   // motions' second-order terms: measured 1e-4, held at 5e-4.
   CHECK_THAT(fd.top_tension.mean, WithinRel(mean, 5e-4));
-  // Measured 4.4 % low (64 frequencies): the tip's heave is 3 % lower linearised than with the time domain's
-  // finite rotations (sigma 0.273 against 0.282 m), and the wave kinematics on the wire in the splash zone
-  // are left out. 8 % holds it with a margin of 2, inside the issue's 10 %.
+  // Measured 4.1 % low (4.4 % with the 64 frequencies over the wave band of before): the tip's heave is 3 %
+  // lower linearised than with the time domain's finite rotations (sigma 0.273 against 0.282 m), and the wave
+  // kinematics on the wire in the splash zone are left out. 8 % holds it with a margin of 2, inside the
+  // issue's 10 %.
   CHECK_THAT(fd.top_tension.sigma, WithinRel(sigma, 0.08));
 }
 
