@@ -469,6 +469,24 @@ StudyInput parse_study(const std::string& text, const std::string& file_name) {
         [&](const std::string& k, const std::string& v, const std::string& m) { reader.error(k, v, m); },
         [&](const std::string& k) { return reader.line(k); });
 
+  // Screening sends a run to the time domain when a criterion's frequency-domain value is near its limit:
+  // with no criterion judged on the runs nothing could ever be screened, and "frequency" is what is meant.
+  if (base_ok && base.simulation.analysis == model::Analysis::screen && study_keys_ok) {
+    const bool criteria =
+        (envelope && !envelope->criteria.empty()) ||
+        (optimize && std::any_of(optimize->constraints.begin(), optimize->constraints.end(),
+                                 [](const optimize::Constraint& c) { return c.sum.empty(); }));
+    if (!criteria) {
+      const toml::node* node = root.at_path("simulation.analysis").node();
+      diagnostics.add(
+          {file_name, node != nullptr ? detail::line_of(*node) : detail::line_of(root), "simulation.analysis",
+           "\"screen\"",
+           "expected criteria to screen against ([[envelope.criteria]], or [[optimize.constraints]] on "
+           "run metrics): this study has none, so no run could go to the time domain; use "
+           "analysis = \"frequency\" (or \"time\")"});
+    }
+  }
+
   auto document = std::make_shared<CaseModels::Document>();
   document->base = root;
   document->file_name = file_name;

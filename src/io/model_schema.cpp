@@ -740,7 +740,8 @@ TableSchema<SimulationSettings> simulation_schema() {
           "How each run is evaluated: \"time\" simulates; \"frequency\" linearises about statics and gives "
           "the metrics from the response spectra (docs/frequency-domain.md lists which); \"screen\" "
           "evaluates in the frequency domain and repeats in the time domain the runs near a criterion's "
-          "limit (within screen_margin)")
+          "limit (within screen_margin); a study needs criteria for it ([[envelope.criteria]] or "
+          "[[optimize.constraints]] on run metrics)")
       .example("\"frequency\"");
   s.key("screen_margin", &SimulationSettings::screen_margin)
       .unit("-")

@@ -214,6 +214,24 @@ TEST_CASE("a study whose factor breaks a design variant exits 2 and writes nothi
   CHECK(!fs::exists(scratch.path / "x.h5"));
 }
 
+TEST_CASE("a screened study with no criteria to screen against exits 2 and writes nothing", "[cli][study]") {
+  ScratchDirectory scratch;
+  auto study = study_copy(scratch.path, "120.0");
+  std::string text = slurp(study);
+  text.replace(text.find("[simulation]\n"), 13, "[simulation]\nanalysis = \"screen\"\n");
+  std::ofstream(study) << text;
+  // The line of the inserted key: the one after [simulation].
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.find("analysis = \"screen\""); ++i)
+    line += text[i] == '\n' ? 1 : 0;
+  const auto o = run("run '" + study.string() + "' -o '" + (scratch.path / "x.h5").string() + "'", scratch);
+  CHECK(o.status == 2);
+  CHECK_THAT(o.err, Catch::Contains("study.toml:" + std::to_string(line) + ": simulation.analysis"));
+  CHECK_THAT(o.err, Catch::Contains("expected criteria to screen against"));
+  CHECK(!fs::exists(scratch.path / "x.h5.partial"));
+  CHECK(!fs::exists(scratch.path / "x.h5"));
+}
+
 TEST_CASE("info summarises a study's results file and exports its case table as CSV", "[cli][study]") {
   ScratchDirectory scratch;
   const auto study = study_copy(scratch.path, "30.0");
