@@ -6,7 +6,10 @@
 //   build/bench/bench_frequency [--realisations N]      (default 4)
 //   build/bench/bench_frequency --large-amplitude      also (3) seed 001's Fig. 12, frequency against time
 //   domain at 1 m and 10 m of fairlead motion (24 time-domain runs)
-//   build/bench/bench_frequency --profile-runs N       only N study evaluations of the lift (for perf)
+//   build/bench/bench_frequency --two-buoys           also (4) seed 001's Fig. 11, two buoys, the tension
+//   below each against the time domain at 1 m and 10 m (14 time-domain runs) build/bench/bench_frequency
+//   --profile-runs N       only N study evaluations of the lift (for perf) build/bench/bench_frequency
+//   --grid-study           only the automatic frequency grid's convergence
 // Prints tables. Asserts nothing.
 #include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
@@ -145,6 +148,65 @@ void large_amplitude() {
       std::printf("\n");
     }
   }
+}
+
+/// Seed 001's Fig. 11: two Type V buoys at 2100 and 2850 m (35 %), fairlead motion of 1 m and 10 m along the
+/// static top tangent: the dynamic tension amplitude per metre at the top and in the segments just below
+/// (on the anchor side of) each buoy, frequency domain against the time domain's first harmonic (over the
+/// last 4 of 8 periods, 2 of them the ramp) on the same model.
+void two_buoys() {
+  const auto input =
+      io::load_model(std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/mavrakos_buoys_fd.toml");
+  const int fairlead = point_index(input.model, "fairlead");
+  const std::vector<double> omega{0.1, 0.2, 0.344, 0.5, 0.7, 1.0, 1.2};
+  const mavrakos::Variant v{"2 x V", 4, {2100.0, 2850.0}, 35.0};
+  const model::Model base = mavrakos::with_buoys(input.model, v);
+  const auto lm = frequency::linearise(base);
+  const auto& d = lm.discretisation;
+  // The segments that end at each buoy's node, coming from the anchor (end A).
+  std::vector<std::size_t> below;
+  for (std::size_t si = 0; si < d.segments.size(); ++si)
+    if (d.nodes[static_cast<std::size_t>(d.segments[si].b)].buoy >= 0) below.push_back(si);
+  const std::size_t top_index = static_cast<std::size_t>(d.line_segments.front().back());
+  const cable::Segment& top = d.segments[top_index];
+  const Eigen::Vector3d tangent = (lm.positions.col(top.b) - lm.positions.col(top.a)).normalized();
+  std::printf(
+      "\nMavrakos & Chatjigeorgiou (1997) Fig. 11: two Type V buoys at 2100 and 2850 m (35 %%), dynamic "
+      "tension amplitude per metre of fairlead motion [kN/m], frequency domain (FD) / time domain (TD, first "
+      "harmonic): at the top (load cell), below buoy 1 (2100 m), below buoy 2 (2850 m)\n");
+  std::printf("%6s %6s | %-26s | %-26s | %-26s\n", "a m", "w", "top FD / TD", "below buoy 1 FD / TD",
+              "below buoy 2 FD / TD");
+  frequency::HarmonicSolver solver(lm);
+  for (const double a : {1.0, 10.0})
+    for (const double w : omega) {
+      const auto fd = solver.solve(w, {{fairlead, (a * tangent).cast<std::complex<double>>()}});
+      model::Model m = base;
+      const double period = 2.0 * std::numbers::pi / w;
+      m.points[static_cast<std::size_t>(fairlead)].motion =
+          model::RegularMotion{.amplitude = a * tangent, .period = period};
+      m.simulation.ramp = 2.0 * period;
+      m.simulation.duration = 8.0 * period;
+      m.simulation.output_interval = period / 64.0;
+      const auto td = cable::simulate(m, waves::StillWater{});
+      const auto harmonic = [&](const std::vector<double>& y) {
+        return td.status == cable::RunStatus::ok ? first_harmonic(td.series.time, y, period, 4) / a : NAN;
+      };
+      const auto column = [&](std::size_t si) {
+        std::vector<double> y(static_cast<std::size_t>(td.series.tension.rows()));
+        for (std::size_t k = 0; k < y.size(); ++k)
+          y[k] = td.series.tension(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(si));
+        return y;
+      };
+      const auto cell = [](double f, double t) {
+        std::printf(" | %7.1f / %7.1f (%+4.0f%%)  ", f / 1e3, t / 1e3, 100.0 * (f / t - 1.0));
+      };
+      std::printf("%6.0f %6.3f", a, w);
+      cell(std::abs(fd.top_tension) / a, harmonic(td.series.top_tension));
+      for (const std::size_t si : below)
+        cell(std::abs(fd.tension[static_cast<Eigen::Index>(si)]) / a,
+             td.series.tension.rows() > 0 ? harmonic(column(si)) : NAN);
+      std::printf("\n");
+    }
 }
 
 /// Mean wall time of `f` over `repeats` calls.
@@ -418,6 +480,8 @@ int main(int argc, char** argv) {
   buoy_study();
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--large-amplitude") == 0) large_amplitude();
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--two-buoys") == 0) two_buoys();
   cost(realisations);
   return 0;
 }
