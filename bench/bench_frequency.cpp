@@ -6,8 +6,13 @@
 //   build/bench/bench_frequency [--realisations N]      (default 4)
 //   build/bench/bench_frequency --large-amplitude      also (3) seed 001's Fig. 12, frequency against time
 //   domain at 1 m and 10 m of fairlead motion (24 time-domain runs)
+//   build/bench/bench_frequency --two-buoys           also (4) seed 001's Fig. 11, two buoys, the tension
+//   below each against the time domain at 1 m and 10 m (14 time-domain runs) build/bench/bench_frequency
+//   --profile-runs N       only N study evaluations of the lift (for perf) build/bench/bench_frequency
+//   --grid-study           only the automatic frequency grid's convergence
 // Prints tables. Asserts nothing.
 #include <algorithm>
+#include <boost/math/quadrature/gauss.hpp>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -145,6 +150,65 @@ void large_amplitude() {
   }
 }
 
+/// Seed 001's Fig. 11: two Type V buoys at 2100 and 2850 m (35 %), fairlead motion of 1 m and 10 m along the
+/// static top tangent: the dynamic tension amplitude per metre at the top and in the segments just below
+/// (on the anchor side of) each buoy, frequency domain against the time domain's first harmonic (over the
+/// last 4 of 8 periods, 2 of them the ramp) on the same model.
+void two_buoys() {
+  const auto input =
+      io::load_model(std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/mavrakos_buoys_fd.toml");
+  const int fairlead = point_index(input.model, "fairlead");
+  const std::vector<double> omega{0.1, 0.2, 0.344, 0.5, 0.7, 1.0, 1.2};
+  const mavrakos::Variant v{"2 x V", 4, {2100.0, 2850.0}, 35.0};
+  const model::Model base = mavrakos::with_buoys(input.model, v);
+  const auto lm = frequency::linearise(base);
+  const auto& d = lm.discretisation;
+  // The segments that end at each buoy's node, coming from the anchor (end A).
+  std::vector<std::size_t> below;
+  for (std::size_t si = 0; si < d.segments.size(); ++si)
+    if (d.nodes[static_cast<std::size_t>(d.segments[si].b)].buoy >= 0) below.push_back(si);
+  const std::size_t top_index = static_cast<std::size_t>(d.line_segments.front().back());
+  const cable::Segment& top = d.segments[top_index];
+  const Eigen::Vector3d tangent = (lm.positions.col(top.b) - lm.positions.col(top.a)).normalized();
+  std::printf(
+      "\nMavrakos & Chatjigeorgiou (1997) Fig. 11: two Type V buoys at 2100 and 2850 m (35 %%), dynamic "
+      "tension amplitude per metre of fairlead motion [kN/m], frequency domain (FD) / time domain (TD, first "
+      "harmonic): at the top (load cell), below buoy 1 (2100 m), below buoy 2 (2850 m)\n");
+  std::printf("%6s %6s | %-26s | %-26s | %-26s\n", "a m", "w", "top FD / TD", "below buoy 1 FD / TD",
+              "below buoy 2 FD / TD");
+  frequency::HarmonicSolver solver(lm);
+  for (const double a : {1.0, 10.0})
+    for (const double w : omega) {
+      const auto fd = solver.solve(w, {{fairlead, (a * tangent).cast<std::complex<double>>()}});
+      model::Model m = base;
+      const double period = 2.0 * std::numbers::pi / w;
+      m.points[static_cast<std::size_t>(fairlead)].motion =
+          model::RegularMotion{.amplitude = a * tangent, .period = period};
+      m.simulation.ramp = 2.0 * period;
+      m.simulation.duration = 8.0 * period;
+      m.simulation.output_interval = period / 64.0;
+      const auto td = cable::simulate(m, waves::StillWater{});
+      const auto harmonic = [&](const std::vector<double>& y) {
+        return td.status == cable::RunStatus::ok ? first_harmonic(td.series.time, y, period, 4) / a : NAN;
+      };
+      const auto column = [&](std::size_t si) {
+        std::vector<double> y(static_cast<std::size_t>(td.series.tension.rows()));
+        for (std::size_t k = 0; k < y.size(); ++k)
+          y[k] = td.series.tension(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(si));
+        return y;
+      };
+      const auto cell = [](double f, double t) {
+        std::printf(" | %7.1f / %7.1f (%+4.0f%%)  ", f / 1e3, t / 1e3, 100.0 * (f / t - 1.0));
+      };
+      std::printf("%6.0f %6.3f", a, w);
+      cell(std::abs(fd.top_tension) / a, harmonic(td.series.top_tension));
+      for (const std::size_t si : below)
+        cell(std::abs(fd.tension[static_cast<Eigen::Index>(si)]) / a,
+             td.series.tension.rows() > 0 ? harmonic(column(si)) : NAN);
+      std::printf("\n");
+    }
+}
+
 /// Mean wall time of `f` over `repeats` calls.
 template <class F>
 double timed(int repeats, F&& f) {
@@ -162,12 +226,13 @@ void cost(int realisations) {
   const double heading = m.sea->spectrum->heading;
   const double duration = m.simulation.duration - m.simulation.metrics_start();
   const int tip = point_index(m, m.vessel->point);
-  constexpr int repeats = 20;
+  constexpr int repeats = 200;  // 0.1 s of each phase: a loaded machine's noise averages out
   // The phases of one evaluation, each timed on its own.
   frequency::PointTransfer transfer;
   const double rao_time =
       timed(repeats, [&] { transfer = frequency::vessel_point_transfer(m, file.parent_path(), heading); });
-  const double band_time = timed(repeats, [&] { (void)waves::energy_band(*spectrum, 1e-4); });
+  const double band_time =
+      timed(repeats, [&] { (void)frequency::excitation_band(*spectrum, transfer, 1e-4); });
   frequency::LinearModel lm;
   const double linearise_time = timed(repeats, [&] { lm = frequency::linearise(m); });
   frequency::HarmonicSolver solver(lm);
@@ -175,7 +240,7 @@ void cost(int realisations) {
   const double spectral_time = timed(repeats, [&] {
     fd = frequency::spectral_response(solver, tip, *spectrum, transfer, {.duration = duration});
   });
-  const double solve_time = timed(repeats * 10, [&] {
+  const double solve_time = timed(repeats * 5, [&] {
     (void)solver.solve_linear(fd.omega[fd.omega.size() / 2], {{tip, transfer(fd.omega[fd.omega.size() / 2])}},
                               std::vector<double>(lm.drag.size(), 1.0));
   });
@@ -195,7 +260,7 @@ void cost(int realisations) {
   std::printf("\nOne sea state of studies/lift_in_waves.toml (Hs 2.5 m, Tp 9 s; %zu frequencies)\n",
               fd.omega.size());
   std::printf(
-      "phases: RAO file %.3g ms, statics and linearisation %.3g ms, the spectrum's energy band %.3g ms, one "
+      "phases: RAO table %.3g ms, statics and linearisation %.3g ms, the excitation's band %.3g ms, one "
       "complex solve %.3g us\n",
       1e3 * rao_time, 1e3 * linearise_time, 1e3 * band_time, 1e6 * solve_time);
   std::printf("%-58s %10s %9s %9s %9s %8s %8s\n", "", "wall s", "speed-up", "sigma kN", "MPM kN", "sigma %",
@@ -205,10 +270,10 @@ void cost(int realisations) {
                 r.top_tension.sigma / 1e3, r.top_tension.mpm / 1e3,
                 100.0 * (r.top_tension.sigma / sigma - 1.0), 100.0 * (r.top_tension.mpm / max_mean - 1.0));
   };
-  row("FD: linearisation + " + std::to_string(fd.omega.size()) + " frequencies x " +
-          std::to_string(fd.iterations + 1) + " drag passes",
+  row("FD: linearisation + " + std::to_string(fd.omega.size()) + " frequencies, " +
+          std::to_string(fd.iterations + 1) + " drag passes, " + std::to_string(fd.solves) + " solves",
       linearise_time + spectral_time, fd);
-  row("FD as a study runs it (evaluate_frequency_run: + RAO file)", run_time, fd);
+  row("FD as a study runs it (evaluate_frequency_run)", run_time, fd);
   std::printf("%-58s %10.4g %9s %9.4g %9.4g\n",
               ("time domain, mean of " + std::to_string(realisations) + " x 600 s").c_str(), td_time, "1",
               sigma / 1e3, max_mean / 1e3);
@@ -217,15 +282,206 @@ void cost(int realisations) {
       "sigma and mean maximum)\n");
 }
 
+/// Composite Gauss-Legendre of `per_panel` points on the panels between `edges`.
+template <int N>
+void gauss_panels(const std::vector<double>& edges, std::vector<double>& x, std::vector<double>& w) {
+  using rule = boost::math::quadrature::gauss<double, N>;
+  x.clear();
+  w.clear();
+  for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
+    const double c = 0.5 * (edges[p] + edges[p + 1]), h = 0.5 * (edges[p + 1] - edges[p]);
+    std::vector<std::pair<double, double>> pts;
+    for (std::size_t k = 0; k < rule::abscissa().size(); ++k) {
+      const double a = rule::abscissa()[k], wk = rule::weights()[k];
+      pts.emplace_back(c - h * a, h * wk);
+      if (a != 0.0) pts.emplace_back(c + h * a, h * wk);
+    }
+    std::sort(pts.begin(), pts.end());
+    for (const auto& [a, b] : pts)
+      x.push_back(a), w.push_back(b);
+  }
+}
+
+/// Sigma of the lift's top tension on several frequency grids against a converged uniform reference.
+void grid_study() {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  const model::Model& m = input.model;
+  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  const auto lm = frequency::linearise(m);
+  frequency::HarmonicSolver solver(lm);
+  const int tip = point_index(m, m.vessel->point);
+  const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+  const auto run = [&](const std::vector<double>& x, const std::vector<double>& w) {
+    return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x, .weights = w});
+  };
+  std::vector<double> fine;  // the converged reference: 512 points over the wave spectrum's whole band
+  for (int k = 0; k < 512; ++k)
+    fine.push_back(lo + (hi - lo) * k / 511.0);
+  const auto ref = frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine});
+  if (std::getenv("DUMP_SPECTRUM"))
+    for (std::size_t k = 0; k < ref.omega.size(); k += 4)
+      std::printf("%.4f %.6g %.6g\n", ref.omega[k], ref.top_tension_spectrum[k], ref.wave_spectrum[k]);
+  std::printf("band %.4f-%.4f rad/s; reference sigma %.2f N (512 uniform), passes %d\n", lo, hi,
+              ref.top_tension.sigma, ref.iterations + 1);
+  const auto report = [&](const char* label, const std::vector<double>& x, const std::vector<double>& w) {
+    const auto r = run(x, w);
+    std::printf("%-34s n %3zu passes %d sigma %+8.3f %% tz %+8.3f %% heave %+8.3f %%\n", label, x.size(),
+                r.iterations + 1, 100 * (r.top_tension.sigma / ref.top_tension.sigma - 1),
+                100 * (r.top_tension.tz / ref.top_tension.tz - 1),
+                100 * (r.payload_sigma.z() / ref.payload_sigma.z() - 1));
+  };
+  if (std::getenv("ALL"))
+    for (const int n : {16, 24, 32, 48, 64, 128}) {
+      std::vector<double> x;
+      for (int k = 0; k < n; ++k)
+        x.push_back(lo + (hi - lo) * k / (n - 1));
+      report("uniform trapezoid", x, {});
+      std::vector<double> lx;
+      for (int k = 0; k < n; ++k)
+        lx.push_back(lo * std::pow(hi / lo, double(k) / (n - 1)));
+      report("log-uniform trapezoid", lx, {});
+    }
+  for (const int n : {24, 32, 40, 48, 64})
+    report(("default grid, " + std::to_string(n)).c_str(),
+           frequency::spectral_response(solver, tip, *spectrum, transfer, {.frequencies = n}).omega, {});
+  // The band of the excitation: the crane tip's displacement spectrum below, its acceleration's above.
+  std::vector<double> pre, disp, acc;
+  for (int k = 0; k <= 256; ++k) {
+    const double wk = lo + (hi - lo) * k / 256.0;
+    const double e = transfer(wk).squaredNorm() * spectrum->density(wk);
+    pre.push_back(wk), disp.push_back(e), acc.push_back(wk * wk * wk * wk * e);
+  }
+  const auto quantile = [&](const std::vector<double>& f, double q) {
+    std::vector<double> c(f.size(), 0.0);
+    for (std::size_t k = 1; k < f.size(); ++k)
+      c[k] = c[k - 1] + 0.5 * (f[k] + f[k - 1]) * (pre[k] - pre[k - 1]);
+    const double t = q * c.back();
+    for (std::size_t k = 1; k < f.size(); ++k)
+      if (c[k] >= t) return pre[k - 1] + (pre[k] - pre[k - 1]) * (t - c[k - 1]) / (c[k] - c[k - 1]);
+    return pre.back();
+  };
+  for (const double tail : {1e-4, 1e-5, 1e-6}) {
+    const double tlo = quantile(disp, tail), thi = quantile(acc, 1.0 - tail);
+    std::printf("tip band (tail %g) %.4f-%.4f\n", tail, tlo, thi);
+    for (const int n : {16, 24, 32, 40, 48}) {
+      std::vector<double> x;
+      for (int k = 0; k < n; ++k)
+        x.push_back(tlo + (thi - tlo) * k / (n - 1));
+      report("tip band uniform trapezoid", x, {});
+    }
+    for (const int panels : {2, 3, 4, 5, 6}) {
+      std::vector<double> e, le;
+      for (int p = 0; p <= panels; ++p) {
+        e.push_back(tlo + (thi - tlo) * p / panels);
+        le.push_back(tlo * std::pow(thi / tlo, double(p) / panels));
+      }
+      std::vector<double> x, w;
+      gauss_panels<8>(e, x, w);
+      report("tip band GL8 uniform panels", x, w);
+      gauss_panels<8>(le, x, w);
+      report("tip band GL8 log panels", x, w);
+    }
+  }
+  if (std::getenv("ALL"))
+    for (const int panels : {2, 3, 4, 6, 8, 12}) {
+      std::vector<double> e, le;
+      for (int p = 0; p <= panels; ++p) {
+        e.push_back(lo + (hi - lo) * p / panels);
+        le.push_back(lo * std::pow(hi / lo, double(p) / panels));
+      }
+      std::vector<double> x, w;
+      gauss_panels<8>(e, x, w);
+      report("GL8 uniform panels", x, w);
+      gauss_panels<8>(le, x, w);
+      report("GL8 log panels", x, w);
+      gauss_panels<4>(le, x, w);
+      report("GL4 log panels", x, w);
+    }
+}
+
+/// The automatic grid's error in sigma of the top tension against a converged one (512 frequencies over the
+/// wave band) for the lift in other sea states.
+void grid_sea_states() {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  std::printf(
+      "\nautomatic grid against 512 frequencies over the wave band: error of sigma [%%]; the 64 and 256 "
+      "points over the wave band, then the automatic grid with at least 24 ... 64 points (default 40)\n");
+  std::printf("%6s %6s %6s %10s |", "Hs m", "Tp s", "dir", "sigma kN");
+  const std::vector<int> counts{24, 32, 40, 48, 64};
+  for (const int n : counts)
+    std::printf(" %7d", n);
+  std::printf("\n");
+  for (const double tp : {6.0, 8.0, 9.0, 11.0, 14.0})
+    for (const double heading : {0.0, 30.0, 90.0}) {
+      model::Model m = input.model;
+      m.sea->spectrum->tp = tp;
+      m.sea->spectrum->heading = heading * std::numbers::pi / 180.0;
+      const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+      const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+      const auto lm = frequency::linearise(m);
+      frequency::HarmonicSolver solver(lm);
+      const int tip = point_index(m, m.vessel->point);
+      const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+      std::vector<double> fine;
+      for (int k = 0; k < 512; ++k)
+        fine.push_back(lo + (hi - lo) * k / 511.0);
+      const double ref =
+          frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine}).top_tension.sigma;
+      const auto wave_grid = [&](int n) {
+        std::vector<double> x;
+        for (int k = 0; k < n; ++k)
+          x.push_back(lo + (hi - lo) * k / (n - 1.0));
+        return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x}).top_tension.sigma;
+      };
+      const auto band = frequency::excitation_band(*spectrum, transfer, 1e-4);
+      std::printf(
+          "%6.1f %6.1f %6.0f %10.4g | wave band %5.2f-%5.2f: 64 %+7.3f 256 %+7.3f | tip band %5.2f-%5.2f:",
+          m.sea->spectrum->hs, tp, heading, ref / 1e3, lo, hi, 100.0 * (wave_grid(64) / ref - 1.0),
+          100.0 * (wave_grid(256) / ref - 1.0), band.low, band.high);
+      for (const int n : counts)
+        std::printf(" %+7.3f", 100.0 * (frequency::spectral_response(solver, tip, *spectrum, transfer,
+                                                                     {.frequencies = n})
+                                                .top_tension.sigma /
+                                            ref -
+                                        1.0));
+      std::printf("\n");
+    }
+}
+
+/// Only `runs` study evaluations of the lift, nothing else: a loop for a profiler (perf record).
+void profile_runs(int runs) {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  const double wall =
+      timed(runs, [&] { (void)frequency::evaluate_frequency_run(input.model, file.parent_path()); });
+  std::printf("evaluate_frequency_run on studies/lift_in_waves.toml: %.4g ms per run (%d runs)\n", 1e3 * wall,
+              runs);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int realisations = 4;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--realisations") == 0) realisations = std::atoi(argv[i + 1]);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--realisations") == 0 && i + 1 < argc) realisations = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--grid-study") == 0) {
+      grid_study();
+      grid_sea_states();
+      return 0;
+    }
+    if (std::strcmp(argv[i], "--profile-runs") == 0) {
+      profile_runs(i + 1 < argc ? std::atoi(argv[i + 1]) : 100);
+      return 0;
+    }
+  }
   buoy_study();
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--large-amplitude") == 0) large_amplitude();
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--two-buoys") == 0) two_buoys();
   cost(realisations);
   return 0;
 }

@@ -11,8 +11,6 @@
 namespace seacable::frequency {
 namespace {
 
-const Complex i_unit(0.0, 1.0);
-
 /// The wet half weight the lumping hangs on a segment's end node [N] (as CableSystem::end_tension).
 double half_weight(const cable::Discretisation& d, const cable::Segment& s, double za, double zb) {
   const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
@@ -22,6 +20,24 @@ double half_weight(const cable::Discretisation& d, const cable::Segment& s, doub
   else if ((za > 0.0) != (zb > 0.0))
     wet = (za < 0.0 ? -za : -zb) / std::abs(zb - za);
   return 0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
+}
+
+/// Whether no matrix of the linear model couples two global axes (exact zeros off every block's diagonal
+/// and every drag term along an axis): a line straight along an axis, as a lift hanging plumb in still
+/// water, whose three directions then move independently.
+bool axes_apart(const LinearModel& lm) {
+  const auto diagonal = [](const Matrix3& m) {
+    return m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 0) == 0.0 && m(1, 2) == 0.0 && m(2, 0) == 0.0 &&
+           m(2, 1) == 0.0;
+  };
+  const auto all = [&](const std::vector<Matrix3>& blocks) {
+    return std::all_of(blocks.begin(), blocks.end(), diagonal);
+  };
+  if (!all(lm.mass) || !all(lm.stiffness.diagonal) || !all(lm.stiffness.coupling) ||
+      !all(lm.damping.diagonal) || !all(lm.damping.coupling))
+    return false;
+  return std::all_of(lm.drag.begin(), lm.drag.end(),
+                     [](const DragTerm& t) { return (t.direction.array() != 0.0).count() <= 1; });
 }
 
 }  // namespace
@@ -58,49 +74,108 @@ Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b, co
 }
 
 HarmonicSolver::HarmonicSolver(const LinearModel& model)
-    : model_(model), solver_(model.free_count(), model.stiffness.edges) {
+    : model_(model),
+      solver_(model.free_count(), model.stiffness.edges),
+      axes_apart_(solver_.is_chain() && axes_apart(model)) {
   const auto n = static_cast<std::size_t>(model.free_count());
-  a_.diagonal.assign(n, Matrix3c::Zero());
-  a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
-  a_.edges = model.stiffness.edges;
+  if (axes_apart_) {
+    axes_.diagonal.assign(n, Eigen::Vector3cd::Zero());
+    axes_.coupling.assign(model.stiffness.edges.size(), Eigen::Vector3cd::Zero());
+  } else {
+    a_.diagonal.assign(n, Matrix3c::Zero());
+    a_.coupling.assign(model.stiffness.edges.size(), Matrix3c::Zero());
+    a_.edges = model.stiffness.edges;
+  }
+  // What every frequency shares, computed once: each solve was a third assembly and bookkeeping.
+  for (const DragTerm& term : model.drag) {
+    drag_outer_.push_back(term.direction * term.direction.transpose());
+    Eigen::Index axis = 0;
+    term.direction.cwiseAbs().maxCoeff(&axis);
+    drag_axis_.push_back(static_cast<int>(axis));
+  }
+  for (const PrescribedCoupling& pc : model.prescribed) {
+    std::vector<int> rows;  // the free nodes the point pulls on: its neighbours along the line
+    for (int f = 0; f < static_cast<int>(n); ++f)
+      if (!pc.force.middleRows(3 * f, 3).isZero(0.0) || !pc.damping.middleRows(3 * f, 3).isZero(0.0))
+        rows.push_back(f);
+    coupled_rows_.push_back(std::move(rows));
+  }
+  const auto& d = model.discretisation;
+  segment_tangent_.resize(3, static_cast<Eigen::Index>(d.segments.size()));
+  for (std::size_t si = 0; si < d.segments.size(); ++si) {
+    const cable::Segment& s = d.segments[si];
+    const Eigen::Vector3d dr = model.positions.col(s.b) - model.positions.col(s.a);
+    segment_tangent_.col(static_cast<Eigen::Index>(si)) = dr / dr.norm();
+  }
 }
 
 HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                                               const std::vector<double>& drag_damping) {
+  HarmonicResponse r;
+  solve_linear(omega, excitation, drag_damping, r);
+  return r;
+}
+
+void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
+                                  const std::vector<double>& drag_damping, HarmonicResponse& r) {
   const LinearModel& lm = model_;
   const int n = lm.free_count();
   // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
   // their work.
-  for (int f = 0; f < n; ++f) {
-    const auto u = static_cast<std::size_t>(f);
-    a_.diagonal[u].real() = lm.stiffness.diagonal[u] - omega * omega * lm.mass[u];
-    a_.diagonal[u].imag() = omega * lm.damping.diagonal[u];
+  if (axes_apart_) {
+    for (int f = 0; f < n; ++f) {
+      const auto u = static_cast<std::size_t>(f);
+      axes_.diagonal[u].real() = lm.stiffness.diagonal[u].diagonal() - omega * omega * lm.mass[u].diagonal();
+      axes_.diagonal[u].imag() = omega * lm.damping.diagonal[u].diagonal();
+    }
+    for (std::size_t e = 0; e < axes_.coupling.size(); ++e) {
+      axes_.coupling[e].real() = lm.stiffness.coupling[e].diagonal();
+      axes_.coupling[e].imag() = omega * lm.damping.coupling[e].diagonal();
+    }
+    for (std::size_t j = 0; j < lm.drag.size(); ++j) {
+      const int axis = drag_axis_[j];
+      axes_.diagonal[static_cast<std::size_t>(lm.drag[j].free)][axis] +=
+          Complex(0.0, (omega * drag_damping[j]) * drag_outer_[j](axis, axis));
+    }
+  } else {
+    for (int f = 0; f < n; ++f) {
+      const auto u = static_cast<std::size_t>(f);
+      a_.diagonal[u].real() = lm.stiffness.diagonal[u] - omega * omega * lm.mass[u];
+      a_.diagonal[u].imag() = omega * lm.damping.diagonal[u];
+    }
+    for (std::size_t e = 0; e < a_.coupling.size(); ++e) {
+      a_.coupling[e].real() = lm.stiffness.coupling[e];
+      a_.coupling[e].imag() = omega * lm.damping.coupling[e];
+    }
+    for (std::size_t j = 0; j < lm.drag.size(); ++j)
+      a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
+          (omega * drag_damping[j]) * drag_outer_[j];
   }
-  for (std::size_t e = 0; e < a_.coupling.size(); ++e) {
-    a_.coupling[e].real() = lm.stiffness.coupling[e];
-    a_.coupling[e].imag() = omega * lm.damping.coupling[e];
-  }
-  for (std::size_t j = 0; j < lm.drag.size(); ++j) {
-    const DragTerm& term = lm.drag[j];
-    a_.diagonal[static_cast<std::size_t>(term.free)].imag() +=
-        (omega * drag_damping[j]) * (term.direction * term.direction.transpose());
-  }
-  HarmonicResponse r;
+  // Into r's own buffers: a pass over the frequencies reuses those of the pass before.
   r.omega = omega;
-  r.drag_damping = drag_damping;
-  r.node_motion = Matrix3Xc::Zero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
-  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(3 * n);
+  r.drag_damping.assign(drag_damping.begin(), drag_damping.end());
+  r.iterations = 0;
+  r.converged = true;
+  r.node_motion.setZero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
+  Matrix3Xc& free_motion = free_motion_;
+  free_motion.setZero(3, n);
   for (const PointExcitation& x : excitation)
-    for (const PrescribedCoupling& pc : lm.prescribed) {
+    for (std::size_t p = 0; p < lm.prescribed.size(); ++p) {
+      const PrescribedCoupling& pc = lm.prescribed[p];
       if (pc.point != x.point) continue;
-      // Real matrices times the real and imaginary parts: no complex copy of the 3n x 3 couplings.
+      // Real matrices times the real and imaginary parts, on the rows the point pulls on only.
       const Eigen::Vector3d re = x.amplitude.real(), im = x.amplitude.imag();
-      rhs.real() += pc.force * re - omega * (pc.damping * im);
-      rhs.imag() += pc.force * im + omega * (pc.damping * re);
+      for (const int f : coupled_rows_[p]) {
+        const auto force = pc.force.middleRows<3>(3 * f), damping = pc.damping.middleRows<3>(3 * f);
+        free_motion.col(f).real() += force * re - omega * (damping * im);
+        free_motion.col(f).imag() += force * im + omega * (damping * re);
+      }
       r.node_motion.col(pc.node) = x.amplitude;
     }
-  Matrix3Xc free_motion = Eigen::Map<Matrix3Xc>(rhs.data(), 3, n);
-  solver_.solve(a_, free_motion);
+  if (axes_apart_)
+    solver_.solve_axes(axes_, free_motion);
+  else
+    solver_.solve(a_, free_motion);
   for (int f = 0; f < n; ++f)
     r.node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]) = free_motion.col(f);
 
@@ -108,15 +183,15 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
   r.tension.resize(static_cast<Eigen::Index>(d.segments.size()));
   for (std::size_t si = 0; si < d.segments.size(); ++si) {
     const cable::Segment& s = d.segments[si];
-    const Eigen::Vector3d dr = lm.positions.col(s.b) - lm.positions.col(s.a);
-    const Complex stretch =
-        (dr / dr.norm()).cast<Complex>().dot(r.node_motion.col(s.b) - r.node_motion.col(s.a));
+    const auto column = static_cast<Eigen::Index>(si);
+    const Eigen::Vector3cd du = r.node_motion.col(s.b) - r.node_motion.col(s.a);
+    const Eigen::Vector3d t = segment_tangent_.col(column);
+    const Complex stretch = t.x() * du.x() + t.y() * du.y() + t.z() * du.z();
     const double stiffness = lm.segment_slope[si] / s.unstretched_length;
     const double damping = lm.segment_slope[si] > 0.0 ? s.damping / s.unstretched_length : 0.0;
-    r.tension[static_cast<Eigen::Index>(si)] = (stiffness + i_unit * omega * damping) * stretch;
+    r.tension[column] = Complex(stiffness, omega * damping) * stretch;
   }
   r.top_tension = end_tension_amplitude(lm, 0, true, r.node_motion, r.tension);
-  return r;
 }
 
 HarmonicResponse HarmonicSolver::solve(double omega, const std::vector<PointExcitation>& excitation,

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "seacable/frequency/drag_linearisation.hpp"
-#include "seacable/vessel/rao_table.hpp"
+#include "seacable/vessel/vessel_from_model.hpp"
 #include "seacable/waves/random_sea.hpp"
 
 namespace seacable::frequency {
@@ -24,32 +24,74 @@ std::vector<double> weights(const std::vector<double>& x) {
   return w;
 }
 
+/// The share of the excitation's energy left out below and above the automatic grid.
+constexpr double band_tail = 1e-4;
+/// The most points the automatic grid takes (its spacing rule on a very wide band).
+constexpr int max_frequencies = 512;
+
+/// Where along an ascending grid x the trapezoidal cumulative integral of f reaches `share` of its total.
+double cumulative_quantile(const std::vector<double>& x, const std::vector<double>& f, double share) {
+  std::vector<double> c(x.size(), 0.0);
+  for (std::size_t k = 1; k < x.size(); ++k)
+    c[k] = c[k - 1] + 0.5 * (f[k] + f[k - 1]) * (x[k] - x[k - 1]);
+  const double target = share * c.back();
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (c[k] >= target && c[k] > c[k - 1])
+      return x[k - 1] + (x[k] - x[k - 1]) * (target - c[k - 1]) / (c[k] - c[k - 1]);
+  return x.back();
+}
+
 }  // namespace
+
+ExcitationBand excitation_band(const waves::Spectrum& spectrum, const PointTransfer& transfer, double tail) {
+  const auto closed = spectrum.band_in_closed_form(tail);
+  const auto [lo, hi] = closed ? *closed : waves::energy_band(spectrum, tail);
+  constexpr int n = 129;
+  std::vector<double> x(n), displacement(n), acceleration(n);
+  ExcitationBand out{lo, hi, lo};
+  double largest = -1.0;
+  for (int k = 0; k < n; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    x[u] = lo + (hi - lo) * k / (n - 1);
+    const double density = spectrum.density(x[u]);
+    if (density > largest) largest = density, out.peak = x[u];
+    displacement[u] = transfer(x[u]).squaredNorm() * density;
+    acceleration[u] = x[u] * x[u] * x[u] * x[u] * displacement[u];
+  }
+  // A spectrum's features are its peaks (or a table's nodes, where its largest value is): exact peaks.
+  for (const double f : spectrum.features())
+    if (f >= lo && f <= hi && spectrum.density(f) > largest) largest = spectrum.density(f), out.peak = f;
+  const double low = cumulative_quantile(x, displacement, tail);
+  const double high = cumulative_quantile(x, acceleration, 1.0 - tail);
+  if (high > low) out.low = low, out.high = high;
+  return out;
+}
 
 PointTransfer vessel_point_transfer(const model::Model& model, const std::filesystem::path& base_directory,
                                     double wave_heading) {
   const model::Vessel& v = *model.vessel;
-  std::filesystem::path file = v.rao_file;
-  if (file.is_relative()) file = base_directory / file;
-  const auto rao = std::make_shared<vessel::RaoTable>(
-      vessel::read_rao_csv(file, v.rao_phase, v.rao_heading, v.rao_rotation_unit));
-  const double heading = v.heading;
+  // The time domain's cache: parsing the CSV per run was a third of a study's frequency-domain run.
+  const auto rao = vessel::vessel_rao_table(v, base_directory);
+  const double heading = v.heading, c = std::cos(heading), s = std::sin(heading);
   const Eigen::Vector3d offset = v.point_offset;
-  return [rao, heading, offset, wave_heading](double omega) {
+  return [rao, heading, c, s, offset, wave_heading](double omega) {
     const vessel::Rao6 h = rao->at(omega, wave_heading - heading);
     const Eigen::Vector3cd xi(h[0], h[1], h[2]), theta(h[3], h[4], h[5]);
     // theta x r written out: Eigen's cross of complex vectors is not needed and its conventions vary.
     const Eigen::Vector3cd local = xi + Eigen::Vector3cd(theta[1] * offset[2] - theta[2] * offset[1],
                                                          theta[2] * offset[0] - theta[0] * offset[2],
                                                          theta[0] * offset[1] - theta[1] * offset[0]);
-    const double c = std::cos(heading), s = std::sin(heading);
     return Eigen::Vector3cd(c * local[0] - s * local[1], s * local[0] + c * local[1], local[2]);
   };
 }
 
 ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& s,
                                        double mean, double duration) {
-  const auto w = weights(omega);
+  return response_statistics(omega, weights(omega), s, mean, duration);
+}
+
+ResponseStatistics response_statistics(const std::vector<double>& omega, const std::vector<double>& w,
+                                       const std::vector<double>& s, double mean, double duration) {
   double m0 = 0.0, m2 = 0.0;
   for (std::size_t k = 0; k < omega.size(); ++k) {
     m0 += w[k] * s[k];
@@ -71,18 +113,25 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   SpectralResponse out;
   out.omega = options.omega;
   if (out.omega.empty()) {
-    const auto [lo, hi] = waves::energy_band(spectrum, 1e-4);
-    const int n = std::max(options.frequencies, 8);
+    const ExcitationBand band = excitation_band(spectrum, transfer, band_tail);
+    // The spacing must resolve the response where the excitation reaches far above the peak (a vessel
+    // that still moves at short waves, or an RAO table that ends): bench_frequency --grid-study.
+    const double spacing = options.spacing * band.peak;
+    const int n =
+        std::clamp(static_cast<int>(std::ceil((band.high - band.low) / spacing)) + 1,
+                   std::max(options.frequencies, 8), std::max(options.frequencies, max_frequencies));
     for (int k = 0; k < n; ++k)
-      out.omega.push_back(lo + (hi - lo) * k / (n - 1));
+      out.omega.push_back(band.low + (band.high - band.low) * k / (n - 1));
   }
   const std::size_t nw = out.omega.size();
-  const auto w = weights(out.omega);
+  const auto w = options.weights.size() == nw ? options.weights : weights(out.omega);
   out.wave_spectrum.resize(nw);
   std::vector<PointExcitation> excitation(nw);
+  std::vector<std::vector<PointExcitation>> excite(nw);  // each alone, as solve_linear takes them
   for (std::size_t k = 0; k < nw; ++k) {
     out.wave_spectrum[k] = spectrum.density(out.omega[k]);
     excitation[k] = {point, transfer(out.omega[k])};
+    excite[k] = {excitation[k]};
   }
   // The payload: the heaviest free body that is a model point.
   double heaviest = 0.0;
@@ -91,20 +140,49 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     if (node.point >= 0 && node.body_mass > heaviest) heaviest = node.body_mass, out.payload_node = i;
   }
 
-  // First guess of each drag term's RMS relative velocity: the excited point's RMS velocity.
-  double point_velocity = 0.0;
-  for (std::size_t k = 0; k < nw; ++k)
-    point_velocity +=
-        w[k] * out.omega[k] * out.omega[k] * excitation[k].amplitude.squaredNorm() * out.wave_spectrum[k];
+  // First guess of each drag term's RMS relative velocity: the excited point's RMS velocity along the
+  // term's direction (the line moving with its top).
+  Eigen::Matrix3d point_velocity = Eigen::Matrix3d::Zero();  // covariance
+  for (std::size_t k = 0; k < nw; ++k) {
+    const Eigen::Vector3cd& x = excitation[k].amplitude;
+    point_velocity += (w[k] * out.omega[k] * out.omega[k] * out.wave_spectrum[k]) * (x * x.adjoint()).real();
+  }
   std::vector<double> c(lm.drag.size());
-  for (std::size_t j = 0; j < c.size(); ++j)
-    c[j] = lm.drag[j].coefficient * stochastic_drag_damping(lm.drag[j].current, std::sqrt(point_velocity));
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    const Eigen::Vector3d& e = lm.drag[j].direction;
+    c[j] = lm.drag[j].coefficient *
+           stochastic_drag_damping(lm.drag[j].current, std::sqrt(std::max(0.0, e.dot(point_velocity * e))));
+  }
+
+  // The first passes only set the drag's damping for the next, from the relative velocities' variance, and
+  // coarser grids do for that: the first pass takes every fourth frequency, the second every other, the
+  // rest the whole grid, on which alone convergence is tested. On studies/lift_in_waves.toml the first
+  // guess is 33 % off, the damping after the quarter grid 0.19 % (of the largest term; 0.18 % after a
+  // pass on the whole grid), after the half grid 0.05 %, within the tolerance of 0.1 %: 10 + 21 + 40
+  // solves instead of 3 x 40, and sigma within 1e-5 of it.
+  std::vector<std::vector<std::size_t>> grids(3);  // every 4th, every 2nd, all; each ends at the last
+  std::vector<std::vector<double>> grid_weights(3);
+  for (std::size_t level = 0; level < 3; ++level) {
+    const std::size_t stride = std::size_t{4} >> level;
+    std::vector<double> x;
+    for (std::size_t k = 0; k < nw; k += stride)
+      grids[level].push_back(k);
+    if (grids[level].back() != nw - 1) grids[level].push_back(nw - 1);
+    for (const std::size_t k : grids[level])
+      x.push_back(out.omega[k]);
+    grid_weights[level] = level == 2 ? w : weights(x);
+  }
 
   std::vector<HarmonicResponse> h(nw);
   out.converged = lm.drag.empty();
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
-    for (std::size_t k = 0; k < nw; ++k)
-      h[k] = solver.solve_linear(out.omega[k], {excitation[k]}, c);
+    const std::size_t level =
+        lm.drag.empty() || nw < 16 ? 2 : std::min<std::size_t>(2, static_cast<std::size_t>(it));
+    const std::vector<std::size_t>& grid = grids[level];
+    const std::vector<double>& grid_w = grid_weights[level];
+    for (const std::size_t k : grid)
+      solver.solve_linear(out.omega[k], excite[k], c, h[k]);
+    out.solves += static_cast<int>(grid.size());
     out.iterations = it;
     if (lm.drag.empty()) break;
     double change = 0.0, scale = 0.0;
@@ -112,15 +190,19 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       const DragTerm& term = lm.drag[j];
       const int node = lm.discretisation.free_nodes[static_cast<std::size_t>(term.free)];
       double variance = 0.0;  // of the relative velocity: still water apart from the current
-      for (std::size_t k = 0; k < nw; ++k)
-        variance += w[k] * out.wave_spectrum[k] *
-                    std::norm(out.omega[k] * term.direction.cast<Complex>().dot(h[k].node_motion.col(node)));
+      for (std::size_t g = 0; g < grid.size(); ++g) {
+        const std::size_t k = grid[g];
+        // |omega e . u|^2 with e real: the projections of the real and imaginary parts.
+        const auto u = h[k].node_motion.col(node);
+        const double re = term.direction.dot(u.real()), im = term.direction.dot(u.imag());
+        variance += grid_w[g] * out.wave_spectrum[k] * (out.omega[k] * out.omega[k]) * (re * re + im * im);
+      }
       const double target = term.coefficient * stochastic_drag_damping(term.current, std::sqrt(variance));
       change = std::max(change, std::abs(target - c[j]));
       scale = std::max(scale, target);
       c[j] += options.iteration.relaxation * (target - c[j]);
     }
-    if (change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
+    if (level == 2 && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
       out.converged = true;
       break;
     }
@@ -149,7 +231,7 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   out.payload_acceleration_sigma = acceleration_variance.cwiseSqrt();
   // The static top tension as the time domain measures it: the load cell of end B of the first line.
   const double static_top = static_end_tension(lm, 0, true);
-  out.top_tension = response_statistics(out.omega, out.top_tension_spectrum, static_top, options.duration);
+  out.top_tension = response_statistics(out.omega, w, out.top_tension_spectrum, static_top, options.duration);
   out.tension_mean = lm.statics.tension;
   out.tension_sigma = variance.cwiseSqrt();
   for (Eigen::Index s = 0; s < segments; ++s)

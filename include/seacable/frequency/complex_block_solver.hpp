@@ -24,12 +24,22 @@ struct ComplexBlockSystem {
   std::vector<std::pair<int, int>> edges;
 };
 
+/// A ComplexBlockSystem whose blocks are all diagonal (no entry couples two axes), by those diagonals:
+/// per node and per edge the x, y and z entries.
+struct ComplexAxisSystem {
+  std::vector<Eigen::Vector3cd> diagonal;
+  std::vector<Eigen::Vector3cd> coupling;
+};
+
 class ComplexBlockSolver {
  public:
   ComplexBlockSolver(int nodes, const std::vector<std::pair<int, int>>& edges);
   /// Factorises and solves A x = rhs in place (3 x n, a column per node); throws std::runtime_error when
   /// A is singular (undamped resonance at exactly omega).
   void solve(const ComplexBlockSystem& a, Matrix3Xc& rhs);
+  /// The same for a system whose blocks are all diagonal, on a chain (is_chain()): three scalar chains, a
+  /// ninth of the block elimination's work. Throws std::logic_error where the nodes are not a chain.
+  void solve_axes(const ComplexAxisSystem& a, Matrix3Xc& rhs);
   [[nodiscard]] bool is_chain() const noexcept { return chain_; }
 
  private:
@@ -41,6 +51,7 @@ class ComplexBlockSolver {
   bool banded_ = false;
   std::vector<int> edge_next_, edge_skip_;
   std::vector<Matrix3c> lower_1_, lower_2_, inverse_pivot_;
+  std::vector<Eigen::Vector3cd> axis_lower_1_, axis_lower_2_, axis_inverse_pivot_;  // per node, per axis
   std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<Complex>>> lu_;
   Eigen::SparseMatrix<Complex> sparse_;
 };
