@@ -27,6 +27,17 @@ option(SEACABLE_UNITY_BUILD "Compile the library and the program in batches (fas
 set(CMAKE_UNITY_BUILD ${SEACABLE_UNITY_BUILD})
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
+# LLVM's lld links the sanitized test executables in a third of the CPU time of GNU ld (test_cable: 1.1 s
+# against 2.9 s), and a clean build links about forty programs; GNU ld stays where lld is missing.
+option(SEACABLE_USE_LLD "Link with lld when the compiler can" ON)
+if(SEACABLE_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld SEACABLE_HAVE_LLD)
+  if(SEACABLE_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(SeacableDependencies)
 include(SeacableWarnings)

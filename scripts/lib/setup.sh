@@ -9,7 +9,7 @@ SEACABLE_JOBS=$(nproc 2>/dev/null || echo 2)
 
 # The packages, one per dependency named in CMakeLists (cmake/SeacableDependencies.cmake).
 SEACABLE_PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git lld
   libeigen3-dev libopenmpi-dev openmpi-bin libnlopt-cxx-dev libhdf5-dev catch2 libtomlplusplus-dev
   libcli11-dev libfftw3-dev librandom123-dev libboost-dev
   python3 python3-numpy python3-h5py python3-matplotlib
