@@ -125,8 +125,10 @@ TEST_CASE("optimize: SIGTERM stops with status 1, and --resume completes it", "[
   CHECK_THAT(o.out, Catch::Contains("best overall"));
 }
 
+// [slow]: it runs the shipped buoy optimisation through the program twice (a reference, then killed and
+// resumed): 17 s under the sanitizers, the longest case of their stage, a few seconds in Release.
 TEST_CASE("optimize: discrete cases resume to the same history, and the table gives each case's best",
-          "[cli][optimize]") {
+          "[cli][optimize][slow]") {
   // The shipped seed-001 buoy study (three cases: one, two and three buoys), 8 evaluations per start.
   ScratchDirectory scratch;
   auto text = slurp(fs::path(SEACABLE_SOURCE_DIR) / "studies/optimize_buoys.toml");
