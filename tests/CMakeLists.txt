@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # One Catch2 executable per module (tests/<module>/ mirrors src/<module>/), each test case registered
-# with ctest. Test cases tagged [slow] are left out of the sanitizer build, which runs the rest under
-# the ctest label `sanitize` (scripts/test runs the Release build's tests without that label).
+# with ctest. Test cases tagged [slow] are left out of the sanitizer build, which runs the rest, a module
+# per ctest test, under the label `sanitize` (scripts/test runs the Release build's tests without it).
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -75,8 +75,14 @@ foreach(module IN ITEMS model io waves vessel cable winch frequency study envelo
   # The test cases not tagged [slow] are the ones the sanitizer build runs (label `sanitize` in both builds),
   # so scripts/test runs them there only, and in Release the rest (ctest -LE sanitize): no test twice.
   if(SEACABLE_SANITIZE)
-    catch_discover_tests(${target} TEST_SPEC "~[slow]" TEST_PREFIX "sanitize.${module}."
-                         PROPERTIES LABELS sanitize)
+    # One process per module runs all of its cases: a sanitized process takes about 0.15 s of CPU to start
+    # (ASan's shadow memory, 53 shared libraries), a third of the stage's CPU over 260 processes of one case
+    # each. Catch2 names a failing case; `test_<module> "<case name>"` runs it alone.
+    add_test(NAME sanitize.${module} COMMAND ${target} "~[slow]")
+    # The longest modules start first (ctest orders by COST when it has no timings yet): the file count
+    # is the estimate.
+    list(LENGTH module_tests files)
+    set_tests_properties(sanitize.${module} PROPERTIES LABELS sanitize COST ${files})
   elseif(SEACABLE_SLOW_TESTS_ONLY)
     catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "${module}." PROPERTIES LABELS ${module})
   else()
