@@ -45,6 +45,7 @@ class ComplexBlockSolver {
  private:
   void factorize_chain(const ComplexBlockSystem& a);
   void solve_chain(Matrix3Xc& rhs) const;
+  void solve_axes_tridiagonal(const ComplexAxisSystem& a, Matrix3Xc& rhs);
 
   int n_;
   bool chain_ = true;
