@@ -28,6 +28,14 @@ target_link_libraries(seacable
   PRIVATE tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES} NLopt::nlopt_cxx PkgConfig::FFTW3
           seacable_random123 Boost::headers $<$<BOOL:${SEACABLE_WITH_MPI}>:MPI::MPI_CXX>)
 seacable_target_options(seacable)
+# The frequency domain's complex arithmetic without std::complex's NaN recovery (C99 Annex G: a product
+# that comes out NaN is redone by __muldc3 to find infinities): a compare and branch per product where
+# nothing is infinite unless singular, which the solver reports. The results are the same bit for bit for
+# finite operands. Kept out of unity batches so the option stays on these files alone.
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/frequency/complex_block_solver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/frequency/harmonic_response.cpp
+  PROPERTIES COMPILE_OPTIONS -fcx-limited-range SKIP_UNITY_BUILD_INCLUSION ON)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 add_executable(seacable_cli ${cli_sources})
