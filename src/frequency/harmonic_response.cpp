@@ -117,7 +117,8 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
 }
 
 void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
-                                  const std::vector<double>& drag_damping, HarmonicResponse& r) {
+                                  const std::vector<double>& drag_damping, HarmonicResponse& r,
+                                  bool tensions) {
   const LinearModel& lm = model_;
   const int n = lm.free_count();
   // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
@@ -179,6 +180,7 @@ void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitatio
   for (int f = 0; f < n; ++f)
     r.node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]) = free_motion.col(f);
 
+  if (!tensions) return;
   const auto& d = lm.discretisation;
   r.tension.resize(static_cast<Eigen::Index>(d.segments.size()));
   for (std::size_t si = 0; si < d.segments.size(); ++si) {

@@ -180,8 +180,10 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
         lm.drag.empty() || nw < 16 ? 2 : std::min<std::size_t>(2, static_cast<std::size_t>(it));
     const std::vector<std::size_t>& grid = grids[level];
     const std::vector<double>& grid_w = grid_weights[level];
+    // The coarse grids' passes only set the damping of the next from the node motion: no tensions. Every
+    // frequency is solved again on the whole grid.
     for (const std::size_t k : grid)
-      solver.solve_linear(out.omega[k], excite[k], c, h[k]);
+      solver.solve_linear(out.omega[k], excite[k], c, h[k], level == 2);
     out.solves += static_cast<int>(grid.size());
     out.iterations = it;
     if (lm.drag.empty()) break;

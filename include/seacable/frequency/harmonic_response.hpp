@@ -43,9 +43,11 @@ class HarmonicSolver {
   /// One linear solve with given drag damping per term (the stochastic iteration's step).
   [[nodiscard]] HarmonicResponse solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                                               const std::vector<double>& drag_damping);
-  /// The same into `out`, whose buffers are reused (no allocation when it holds a response of this model).
+  /// The same into `out`, whose buffers are reused (no allocation when it holds a response of this model);
+  /// without `tensions` only the node motion (out.tension and out.top_tension are left as they were: a
+  /// drag pass that only sets the next pass's damping needs no tension).
   void solve_linear(double omega, const std::vector<PointExcitation>& excitation,
-                    const std::vector<double>& drag_damping, HarmonicResponse& out);
+                    const std::vector<double>& drag_damping, HarmonicResponse& out, bool tensions = true);
   [[nodiscard]] const LinearModel& model() const noexcept { return model_; }
 
  private:
