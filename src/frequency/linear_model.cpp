@@ -88,6 +88,9 @@ LinearModel linearise(const model::Model& model) {
   lm.mass = loads.mass;
   lm.stiffness = loads.stiffness;
   lm.damping = loads.damping;
+  // The forces at equilibrium with every prescribed point at rest at its input position: the base of each
+  // point's one-sided damping difference below (the same state as a HeldState at rest there).
+  const Eigen::VectorXd at_rest = Eigen::Map<const Eigen::VectorXd>(loads.force.data(), loads.force.size());
 
   const auto& dd = lm.discretisation;
   const auto n = static_cast<Eigen::Index>(dd.nodes.size());
@@ -136,7 +139,9 @@ LinearModel linearise(const model::Model& model) {
     const Eigen::Vector3d r0 = dd.nodes[i].initial_position;
     // The damping from one side of the point at rest: the forces are linear in its velocity (axial
     // damping of the strain rate; the nodes' drag sees their own), so no central difference is needed.
-    const Eigen::VectorXd at_rest = force_at({r0, {0, 0, 0}, {0, 0, 0}});
+    // Its base is the equilibrium's evaluation above (every prescribed point at rest at its position: the
+    // same forces bit for bit, checked on test_frequency's models and bench_frequency's), one evaluation
+    // of the system fewer per point.
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
       pc.force.col(k) =
