@@ -93,6 +93,21 @@ HarmonicSolver::HarmonicSolver(const LinearModel& model)
     term.direction.cwiseAbs().maxCoeff(&axis);
     drag_axis_.push_back(static_cast<int>(axis));
   }
+  if (axes_apart_) {
+    for (std::size_t u = 0; u < n; ++u) {
+      axis_stiffness_.push_back(model.stiffness.diagonal[u].diagonal());
+      axis_mass_.push_back(model.mass[u].diagonal());
+      axis_damping_.push_back(model.damping.diagonal[u].diagonal());
+    }
+    for (std::size_t e = 0; e < model.stiffness.coupling.size(); ++e) {
+      axis_stiffness_coupling_.push_back(model.stiffness.coupling[e].diagonal());
+      axis_damping_coupling_.push_back(model.damping.coupling[e].diagonal());
+    }
+    for (std::size_t j = 0; j < model.drag.size(); ++j) {
+      const int axis = drag_axis_[j];
+      axis_drag_.push_back({static_cast<std::size_t>(model.drag[j].free), axis, drag_outer_[j](axis, axis)});
+    }
+  }
   for (const PrescribedCoupling& pc : model.prescribed) {
     std::vector<int> rows;  // the free nodes the point pulls on: its neighbours along the line
     for (int f = 0; f < static_cast<int>(n); ++f)
@@ -124,19 +139,19 @@ void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitatio
   // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
   // their work.
   if (axes_apart_) {
+    // From the compact diagonals (the 3 x 3 blocks' strided entries cost more to gather than to use).
     for (int f = 0; f < n; ++f) {
       const auto u = static_cast<std::size_t>(f);
-      axes_.diagonal[u].real() = lm.stiffness.diagonal[u].diagonal() - omega * omega * lm.mass[u].diagonal();
-      axes_.diagonal[u].imag() = omega * lm.damping.diagonal[u].diagonal();
+      axes_.diagonal[u].real() = axis_stiffness_[u] - omega * omega * axis_mass_[u];
+      axes_.diagonal[u].imag() = omega * axis_damping_[u];
     }
     for (std::size_t e = 0; e < axes_.coupling.size(); ++e) {
-      axes_.coupling[e].real() = lm.stiffness.coupling[e].diagonal();
-      axes_.coupling[e].imag() = omega * lm.damping.coupling[e].diagonal();
+      axes_.coupling[e].real() = axis_stiffness_coupling_[e];
+      axes_.coupling[e].imag() = omega * axis_damping_coupling_[e];
     }
     for (std::size_t j = 0; j < lm.drag.size(); ++j) {
-      const int axis = drag_axis_[j];
-      axes_.diagonal[static_cast<std::size_t>(lm.drag[j].free)][axis] +=
-          Complex(0.0, (omega * drag_damping[j]) * drag_outer_[j](axis, axis));
+      const AxisDrag& t = axis_drag_[j];
+      axes_.diagonal[t.free][t.axis] += Complex(0.0, (omega * drag_damping[j]) * t.outer);
     }
   } else {
     for (int f = 0; f < n; ++f) {

@@ -58,8 +58,17 @@ class HarmonicSolver {
   ComplexAxisSystem axes_;
   Matrix3Xc free_motion_;  ///< workspace: the right-hand side, then the free nodes' motion   ///< the system
                            ///< by its diagonals, where axes_apart_
-  std::vector<Matrix3> drag_outer_;             ///< e e^T of each drag term
-  std::vector<int> drag_axis_;                  ///< where axes_apart_: the axis of each drag term
+  std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
+  std::vector<int> drag_axis_;       ///< where axes_apart_: the axis of each drag term
+  /// Where axes_apart_: the blocks' diagonals, per free node and per edge, and each drag term's entry.
+  std::vector<Eigen::Vector3d> axis_stiffness_, axis_mass_, axis_damping_, axis_stiffness_coupling_,
+      axis_damping_coupling_;
+  struct AxisDrag {
+    std::size_t free;
+    int axis;
+    double outer;  ///< e e^T's (axis, axis) entry
+  };
+  std::vector<AxisDrag> axis_drag_;
   std::vector<std::vector<int>> coupled_rows_;  ///< per prescribed coupling: the free nodes it pulls on
   Eigen::Matrix3Xd segment_tangent_;            ///< unit tangent of each segment at equilibrium
   int top_segment_ = -1;
