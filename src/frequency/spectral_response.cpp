@@ -174,6 +174,10 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   }
 
   std::vector<HarmonicResponse> h(nw);
+  std::vector<Eigen::Index> drag_node(lm.drag.size());  // each drag term's node in the discretisation
+  for (std::size_t j = 0; j < drag_node.size(); ++j)
+    drag_node[j] = lm.discretisation.free_nodes[static_cast<std::size_t>(lm.drag[j].free)];
+  std::vector<double> drag_variance;
   out.converged = lm.drag.empty();
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
     const std::size_t level =
@@ -188,18 +192,25 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     out.iterations = it;
     if (lm.drag.empty()) break;
     double change = 0.0, scale = 0.0;
+    // Each term's variance of the relative velocity (still water apart from the current), summed over the
+    // grid in its order; the frequencies outside, so that each response is read once, in order.
+    drag_variance.assign(c.size(), 0.0);
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      const std::size_t k = grid[g];
+      const double weight = grid_w[g] * out.wave_spectrum[k] * (out.omega[k] * out.omega[k]);
+      const Matrix3Xc& motion = h[k].node_motion;
+      for (std::size_t j = 0; j < c.size(); ++j) {
+        // |omega e . u|^2 with e real: the projections of the real and imaginary parts.
+        const auto u = motion.col(drag_node[j]);
+        const Eigen::Vector3d& e = lm.drag[j].direction;
+        const double re = e.dot(u.real()), im = e.dot(u.imag());
+        drag_variance[j] += weight * (re * re + im * im);
+      }
+    }
     for (std::size_t j = 0; j < c.size(); ++j) {
       const DragTerm& term = lm.drag[j];
-      const int node = lm.discretisation.free_nodes[static_cast<std::size_t>(term.free)];
-      double variance = 0.0;  // of the relative velocity: still water apart from the current
-      for (std::size_t g = 0; g < grid.size(); ++g) {
-        const std::size_t k = grid[g];
-        // |omega e . u|^2 with e real: the projections of the real and imaginary parts.
-        const auto u = h[k].node_motion.col(node);
-        const double re = term.direction.dot(u.real()), im = term.direction.dot(u.imag());
-        variance += grid_w[g] * out.wave_spectrum[k] * (out.omega[k] * out.omega[k]) * (re * re + im * im);
-      }
-      const double target = term.coefficient * stochastic_drag_damping(term.current, std::sqrt(variance));
+      const double target =
+          term.coefficient * stochastic_drag_damping(term.current, std::sqrt(drag_variance[j]));
       change = std::max(change, std::abs(target - c[j]));
       scale = std::max(scale, target);
       c[j] += options.iteration.relaxation * (target - c[j]);
