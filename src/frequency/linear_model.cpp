@@ -142,11 +142,16 @@ LinearModel linearise(const model::Model& model) {
     // Its base is the equilibrium's evaluation above (every prescribed point at rest at its position: the
     // same forces bit for bit, checked on test_frequency's models and bench_frequency's), one evaluation
     // of the system fewer per point.
+    // Both from two evaluations per axis, the point displaced by +-h and moving at w in both: the
+    // difference is the stiffness (the velocity's share cancels but for its change over 2 h, w dC/dx,
+    // 1e-5 of the stiffness here), the sum less twice the base the damping (the displacement's share
+    // cancels to h^2 F'' / 2 w, 1e-6 of the damping). 6 evaluations per point instead of 9.
+    const double w = 1e-3;  // m/s
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
-      pc.force.col(k) =
-          (force_at({r0 + e, {0, 0, 0}, {0, 0, 0}}) - force_at({r0 - e, {0, 0, 0}, {0, 0, 0}})) / (2 * h);
-      pc.damping.col(k) = (force_at({r0, e, {0, 0, 0}}) - at_rest) / h;
+      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k), v = w * Eigen::Vector3d::Unit(k);
+      const Eigen::VectorXd plus = force_at({r0 + e, v, {0, 0, 0}}), minus = force_at({r0 - e, v, {0, 0, 0}});
+      pc.force.col(k) = (plus - minus) / (2 * h);
+      pc.damping.col(k) = (plus + minus - 2.0 * at_rest) / (2 * w);
     }
     motion = held;
     lm.prescribed.push_back(std::move(pc));
