@@ -43,9 +43,11 @@ class HarmonicSolver {
   /// One linear solve with given drag damping per term (the stochastic iteration's step).
   [[nodiscard]] HarmonicResponse solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                                               const std::vector<double>& drag_damping);
-  /// The same into `out`, whose buffers are reused (no allocation when it holds a response of this model).
+  /// The same into `out`, whose buffers are reused (no allocation when it holds a response of this model);
+  /// without `tensions` only the node motion (out.tension and out.top_tension are left as they were: a
+  /// drag pass that only sets the next pass's damping needs no tension).
   void solve_linear(double omega, const std::vector<PointExcitation>& excitation,
-                    const std::vector<double>& drag_damping, HarmonicResponse& out);
+                    const std::vector<double>& drag_damping, HarmonicResponse& out, bool tensions = true);
   [[nodiscard]] const LinearModel& model() const noexcept { return model_; }
 
  private:
@@ -56,8 +58,17 @@ class HarmonicSolver {
   ComplexAxisSystem axes_;
   Matrix3Xc free_motion_;  ///< workspace: the right-hand side, then the free nodes' motion   ///< the system
                            ///< by its diagonals, where axes_apart_
-  std::vector<Matrix3> drag_outer_;             ///< e e^T of each drag term
-  std::vector<int> drag_axis_;                  ///< where axes_apart_: the axis of each drag term
+  std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
+  std::vector<int> drag_axis_;       ///< where axes_apart_: the axis of each drag term
+  /// Where axes_apart_: the blocks' diagonals, per free node and per edge, and each drag term's entry.
+  std::vector<Eigen::Vector3d> axis_stiffness_, axis_mass_, axis_damping_, axis_stiffness_coupling_,
+      axis_damping_coupling_;
+  struct AxisDrag {
+    std::size_t free;
+    int axis;
+    double outer;  ///< e e^T's (axis, axis) entry
+  };
+  std::vector<AxisDrag> axis_drag_;
   std::vector<std::vector<int>> coupled_rows_;  ///< per prescribed coupling: the free nodes it pulls on
   Eigen::Matrix3Xd segment_tangent_;            ///< unit tangent of each segment at equilibrium
   int top_segment_ = -1;
