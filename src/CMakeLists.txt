@@ -30,8 +30,11 @@ target_link_libraries(seacable
 seacable_target_options(seacable)
 # The frequency domain's complex arithmetic without std::complex's NaN recovery (C99 Annex G: a product
 # that comes out NaN is redone by __muldc3 to find infinities): a compare and branch per product where
-# nothing is infinite unless singular, which the solver reports. The results are the same bit for bit for
-# finite operands. Kept out of unity batches so the option stays on these files alone.
+# nothing is infinite unless singular, which the solver reports. Products of finite operands are the same
+# bit for bit. A complex division (the 3x3 pivots' inverses and the sparse LU of the block path; the scalar
+# chains divide by reals only) also loses __divdc3's scaling, which only matters for operands beyond about
+# 1e154, and rounds differently in the last bit. Kept out of unity batches so the option stays on these
+# files alone.
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/frequency/complex_block_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/frequency/harmonic_response.cpp
