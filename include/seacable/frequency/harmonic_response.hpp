@@ -55,8 +55,8 @@ class HarmonicSolver {
   ComplexBlockSolver solver_;
   ComplexBlockSystem a_;
   bool axes_apart_ = false;  ///< no block couples two axes, on a chain: three scalar chains (solve_axes)
-  ComplexAxisSystem axes_;  ///< the system by its diagonals, where axes_apart_
-  Matrix3Xc free_motion_;   ///< workspace: the right-hand side, then the free nodes' motion
+  ComplexAxisSystem axes_;   ///< the system by its diagonals, where axes_apart_
+  Matrix3Xc free_motion_;    ///< workspace: the right-hand side, then the free nodes' motion
   std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
   std::vector<int> drag_axis_;       ///< where axes_apart_: the axis of each drag term
   /// Where axes_apart_: the blocks' diagonals, per free node and per edge, and each drag term's entry.
