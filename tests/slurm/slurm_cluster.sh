@@ -55,6 +55,9 @@ started_ok=0
 stop_all() {
   local status=$?
   set +e
+  # A second TERM (a whole process group signalled twice, as scripts/test's trap and a user's ^C can) must
+  # not cut the clean-up short: it would leave the daemons running.
+  trap '' TERM INT
   [[ -n ${long_reference:-} ]] && kill "$long_reference" 2> /dev/null  # the reference run, if still running
   if [[ -f $D/slurmctld.pid ]] && command -v scancel > /dev/null; then
     scancel --quiet --full --user=root 2> /dev/null  # our private cluster runs only our jobs
