@@ -303,6 +303,20 @@ void gauss_panels(const std::vector<double>& edges, std::vector<double>& x, std:
 }
 
 /// Sigma of the lift's top tension on several frequency grids against a converged uniform reference.
+/// n points from a to b, evenly spaced (uniform) or in a constant ratio (geometric), ends included.
+std::vector<double> uniform_points(double a, double b, int n) {
+  std::vector<double> x;
+  for (int k = 0; k < n; ++k)
+    x.push_back(a + (b - a) * k / (n - 1));
+  return x;
+}
+std::vector<double> geometric_points(double a, double b, int n) {
+  std::vector<double> x;
+  for (int k = 0; k < n; ++k)
+    x.push_back(a * std::pow(b / a, double(k) / (n - 1)));
+  return x;
+}
+
 void grid_study() {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
   const auto input = io::load_model(file);
@@ -334,14 +348,8 @@ void grid_study() {
   };
   if (std::getenv("ALL"))
     for (const int n : {16, 24, 32, 48, 64, 128}) {
-      std::vector<double> x;
-      for (int k = 0; k < n; ++k)
-        x.push_back(lo + (hi - lo) * k / (n - 1));
-      report("uniform trapezoid", x, {});
-      std::vector<double> lx;
-      for (int k = 0; k < n; ++k)
-        lx.push_back(lo * std::pow(hi / lo, double(k) / (n - 1)));
-      report("log-uniform trapezoid", lx, {});
+      report("uniform trapezoid", uniform_points(lo, hi, n), {});
+      report("log-uniform trapezoid", geometric_points(lo, hi, n), {});
     }
   for (const int n : {24, 32, 40, 48, 64})
     report(("default grid, " + std::to_string(n)).c_str(),
@@ -365,38 +373,25 @@ void grid_study() {
   for (const double tail : {1e-4, 1e-5, 1e-6}) {
     const double tlo = quantile(disp, tail), thi = quantile(acc, 1.0 - tail);
     std::printf("tip band (tail %g) %.4f-%.4f\n", tail, tlo, thi);
-    for (const int n : {16, 24, 32, 40, 48}) {
-      std::vector<double> x;
-      for (int k = 0; k < n; ++k)
-        x.push_back(tlo + (thi - tlo) * k / (n - 1));
-      report("tip band uniform trapezoid", x, {});
-    }
+    for (const int n : {16, 24, 32, 40, 48})
+      report("tip band uniform trapezoid", uniform_points(tlo, thi, n), {});
     for (const int panels : {2, 3, 4, 5, 6}) {
-      std::vector<double> e, le;
-      for (int p = 0; p <= panels; ++p) {
-        e.push_back(tlo + (thi - tlo) * p / panels);
-        le.push_back(tlo * std::pow(thi / tlo, double(p) / panels));
-      }
       std::vector<double> x, w;
-      gauss_panels<8>(e, x, w);
+      gauss_panels<8>(uniform_points(tlo, thi, panels + 1), x, w);
       report("tip band GL8 uniform panels", x, w);
-      gauss_panels<8>(le, x, w);
+      gauss_panels<8>(geometric_points(tlo, thi, panels + 1), x, w);
       report("tip band GL8 log panels", x, w);
     }
   }
   if (std::getenv("ALL"))
     for (const int panels : {2, 3, 4, 6, 8, 12}) {
-      std::vector<double> e, le;
-      for (int p = 0; p <= panels; ++p) {
-        e.push_back(lo + (hi - lo) * p / panels);
-        le.push_back(lo * std::pow(hi / lo, double(p) / panels));
-      }
+      const auto edges = uniform_points(lo, hi, panels + 1), log_edges = geometric_points(lo, hi, panels + 1);
       std::vector<double> x, w;
-      gauss_panels<8>(e, x, w);
+      gauss_panels<8>(edges, x, w);
       report("GL8 uniform panels", x, w);
-      gauss_panels<8>(le, x, w);
+      gauss_panels<8>(log_edges, x, w);
       report("GL8 log panels", x, w);
-      gauss_panels<4>(le, x, w);
+      gauss_panels<4>(log_edges, x, w);
       report("GL4 log panels", x, w);
     }
 }

@@ -15,21 +15,36 @@
 using Catch::Matchers::WithinRel;
 using namespace seacable;
 
+namespace {
+
+/// studies/lift_in_waves.toml linearised, with its crane tip's transfer in the study's sea.
+struct LiftInWaves {
+  std::filesystem::path file = std::filesystem::path(SEACABLE_SOURCE_DIR) / "studies/lift_in_waves.toml";
+  io::ModelInput input = io::load_model(file);
+  const model::Model& m = input.model;
+  std::shared_ptr<const waves::Spectrum> spectrum =
+      waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+  frequency::LinearModel lm = frequency::linearise(m);
+  frequency::HarmonicSolver solver{lm};
+  int tip = tip_index();
+  frequency::PointTransfer transfer =
+      frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+
+  int tip_index() const {
+    for (std::size_t p = 0; p < m.points.size(); ++p)
+      if (m.points[p].name == m.vessel->point) return static_cast<int>(p);
+    return -1;
+  }
+};
+
+}  // namespace
+
 TEST_CASE("irregular sea: the top tension's sigma against the mean over time-domain realisations",
           "[frequency][slow]") {
   // studies/lift_in_waves.toml: 5 t on 175 m of wire under the generic vessel's crane tip, JONSWAP Hs 2.5 m,
   // Tp 9 s, 30 degrees off the bow; 600 s runs.
-  const std::filesystem::path file =
-      std::filesystem::path(SEACABLE_SOURCE_DIR) / "studies/lift_in_waves.toml";
-  const auto input = io::load_model(file);
-  const model::Model& m = input.model;
-  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-  const auto lm = frequency::linearise(m);
-  frequency::HarmonicSolver solver(lm);
-  int tip = -1;
-  for (std::size_t p = 0; p < m.points.size(); ++p)
-    if (m.points[p].name == m.vessel->point) tip = static_cast<int>(p);
-  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  LiftInWaves lift;
+  auto& [file, input, m, spectrum, lm, solver, tip, transfer] = lift;
   const auto fd = frequency::spectral_response(solver, tip, *spectrum, transfer, {.duration = 580.0});
   REQUIRE(fd.converged);
 
@@ -61,17 +76,8 @@ TEST_CASE("irregular sea: the automatic frequency grid against a converged one",
   // where 128 already agree to 5e-5; the automatic grid: 42 over the crane tip's band (0.42-1.68 rad/s).
   // Measured -0.021 % in sigma, +0.010 % in Tz, -0.014 % in the payload's heave; held at 0.1 % (a margin
   // of 5; the grid's error wanders with the spacing by about 0.05 %, bench_frequency --grid-study).
-  const std::filesystem::path file =
-      std::filesystem::path(SEACABLE_SOURCE_DIR) / "studies/lift_in_waves.toml";
-  const auto input = io::load_model(file);
-  const model::Model& m = input.model;
-  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-  const auto lm = frequency::linearise(m);
-  frequency::HarmonicSolver solver(lm);
-  int tip = -1;
-  for (std::size_t p = 0; p < m.points.size(); ++p)
-    if (m.points[p].name == m.vessel->point) tip = static_cast<int>(p);
-  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+  LiftInWaves lift;
+  auto& [file, input, m, spectrum, lm, solver, tip, transfer] = lift;
   const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
   std::vector<double> fine;
   for (int k = 0; k < 512; ++k)
