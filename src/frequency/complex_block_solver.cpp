@@ -28,6 +28,8 @@ ComplexBlockSolver::ComplexBlockSolver(int nodes, const std::vector<std::pair<in
       m->assign(static_cast<std::size_t>(nodes), Matrix3c::Zero());
     for (auto* v : {&axis_lower_1_, &axis_lower_2_, &axis_inverse_pivot_})
       v->assign(static_cast<std::size_t>(nodes), Eigen::Vector3cd::Zero());
+    for (auto* v : {&lanes_lower_, &lanes_inverse_pivot_})
+      v->assign(3 * static_cast<std::size_t>(nodes), ComplexLanes{});
     return;
   }
   std::vector<Eigen::Triplet<Complex>> pattern;
@@ -97,57 +99,61 @@ void ComplexBlockSolver::solve_chain(Matrix3Xc& rhs) const {
   }
 }
 
-void ComplexBlockSolver::solve_axes_tridiagonal(const ComplexAxisSystem& a, Matrix3Xc& rhs) {
+void ComplexBlockSolver::solve_axes(const ComplexAxisLanes& a, std::vector<ComplexLanes>& rhs) {
+  if (!is_tridiagonal())
+    throw std::logic_error("ComplexBlockSolver::solve_axes: the nodes are not a chain of next neighbours");
   // The recurrence's dependent path per node is pivot_i = a_i - c^2 / pivot_(i-1): c^2 is formed off that
   // path, and the forward substitution rides along (the right-hand side is known), so each node is visited
   // twice instead of three times. Raw pointers, hoisted: through the vectors every store to the right-hand
-  // side made the compiler reload each vector's data pointer. (Products written out in real arithmetic
-  // came out slower, the pairs assembled through the stack; two frequencies' chains interleaved, six
-  // recurrences side by side, no faster than one after the other.)
-  const Complex* diagonal = a.diagonal.front().data();  // [3 i + d]
-  const Complex* coupling = a.coupling.empty() ? nullptr : a.coupling.front().data();
-  Complex* b = rhs.data();
-  Complex* lower = axis_lower_1_.front().data();
-  Complex* inverse = axis_inverse_pivot_.front().data();
+  // side made the compiler reload each vector's data pointer.
+  const ComplexLanes* diagonal = a.diagonal.data();
+  const ComplexLanes* coupling = a.coupling.data();
+  ComplexLanes* b = rhs.data();
+  ComplexLanes* lower = lanes_lower_.data();
+  ComplexLanes* inverse = lanes_inverse_pivot_.data();
   const int* next = edge_next_.data();
   const auto at = [](int i, int d) { return static_cast<std::size_t>(3 * i + d); };
+  const auto times = [](const ComplexLanes& x, const ComplexLanes& y) {
+    return ComplexLanes{x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re};
+  };
   bool singular = false;
   for (int i = 0; i < n_; ++i) {
     const int e1 = i >= 1 ? next[i - 1] : -1;
     for (int d = 0; d < 3; ++d) {
-      Complex pivot = diagonal[at(i, d)];
+      ComplexLanes pivot = diagonal[at(i, d)];
       if (e1 >= 0) {
-        const Complex c = coupling[at(e1, d)];
-        const Complex q = inverse[at(i - 1, d)];
-        const Complex l = c * q;
-        pivot -= (c * c) * q;
+        const ComplexLanes& c = coupling[at(e1, d)];
+        const ComplexLanes& q = inverse[at(i - 1, d)];
+        const ComplexLanes l = times(c, q), ccq = times(times(c, c), q), lb = times(l, b[at(i - 1, d)]);
+        pivot.re -= ccq.re;
+        pivot.im -= ccq.im;
         lower[at(i, d)] = l;
-        b[at(i, d)] -= l * b[at(i - 1, d)];
+        b[at(i, d)].re -= lb.re;
+        b[at(i, d)].im -= lb.im;
       } else {
-        lower[at(i, d)] = 0.0;
+        lower[at(i, d)] = ComplexLanes{};
       }
       // conj(p) / |p|^2 without the overflow care of std::complex division (libgcc's __divdc3).
-      const double size = pivot.real() * pivot.real() + pivot.imag() * pivot.imag();
-      singular = singular || !(size > 1e-300) || !std::isfinite(size);
-      const double inverse_size = 1.0 / size;
-      inverse[at(i, d)] = Complex(pivot.real() * inverse_size, -pivot.imag() * inverse_size);
+      const Eigen::Array2d size = pivot.re * pivot.re + pivot.im * pivot.im;
+      singular = singular || !(size > 1e-300).all() || !size.allFinite();
+      const Eigen::Array2d inverse_size = size.inverse();
+      inverse[at(i, d)] = ComplexLanes{pivot.re * inverse_size, -pivot.im * inverse_size};
     }
   }
   // Tested once at the end: what follows a singular pivot is only infinities or NaN, never returned.
   if (singular) throw std::runtime_error("frequency domain: the dynamic stiffness is singular");
   for (int d = 0; d < 3; ++d)
-    b[at(n_ - 1, d)] *= inverse[at(n_ - 1, d)];
+    b[at(n_ - 1, d)] = times(inverse[at(n_ - 1, d)], b[at(n_ - 1, d)]);
   for (int i = n_ - 2; i >= 0; --i)
-    for (int d = 0; d < 3; ++d)
-      b[at(i, d)] = inverse[at(i, d)] * b[at(i, d)] - lower[at(i + 1, d)] * b[at(i + 1, d)];
+    for (int d = 0; d < 3; ++d) {
+      const ComplexLanes y = times(inverse[at(i, d)], b[at(i, d)]),
+                         z = times(lower[at(i + 1, d)], b[at(i + 1, d)]);
+      b[at(i, d)] = ComplexLanes{y.re - z.re, y.im - z.im};
+    }
 }
 
 void ComplexBlockSolver::solve_axes(const ComplexAxisSystem& a, Matrix3Xc& rhs) {
   if (!chain_) throw std::logic_error("ComplexBlockSolver::solve_axes: the nodes are not a chain");
-  if (!banded_) {
-    solve_axes_tridiagonal(a, rhs);
-    return;
-  }
   // factorize_chain's recurrences with 1 x 1 blocks, the (d, d) entries. The axes are the inner loop: each
   // axis's recurrence is a chain of dependent divisions and products, and three side by side overlap.
   for (int i = 0; i < n_; ++i) {

@@ -3,6 +3,7 @@
 #include "seacable/frequency/harmonic_response.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -76,9 +77,14 @@ Complex end_tension_amplitude(const LinearModel& model, int line, bool end_b, co
 HarmonicSolver::HarmonicSolver(const LinearModel& model)
     : model_(model),
       solver_(model.free_count(), model.stiffness.edges),
-      axes_apart_(solver_.is_chain() && axes_apart(model)) {
+      axes_apart_(solver_.is_chain() && axes_apart(model)),
+      lanes_(axes_apart_ && solver_.is_tridiagonal()) {
   const auto n = static_cast<std::size_t>(model.free_count());
-  if (axes_apart_) {
+  if (lanes_) {
+    axis_lanes_.diagonal.assign(3 * n, ComplexLanes{});
+    axis_lanes_.coupling.assign(3 * model.stiffness.edges.size(), ComplexLanes{});
+    lanes_rhs_.assign(3 * n, ComplexLanes{});
+  } else if (axes_apart_) {
     axes_.diagonal.assign(n, Eigen::Vector3cd::Zero());
     axes_.coupling.assign(model.stiffness.edges.size(), Eigen::Vector3cd::Zero());
   } else {
@@ -131,9 +137,56 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
   return r;
 }
 
+void HarmonicSolver::excite(double omega, const std::vector<PointExcitation>& excitation,
+                            const std::vector<double>& drag_damping, Matrix3Xc& rhs,
+                            HarmonicResponse& r) const {
+  const LinearModel& lm = model_;
+  // Into r's own buffers: a pass over the frequencies reuses those of the pass before.
+  r.omega = omega;
+  r.drag_damping.assign(drag_damping.begin(), drag_damping.end());
+  r.iterations = 0;
+  r.converged = true;
+  r.node_motion.setZero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
+  rhs.setZero(3, lm.free_count());
+  for (const PointExcitation& x : excitation)
+    for (std::size_t p = 0; p < lm.prescribed.size(); ++p) {
+      const PrescribedCoupling& pc = lm.prescribed[p];
+      if (pc.point != x.point) continue;
+      // Real matrices times the real and imaginary parts, on the rows the point pulls on only.
+      const Eigen::Vector3d re = x.amplitude.real(), im = x.amplitude.imag();
+      for (const int f : coupled_rows_[p]) {
+        const auto force = pc.force.middleRows<3>(3 * f), damping = pc.damping.middleRows<3>(3 * f);
+        rhs.col(f).real() += force * re - omega * (damping * im);
+        rhs.col(f).imag() += force * im + omega * (damping * re);
+      }
+      r.node_motion.col(pc.node) = x.amplitude;
+    }
+}
+
+void HarmonicSolver::add_tensions(double omega, HarmonicResponse& r) const {
+  const LinearModel& lm = model_;
+  const auto& d = lm.discretisation;
+  r.tension.resize(static_cast<Eigen::Index>(d.segments.size()));
+  for (std::size_t si = 0; si < d.segments.size(); ++si) {
+    const cable::Segment& s = d.segments[si];
+    const auto column = static_cast<Eigen::Index>(si);
+    const Eigen::Vector3cd du = r.node_motion.col(s.b) - r.node_motion.col(s.a);
+    const Eigen::Vector3d t = segment_tangent_.col(column);
+    const Complex stretch = t.x() * du.x() + t.y() * du.y() + t.z() * du.z();
+    const double stiffness = lm.segment_slope[si] / s.unstretched_length;
+    const double damping = lm.segment_slope[si] > 0.0 ? s.damping / s.unstretched_length : 0.0;
+    r.tension[column] = Complex(stiffness, omega * damping) * stretch;
+  }
+  r.top_tension = end_tension_amplitude(lm, 0, true, r.node_motion, r.tension);
+}
+
 void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                                   const std::vector<double>& drag_damping, HarmonicResponse& r,
                                   bool tensions) {
+  if (lanes_) {
+    solve_lanes({omega, omega}, {&excitation, &excitation}, drag_damping, {&r, nullptr}, tensions);
+    return;
+  }
   const LinearModel& lm = model_;
   const int n = lm.free_count();
   // Real and imaginary parts written apart: complex products with a real matrix waste three quarters of
@@ -167,48 +220,76 @@ void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitatio
       a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
           (omega * drag_damping[j]) * drag_outer_[j];
   }
-  // Into r's own buffers: a pass over the frequencies reuses those of the pass before.
-  r.omega = omega;
-  r.drag_damping.assign(drag_damping.begin(), drag_damping.end());
-  r.iterations = 0;
-  r.converged = true;
-  r.node_motion.setZero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
-  Matrix3Xc& free_motion = free_motion_;
-  free_motion.setZero(3, n);
-  for (const PointExcitation& x : excitation)
-    for (std::size_t p = 0; p < lm.prescribed.size(); ++p) {
-      const PrescribedCoupling& pc = lm.prescribed[p];
-      if (pc.point != x.point) continue;
-      // Real matrices times the real and imaginary parts, on the rows the point pulls on only.
-      const Eigen::Vector3d re = x.amplitude.real(), im = x.amplitude.imag();
-      for (const int f : coupled_rows_[p]) {
-        const auto force = pc.force.middleRows<3>(3 * f), damping = pc.damping.middleRows<3>(3 * f);
-        free_motion.col(f).real() += force * re - omega * (damping * im);
-        free_motion.col(f).imag() += force * im + omega * (damping * re);
-      }
-      r.node_motion.col(pc.node) = x.amplitude;
-    }
+  excite(omega, excitation, drag_damping, free_motion_, r);
   if (axes_apart_)
-    solver_.solve_axes(axes_, free_motion);
+    solver_.solve_axes(axes_, free_motion_);
   else
-    solver_.solve(a_, free_motion);
+    solver_.solve(a_, free_motion_);
   for (int f = 0; f < n; ++f)
-    r.node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]) = free_motion.col(f);
+    r.node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]) = free_motion_.col(f);
+  if (tensions) add_tensions(omega, r);
+}
 
-  if (!tensions) return;
-  const auto& d = lm.discretisation;
-  r.tension.resize(static_cast<Eigen::Index>(d.segments.size()));
-  for (std::size_t si = 0; si < d.segments.size(); ++si) {
-    const cable::Segment& s = d.segments[si];
-    const auto column = static_cast<Eigen::Index>(si);
-    const Eigen::Vector3cd du = r.node_motion.col(s.b) - r.node_motion.col(s.a);
-    const Eigen::Vector3d t = segment_tangent_.col(column);
-    const Complex stretch = t.x() * du.x() + t.y() * du.y() + t.z() * du.z();
-    const double stiffness = lm.segment_slope[si] / s.unstretched_length;
-    const double damping = lm.segment_slope[si] > 0.0 ? s.damping / s.unstretched_length : 0.0;
-    r.tension[column] = Complex(stiffness, omega * damping) * stretch;
+void HarmonicSolver::solve_linear_pair(const std::array<double, 2>& omega,
+                                       const std::array<const std::vector<PointExcitation>*, 2>& excitation,
+                                       const std::vector<double>& drag_damping,
+                                       const std::array<HarmonicResponse*, 2>& out, bool tensions) {
+  if (lanes_) {
+    solve_lanes(omega, excitation, drag_damping, out, tensions);
+    return;
   }
-  r.top_tension = end_tension_amplitude(lm, 0, true, r.node_motion, r.tension);
+  for (std::size_t k = 0; k < 2; ++k)
+    solve_linear(omega[k], *excitation[k], drag_damping, *out[k], tensions);
+}
+
+void HarmonicSolver::solve_lanes(const std::array<double, 2>& omega,
+                                 const std::array<const std::vector<PointExcitation>*, 2>& excitation,
+                                 const std::vector<double>& drag_damping,
+                                 const std::array<HarmonicResponse*, 2>& out, bool tensions) {
+  const LinearModel& lm = model_;
+  const int n = lm.free_count();
+  // The assembly of solve_linear's axes, both frequencies in one operation: the same operations in the
+  // same order, lane by lane.
+  const Eigen::Array2d w(omega[0], omega[1]), w2 = w * w;
+  ComplexLanes* diagonal = axis_lanes_.diagonal.data();
+  for (int f = 0; f < n; ++f)
+    for (int d = 0; d < 3; ++d) {
+      const auto u = static_cast<std::size_t>(f);
+      ComplexLanes& a = diagonal[static_cast<std::size_t>(3 * f + d)];
+      a.re = axis_stiffness_[u][d] - w2 * axis_mass_[u][d];
+      a.im = w * axis_damping_[u][d];
+    }
+  for (std::size_t e = 0; e < axis_stiffness_coupling_.size(); ++e)
+    for (int d = 0; d < 3; ++d) {
+      ComplexLanes& c = axis_lanes_.coupling[3 * e + static_cast<std::size_t>(d)];
+      c.re = Eigen::Array2d::Constant(axis_stiffness_coupling_[e][d]);
+      c.im = w * axis_damping_coupling_[e][d];
+    }
+  for (std::size_t j = 0; j < lm.drag.size(); ++j) {
+    const AxisDrag& t = axis_drag_[j];
+    diagonal[3 * t.free + static_cast<std::size_t>(t.axis)].im += (w * drag_damping[j]) * t.outer;
+  }
+  // A lone frequency fills both lanes: the second's result is dropped.
+  const std::size_t lanes = out[1] != nullptr ? 2 : 1;
+  std::array<Matrix3Xc*, 2> rhs = {&free_motion_, &free_motion_2_};
+  for (std::size_t k = 0; k < lanes; ++k)
+    excite(omega[k], *excitation[k], drag_damping, *rhs[k], *out[k]);
+  const Complex* b0 = rhs[0]->data();
+  const Complex* b1 = rhs[lanes - 1]->data();
+  for (std::size_t j = 0; j < lanes_rhs_.size(); ++j)
+    lanes_rhs_[j] = {Eigen::Array2d(b0[j].real(), b1[j].real()), Eigen::Array2d(b0[j].imag(), b1[j].imag())};
+  solver_.solve_axes(axis_lanes_, lanes_rhs_);
+  for (std::size_t k = 0; k < lanes; ++k) {
+    const auto lane = static_cast<Eigen::Index>(k);
+    for (int f = 0; f < n; ++f) {
+      auto x = out[k]->node_motion.col(lm.discretisation.free_nodes[static_cast<std::size_t>(f)]);
+      for (int d = 0; d < 3; ++d) {
+        const ComplexLanes& z = lanes_rhs_[static_cast<std::size_t>(3 * f + d)];
+        x[d] = Complex(z.re[lane], z.im[lane]);
+      }
+    }
+    if (tensions) add_tensions(omega[k], *out[k]);
+  }
 }
 
 HarmonicResponse HarmonicSolver::solve(double omega, const std::vector<PointExcitation>& excitation,

@@ -186,8 +186,15 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     const std::vector<double>& grid_w = grid_weights[level];
     // The coarse grids' passes only set the damping of the next from the node motion: no tensions. Every
     // frequency is solved again on the whole grid.
-    for (const std::size_t k : grid)
-      solver.solve_linear(out.omega[k], excite[k], c, h[k], level == 2);
+    // In pairs: on a plumb line a pair costs about one solve (HarmonicSolver::solve_linear_pair).
+    std::size_t pair = 0;
+    for (; pair + 1 < grid.size(); pair += 2) {
+      const std::size_t k0 = grid[pair], k1 = grid[pair + 1];
+      solver.solve_linear_pair({out.omega[k0], out.omega[k1]}, {&excite[k0], &excite[k1]}, c,
+                               {&h[k0], &h[k1]}, level == 2);
+    }
+    if (pair < grid.size())
+      solver.solve_linear(out.omega[grid[pair]], excite[grid[pair]], c, h[grid[pair]], level == 2);
     out.solves += static_cast<int>(grid.size());
     out.iterations = it;
     if (lm.drag.empty()) break;

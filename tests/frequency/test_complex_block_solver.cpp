@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The complex block chain solver (block and per-axis paths) against a dense LU of the same system.
 #include <Eigen/LU>
+#include <array>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -80,4 +81,64 @@ TEST_CASE("complex block chain: the block and per-axis eliminations against a de
   const Eigen::VectorXcd got = Eigen::Map<const Eigen::VectorXcd>(x.data(), 3 * n);
   INFO("banded " << banded << ", diagonal blocks " << diagonal);
   CHECK((got - reference).cwiseAbs().maxCoeff() <= 1e-12 * reference.cwiseAbs().maxCoeff());
+}
+
+TEST_CASE("complex block chain: two tridiagonal axis systems in lanes, each as solved alone", "[frequency]") {
+  constexpr int n = 40;
+  std::mt19937 rng(23);
+  // Two different systems (two frequencies' worth), solved side by side.
+  const std::array<ComplexBlockSystem, 2> a = {chain(n, false, true, rng), chain(n, false, true, rng)};
+  std::array<Matrix3Xc, 2> rhs;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& r : rhs) {
+    r.resize(3, n);
+    for (int i = 0; i < n; ++i)
+      for (int p = 0; p < 3; ++p)
+        r(p, i) = Complex(u(rng), u(rng));
+  }
+  ComplexBlockSolver solver(n, a[0].edges);
+  REQUIRE(solver.is_tridiagonal());
+  const auto at = [](int i, int d) { return static_cast<std::size_t>(3 * i + d); };
+  // Systems `first` and `second` in lanes 0 and 1.
+  const auto solve = [&](int first, int second) {
+    ComplexAxisLanes lanes;
+    lanes.diagonal.resize(3 * n);
+    lanes.coupling.resize(3 * (n - 1));
+    std::vector<ComplexLanes> x(3 * n);
+    for (int k = 0; k < 2; ++k) {
+      const auto s = static_cast<std::size_t>(k == 0 ? first : second);
+      for (int i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) {
+          lanes.diagonal[at(i, d)].re[k] = a[s].diagonal[static_cast<std::size_t>(i)](d, d).real();
+          lanes.diagonal[at(i, d)].im[k] = a[s].diagonal[static_cast<std::size_t>(i)](d, d).imag();
+          x[at(i, d)].re[k] = rhs[s](d, i).real();
+          x[at(i, d)].im[k] = rhs[s](d, i).imag();
+        }
+      for (int e = 0; e + 1 < n; ++e)
+        for (int d = 0; d < 3; ++d) {
+          lanes.coupling[at(e, d)].re[k] = a[s].coupling[static_cast<std::size_t>(e)](d, d).real();
+          lanes.coupling[at(e, d)].im[k] = a[s].coupling[static_cast<std::size_t>(e)](d, d).imag();
+        }
+    }
+    solver.solve_axes(lanes, x);
+    return x;
+  };
+  const std::vector<ComplexLanes> x = solve(0, 1), alone = solve(1, 1);
+  // The lanes never mix: system 1 comes out the same bit for bit beside system 0 as beside itself.
+  bool same = true;
+  for (std::size_t j = 0; j < x.size(); ++j)
+    same = same && x[j].re[1] == alone[j].re[1] && x[j].im[1] == alone[j].im[1];
+  CHECK(same);
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::VectorXcd b = Eigen::Map<const Eigen::VectorXcd>(rhs[k].data(), 3 * n);
+    const Eigen::VectorXcd reference = dense(a[k], n).partialPivLu().solve(b);
+    double error = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d)
+        error = std::max(error, std::abs(Complex(x[at(i, d)].re[k], x[at(i, d)].im[k]) -
+                                         reference[static_cast<Eigen::Index>(3 * i + d)]));
+    INFO("lane " << k);
+    // As the per-axis elimination above: backward stable on a condition number of about 10.
+    CHECK(error <= 1e-12 * reference.cwiseAbs().maxCoeff());
+  }
 }

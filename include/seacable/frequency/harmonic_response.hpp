@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "seacable/frequency/complex_block_solver.hpp"
@@ -48,17 +49,38 @@ class HarmonicSolver {
   /// drag pass that only sets the next pass's damping needs no tension).
   void solve_linear(double omega, const std::vector<PointExcitation>& excitation,
                     const std::vector<double>& drag_damping, HarmonicResponse& out, bool tensions = true);
+  /// Two frequencies at once, into *out[0] and *out[1]: bit for bit two solve_linear calls. Where the axes
+  /// are apart on a chain of next neighbours (a plumb line without bending) the pair is solved in lanes,
+  /// in about the time of one solve.
+  void solve_linear_pair(const std::array<double, 2>& omega,
+                         const std::array<const std::vector<PointExcitation>*, 2>& excitation,
+                         const std::vector<double>& drag_damping, const std::array<HarmonicResponse*, 2>& out,
+                         bool tensions = true);
   [[nodiscard]] const LinearModel& model() const noexcept { return model_; }
 
  private:
+  /// The right-hand side of the free nodes from the points' motion, and r's prescribed node motion.
+  void excite(double omega, const std::vector<PointExcitation>& excitation,
+              const std::vector<double>& drag_damping, Matrix3Xc& rhs, HarmonicResponse& r) const;
+  /// r's segment tensions and top tension from its node motion.
+  void add_tensions(double omega, HarmonicResponse& r) const;
+  /// solve_linear_pair in lanes (lanes_); out[1] null: one frequency, in both lanes.
+  void solve_lanes(const std::array<double, 2>& omega,
+                   const std::array<const std::vector<PointExcitation>*, 2>& excitation,
+                   const std::vector<double>& drag_damping, const std::array<HarmonicResponse*, 2>& out,
+                   bool tensions);
+
   const LinearModel& model_;
   ComplexBlockSolver solver_;
   ComplexBlockSystem a_;
-  bool axes_apart_ = false;  ///< no block couples two axes, on a chain: three scalar chains (solve_axes)
-  ComplexAxisSystem axes_;   ///< the system by its diagonals, where axes_apart_
-  Matrix3Xc free_motion_;    ///< workspace: the right-hand side, then the free nodes' motion
-  std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
-  std::vector<int> drag_axis_;       ///< where axes_apart_: the axis of each drag term
+  bool axes_apart_ = false;      ///< no block couples two axes, on a chain: three scalar chains (solve_axes)
+  bool lanes_ = false;           ///< axes_apart_ on a chain of next neighbours: solves in lanes (solve_lanes)
+  ComplexAxisSystem axes_;       ///< the system by its diagonals, where axes_apart_ but not lanes_
+  ComplexAxisLanes axis_lanes_;  ///< the same for two frequencies, where lanes_
+  std::vector<ComplexLanes> lanes_rhs_;    ///< workspace of solve_lanes
+  Matrix3Xc free_motion_, free_motion_2_;  ///< workspace: the right-hand side, then the free nodes' motion
+  std::vector<Matrix3> drag_outer_;        ///< e e^T of each drag term
+  std::vector<int> drag_axis_;             ///< where axes_apart_: the axis of each drag term
   /// Where axes_apart_: the blocks' diagonals, per free node and per edge, and each drag term's entry.
   std::vector<Eigen::Vector3d> axis_stiffness_, axis_mass_, axis_damping_, axis_stiffness_coupling_,
       axis_damping_coupling_;
