@@ -28,12 +28,9 @@ StaticsResult relax(CableSystem& system, const Eigen::Matrix3Xd& start, const St
   matrix.resize(n, system.edges());
   const Eigen::Matrix3Xd still = Eigen::Matrix3Xd::Zero(3, n);
 
-  // Force scale: the heaviest node's weight, so that the tolerance means the same for a wire and a chain.
-  system.evaluate(0.0, result.x, still, false, loads);
-  double scale = 0.0;
-  for (const auto& m : loads.mass)
-    scale = std::max(scale, m.trace() / 3.0);
-  scale *= system.discretisation().gravity;
+  // Force scale: the heaviest node's weight, so that the tolerance means the same for a wire and a chain;
+  // from the first iteration's evaluation (the start's masses), one evaluation of the system fewer.
+  double scale = -1.0;
 
   // Each shift divides h by 4: 20 of them reach 1e-12 h, a pseudo-mass term beyond any stiffness.
   constexpr int max_shifts = 20;
@@ -42,6 +39,12 @@ StaticsResult relax(CableSystem& system, const Eigen::Matrix3Xd& start, const St
   Eigen::Matrix3Xd dx(3, n);
   for (int it = 1; it <= options.max_iterations; ++it) {
     system.evaluate(0.0, result.x, still, true, loads);
+    if (scale < 0.0) {
+      scale = 0.0;
+      for (const auto& m : loads.mass)
+        scale = std::max(scale, m.trace() / 3.0);
+      scale *= system.discretisation().gravity;
+    }
     const double residual = loads.force.cwiseAbs().maxCoeff();
     // Switched evolution relaxation: h^2 grows as the residual falls, bounded so the term never vanishes
     // (and from below at 1 ms, unless the shift below needed less).
@@ -88,6 +91,10 @@ StaticsResult relax(CableSystem& system, const Eigen::Matrix3Xd& start, const St
 /// a slack line with EI, which would buckle from there in every mode at once; round-off compression of a
 /// straight, unloaded beam is not.
 bool buckled_guess(CableSystem& system, const Eigen::Matrix3Xd& x) {
+  const auto& segments = system.discretisation().segments;
+  // Without EI nothing buckles: no evaluation needed (a tenth of a plumb lift's statics).
+  if (std::none_of(segments.begin(), segments.end(), [](const Segment& s) { return s.ei > 0.0; }))
+    return false;
   Loads loads = system.make_loads();
   system.evaluate(0.0, x, Eigen::Matrix3Xd::Zero(3, x.cols()), false, loads);
   const Discretisation& d = system.discretisation();

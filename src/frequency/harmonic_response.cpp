@@ -80,9 +80,15 @@ HarmonicSolver::HarmonicSolver(const LinearModel& model)
       axes_apart_(solver_.is_chain() && axes_apart(model)),
       lanes_(axes_apart_ && solver_.is_tridiagonal()) {
   const auto n = static_cast<std::size_t>(model.free_count());
+  for (std::size_t i = 0; i < model.discretisation.nodes.size(); ++i)
+    if (model.discretisation.nodes[i].free_index < 0) held_nodes_.push_back(static_cast<int>(i));
   if (lanes_) {
     axis_lanes_.diagonal.assign(3 * n, ComplexLanes{});
     axis_lanes_.coupling.assign(3 * model.stiffness.edges.size(), ComplexLanes{});
+    for (std::size_t e = 0; e < model.stiffness.coupling.size(); ++e)
+      for (int d = 0; d < 3; ++d)
+        axis_lanes_.coupling[3 * e + static_cast<std::size_t>(d)].re =
+            Eigen::Array2d::Constant(model.stiffness.coupling[e](d, d));
     lanes_rhs_.assign(3 * n, ComplexLanes{});
   } else if (axes_apart_) {
     axes_.diagonal.assign(n, Eigen::Vector3cd::Zero());
@@ -138,28 +144,37 @@ HarmonicResponse HarmonicSolver::solve_linear(double omega, const std::vector<Po
 }
 
 void HarmonicSolver::excite(double omega, const std::vector<PointExcitation>& excitation,
-                            const std::vector<double>& drag_damping, Matrix3Xc& rhs,
-                            HarmonicResponse& r) const {
+                            const std::vector<double>& drag_damping, HarmonicResponse& r) const {
   const LinearModel& lm = model_;
   // Into r's own buffers: a pass over the frequencies reuses those of the pass before.
   r.omega = omega;
   r.drag_damping.assign(drag_damping.begin(), drag_damping.end());
   r.iterations = 0;
   r.converged = true;
-  r.node_motion.setZero(3, static_cast<Eigen::Index>(lm.discretisation.nodes.size()));
-  rhs.setZero(3, lm.free_count());
+  const auto nodes = static_cast<Eigen::Index>(lm.discretisation.nodes.size());
+  // The free nodes' columns are all written by the solve: only the others are set here.
+  if (r.node_motion.cols() != nodes) r.node_motion.resize(3, nodes);
+  for (const int i : held_nodes_)
+    r.node_motion.col(i).setZero();
   for (const PointExcitation& x : excitation)
-    for (std::size_t p = 0; p < lm.prescribed.size(); ++p) {
-      const PrescribedCoupling& pc = lm.prescribed[p];
+    for (const PrescribedCoupling& pc : lm.prescribed)
+      if (pc.point == x.point) r.node_motion.col(pc.node) = x.amplitude;
+}
+
+template <class Add>
+void HarmonicSolver::excitation_force(double omega, const std::vector<PointExcitation>& excitation,
+                                      Add&& add) const {
+  for (const PointExcitation& x : excitation)
+    for (std::size_t p = 0; p < model_.prescribed.size(); ++p) {
+      const PrescribedCoupling& pc = model_.prescribed[p];
       if (pc.point != x.point) continue;
       // Real matrices times the real and imaginary parts, on the rows the point pulls on only.
       const Eigen::Vector3d re = x.amplitude.real(), im = x.amplitude.imag();
       for (const int f : coupled_rows_[p]) {
         const auto force = pc.force.middleRows<3>(3 * f), damping = pc.damping.middleRows<3>(3 * f);
-        rhs.col(f).real() += force * re - omega * (damping * im);
-        rhs.col(f).imag() += force * im + omega * (damping * re);
+        add(f, Eigen::Vector3d(force * re - omega * (damping * im)),
+            Eigen::Vector3d(force * im + omega * (damping * re)));
       }
-      r.node_motion.col(pc.node) = x.amplitude;
     }
 }
 
@@ -220,7 +235,12 @@ void HarmonicSolver::solve_linear(double omega, const std::vector<PointExcitatio
       a_.diagonal[static_cast<std::size_t>(lm.drag[j].free)].imag() +=
           (omega * drag_damping[j]) * drag_outer_[j];
   }
-  excite(omega, excitation, drag_damping, free_motion_, r);
+  excite(omega, excitation, drag_damping, r);
+  free_motion_.setZero(3, n);
+  excitation_force(omega, excitation, [&](int f, const Eigen::Vector3d& re, const Eigen::Vector3d& im) {
+    free_motion_.col(f).real() += re;
+    free_motion_.col(f).imag() += im;
+  });
   if (axes_apart_)
     solver_.solve_axes(axes_, free_motion_);
   else
@@ -249,7 +269,16 @@ void HarmonicSolver::solve_lanes(const std::array<double, 2>& omega,
   const LinearModel& lm = model_;
   const int n = lm.free_count();
   // The assembly of solve_linear's axes, both frequencies in one operation: the same operations in the
-  // same order, lane by lane.
+  // same order, lane by lane. The drag's damping is folded into the nodes' once per drag pass (it is the
+  // same for every frequency of a pass), and the couplings' stiffness is in place from the constructor.
+  if (drag_damping != lanes_drag_) {
+    lanes_drag_ = drag_damping;
+    lanes_damping_ = axis_damping_;
+    for (std::size_t j = 0; j < lm.drag.size(); ++j) {
+      const AxisDrag& t = axis_drag_[j];
+      lanes_damping_[t.free][t.axis] += drag_damping[j] * t.outer;
+    }
+  }
   const Eigen::Array2d w(omega[0], omega[1]), w2 = w * w;
   ComplexLanes* diagonal = axis_lanes_.diagonal.data();
   for (int f = 0; f < n; ++f)
@@ -257,27 +286,28 @@ void HarmonicSolver::solve_lanes(const std::array<double, 2>& omega,
       const auto u = static_cast<std::size_t>(f);
       ComplexLanes& a = diagonal[static_cast<std::size_t>(3 * f + d)];
       a.re = axis_stiffness_[u][d] - w2 * axis_mass_[u][d];
-      a.im = w * axis_damping_[u][d];
+      a.im = w * lanes_damping_[u][d];
     }
-  for (std::size_t e = 0; e < axis_stiffness_coupling_.size(); ++e)
-    for (int d = 0; d < 3; ++d) {
-      ComplexLanes& c = axis_lanes_.coupling[3 * e + static_cast<std::size_t>(d)];
-      c.re = Eigen::Array2d::Constant(axis_stiffness_coupling_[e][d]);
-      c.im = w * axis_damping_coupling_[e][d];
-    }
-  for (std::size_t j = 0; j < lm.drag.size(); ++j) {
-    const AxisDrag& t = axis_drag_[j];
-    diagonal[3 * t.free + static_cast<std::size_t>(t.axis)].im += (w * drag_damping[j]) * t.outer;
-  }
+  for (std::size_t e = 0; e < axis_damping_coupling_.size(); ++e)
+    for (int d = 0; d < 3; ++d)
+      axis_lanes_.coupling[3 * e + static_cast<std::size_t>(d)].im = w * axis_damping_coupling_[e][d];
   // A lone frequency fills both lanes: the second's result is dropped.
   const std::size_t lanes = out[1] != nullptr ? 2 : 1;
-  std::array<Matrix3Xc*, 2> rhs = {&free_motion_, &free_motion_2_};
   for (std::size_t k = 0; k < lanes; ++k)
-    excite(omega[k], *excitation[k], drag_damping, *rhs[k], *out[k]);
-  const Complex* b0 = rhs[0]->data();
-  const Complex* b1 = rhs[lanes - 1]->data();
-  for (std::size_t j = 0; j < lanes_rhs_.size(); ++j)
-    lanes_rhs_[j] = {Eigen::Array2d(b0[j].real(), b1[j].real()), Eigen::Array2d(b0[j].imag(), b1[j].imag())};
+    excite(omega[k], *excitation[k], drag_damping, *out[k]);
+  std::fill(lanes_rhs_.begin(), lanes_rhs_.end(), ComplexLanes{});
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::size_t from = std::min(k, lanes - 1);
+    const auto lane = static_cast<Eigen::Index>(k);
+    excitation_force(omega[from], *excitation[from],
+                     [&](int f, const Eigen::Vector3d& re, const Eigen::Vector3d& im) {
+                       for (int d = 0; d < 3; ++d) {
+                         ComplexLanes& b = lanes_rhs_[static_cast<std::size_t>(3 * f + d)];
+                         b.re[lane] += re[d];
+                         b.im[lane] += im[d];
+                       }
+                     });
+  }
   solver_.solve_axes(axis_lanes_, lanes_rhs_);
   for (std::size_t k = 0; k < lanes; ++k) {
     const auto lane = static_cast<Eigen::Index>(k);

@@ -3,6 +3,7 @@
 #include "seacable/frequency/spectral_response.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -173,47 +174,76 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     grid_weights[level] = level == 2 ? w : weights(x);
   }
 
-  std::vector<HarmonicResponse> h(nw);
+  // A pair's responses: each is taken into the sums below as it is solved, so that the buffers of two serve
+  // every frequency and pass (42 responses kept for a pass had cost 2 allocations each per evaluation).
+  std::array<HarmonicResponse, 2> h;
   std::vector<Eigen::Index> drag_node(lm.drag.size());  // each drag term's node in the discretisation
   for (std::size_t j = 0; j < drag_node.size(); ++j)
     drag_node[j] = lm.discretisation.free_nodes[static_cast<std::size_t>(lm.drag[j].free)];
   std::vector<double> drag_variance;
+  // The statistics of the response, summed on each pass over the whole grid; the last one's are kept.
+  out.top_tension_spectrum.resize(nw);
+  if (out.payload_node >= 0) out.payload_heave_spectrum.resize(nw);
+  const auto segments = static_cast<Eigen::Index>(lm.discretisation.segments.size());
+  Eigen::VectorXd variance(segments);
+  Eigen::Vector3d payload_variance, velocity_variance, acceleration_variance;
   out.converged = lm.drag.empty();
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
     const std::size_t level =
         lm.drag.empty() || nw < 16 ? 2 : std::min<std::size_t>(2, static_cast<std::size_t>(it));
     const std::vector<std::size_t>& grid = grids[level];
     const std::vector<double>& grid_w = grid_weights[level];
-    // The coarse grids' passes only set the damping of the next from the node motion: no tensions. Every
-    // frequency is solved again on the whole grid.
-    // In pairs: on a plumb line a pair costs about one solve (HarmonicSolver::solve_linear_pair).
-    std::size_t pair = 0;
-    for (; pair + 1 < grid.size(); pair += 2) {
-      const std::size_t k0 = grid[pair], k1 = grid[pair + 1];
-      solver.solve_linear_pair({out.omega[k0], out.omega[k1]}, {&excite[k0], &excite[k1]}, c,
-                               {&h[k0], &h[k1]}, level == 2);
-    }
-    if (pair < grid.size())
-      solver.solve_linear(out.omega[grid[pair]], excite[grid[pair]], c, h[grid[pair]], level == 2);
-    out.solves += static_cast<int>(grid.size());
-    out.iterations = it;
-    if (lm.drag.empty()) break;
-    double change = 0.0, scale = 0.0;
+    const bool whole = level == 2;
     // Each term's variance of the relative velocity (still water apart from the current), summed over the
-    // grid in its order; the frequencies outside, so that each response is read once, in order.
+    // grid in its order.
     drag_variance.assign(c.size(), 0.0);
-    for (std::size_t g = 0; g < grid.size(); ++g) {
+    if (whole) {
+      variance.setZero();
+      payload_variance.setZero();
+      velocity_variance.setZero();
+      acceleration_variance.setZero();
+    }
+    const auto take = [&](std::size_t g, const HarmonicResponse& r) {
       const std::size_t k = grid[g];
       const double weight = grid_w[g] * out.wave_spectrum[k] * (out.omega[k] * out.omega[k]);
-      const Matrix3Xc& motion = h[k].node_motion;
       for (std::size_t j = 0; j < c.size(); ++j) {
         // |omega e . u|^2 with e real: the projections of the real and imaginary parts.
-        const auto u = motion.col(drag_node[j]);
+        const auto u = r.node_motion.col(drag_node[j]);
         const Eigen::Vector3d& e = lm.drag[j].direction;
         const double re = e.dot(u.real()), im = e.dot(u.imag());
         drag_variance[j] += weight * (re * re + im * im);
       }
+      if (!whole) return;
+      out.top_tension_spectrum[k] = std::norm(r.top_tension) * out.wave_spectrum[k];
+      variance += w[k] * out.wave_spectrum[k] * r.tension.cwiseAbs2();
+      if (out.payload_node >= 0) {
+        const Eigen::Vector3cd u = r.node_motion.col(out.payload_node);
+        out.payload_heave_spectrum[k] = std::norm(u[2]) * out.wave_spectrum[k];
+        payload_variance += w[k] * out.wave_spectrum[k] * u.cwiseAbs2();
+        const double w2 = out.omega[k] * out.omega[k];
+        velocity_variance += w[k] * out.wave_spectrum[k] * w2 * u.cwiseAbs2();
+        acceleration_variance += w[k] * out.wave_spectrum[k] * w2 * w2 * u.cwiseAbs2();
+      }
+    };
+    // The coarse grids' passes only set the damping of the next from the node motion: no tensions. Every
+    // frequency is solved again on the whole grid. In pairs: on a plumb line a pair costs about one solve
+    // (HarmonicSolver::solve_linear_pair).
+    std::size_t pair = 0;
+    for (; pair + 1 < grid.size(); pair += 2) {
+      const std::size_t k0 = grid[pair], k1 = grid[pair + 1];
+      solver.solve_linear_pair({out.omega[k0], out.omega[k1]}, {&excite[k0], &excite[k1]}, c, {&h[0], &h[1]},
+                               whole);
+      take(pair, h[0]);
+      take(pair + 1, h[1]);
     }
+    if (pair < grid.size()) {
+      solver.solve_linear(out.omega[grid[pair]], excite[grid[pair]], c, h[0], whole);
+      take(pair, h[0]);
+    }
+    out.solves += static_cast<int>(grid.size());
+    out.iterations = it;
+    if (lm.drag.empty()) break;
+    double change = 0.0, scale = 0.0;
     for (std::size_t j = 0; j < c.size(); ++j) {
       const DragTerm& term = lm.drag[j];
       const double target =
@@ -222,30 +252,12 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       scale = std::max(scale, target);
       c[j] += options.iteration.relaxation * (target - c[j]);
     }
-    if (level == 2 && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
+    if (whole && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
       out.converged = true;
       break;
     }
   }
 
-  out.top_tension_spectrum.resize(nw);
-  const auto segments = static_cast<Eigen::Index>(lm.discretisation.segments.size());
-  Eigen::VectorXd variance = Eigen::VectorXd::Zero(segments);
-  if (out.payload_node >= 0) out.payload_heave_spectrum.resize(nw);
-  Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero(), velocity_variance = Eigen::Vector3d::Zero(),
-                  acceleration_variance = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < nw; ++k) {
-    out.top_tension_spectrum[k] = std::norm(h[k].top_tension) * out.wave_spectrum[k];
-    variance += w[k] * out.wave_spectrum[k] * h[k].tension.cwiseAbs2();
-    if (out.payload_node >= 0) {
-      const Eigen::Vector3cd u = h[k].node_motion.col(out.payload_node);
-      out.payload_heave_spectrum[k] = std::norm(u[2]) * out.wave_spectrum[k];
-      payload_variance += w[k] * out.wave_spectrum[k] * u.cwiseAbs2();
-      const double w2 = out.omega[k] * out.omega[k];
-      velocity_variance += w[k] * out.wave_spectrum[k] * w2 * u.cwiseAbs2();
-      acceleration_variance += w[k] * out.wave_spectrum[k] * w2 * w2 * u.cwiseAbs2();
-    }
-  }
   out.payload_sigma = payload_variance.cwiseSqrt();
   out.payload_velocity_sigma = velocity_variance.cwiseSqrt();
   out.payload_acceleration_sigma = acceleration_variance.cwiseSqrt();

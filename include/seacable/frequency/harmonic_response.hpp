@@ -59,9 +59,13 @@ class HarmonicSolver {
   [[nodiscard]] const LinearModel& model() const noexcept { return model_; }
 
  private:
-  /// The right-hand side of the free nodes from the points' motion, and r's prescribed node motion.
+  /// r's fields but the free nodes' motion and the tensions: the prescribed nodes move as excited.
   void excite(double omega, const std::vector<PointExcitation>& excitation,
-              const std::vector<double>& drag_damping, Matrix3Xc& rhs, HarmonicResponse& r) const;
+              const std::vector<double>& drag_damping, HarmonicResponse& r) const;
+  /// Calls add(f, re, im) with the force the excited points put on each free node f they pull on: the
+  /// right-hand side's rows that are not zero.
+  template <class Add>
+  void excitation_force(double omega, const std::vector<PointExcitation>& excitation, Add&& add) const;
   /// r's segment tensions and top tension from its node motion.
   void add_tensions(double omega, HarmonicResponse& r) const;
   /// solve_linear_pair in lanes (lanes_); out[1] null: one frequency, in both lanes.
@@ -77,10 +81,13 @@ class HarmonicSolver {
   bool lanes_ = false;           ///< axes_apart_ on a chain of next neighbours: solves in lanes (solve_lanes)
   ComplexAxisSystem axes_;       ///< the system by its diagonals, where axes_apart_ but not lanes_
   ComplexAxisLanes axis_lanes_;  ///< the same for two frequencies, where lanes_
-  std::vector<ComplexLanes> lanes_rhs_;    ///< workspace of solve_lanes
-  Matrix3Xc free_motion_, free_motion_2_;  ///< workspace: the right-hand side, then the free nodes' motion
-  std::vector<Matrix3> drag_outer_;        ///< e e^T of each drag term
-  std::vector<int> drag_axis_;             ///< where axes_apart_: the axis of each drag term
+  std::vector<ComplexLanes> lanes_rhs_;         ///< workspace of solve_lanes
+  std::vector<double> lanes_drag_;              ///< the drag damping lanes_damping_ holds
+  std::vector<Eigen::Vector3d> lanes_damping_;  ///< per free node: axis_damping_ with the drag's
+  Matrix3Xc free_motion_;            ///< workspace: the right-hand side, then the free nodes' motion
+  std::vector<int> held_nodes_;      ///< the nodes that are not free (fixed, prescribed, body connections)
+  std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
+  std::vector<int> drag_axis_;       ///< where axes_apart_: the axis of each drag term
   /// Where axes_apart_: the blocks' diagonals, per free node and per edge, and each drag term's entry.
   std::vector<Eigen::Vector3d> axis_stiffness_, axis_mass_, axis_damping_, axis_stiffness_coupling_,
       axis_damping_coupling_;
