@@ -178,8 +178,15 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   // every frequency and pass (42 responses kept for a pass had cost 2 allocations each per evaluation).
   std::array<HarmonicResponse, 2> h;
   std::vector<Eigen::Index> drag_node(lm.drag.size());  // each drag term's node in the discretisation
-  for (std::size_t j = 0; j < drag_node.size(); ++j)
+  // Each term's axis where it acts along one (+-1 there, 0 elsewhere: |e . u|^2 = |u_axis|^2 exactly, in
+  // a third of the operations), else -1.
+  std::vector<int> drag_axis(lm.drag.size(), -1);
+  for (std::size_t j = 0; j < drag_node.size(); ++j) {
     drag_node[j] = lm.discretisation.free_nodes[static_cast<std::size_t>(lm.drag[j].free)];
+    const Eigen::Vector3d& e = lm.drag[j].direction;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(e[k]) == 1.0 && e[(k + 1) % 3] == 0.0 && e[(k + 2) % 3] == 0.0) drag_axis[j] = k;
+  }
   std::vector<double> drag_variance;
   // The statistics of the response, summed on each pass over the whole grid; the last one's are kept.
   out.top_tension_spectrum.resize(nw);
@@ -207,6 +214,10 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
       const std::size_t k = grid[g];
       const double weight = grid_w[g] * out.wave_spectrum[k] * (out.omega[k] * out.omega[k]);
       for (std::size_t j = 0; j < c.size(); ++j) {
+        if (drag_axis[j] >= 0) {
+          drag_variance[j] += weight * std::norm(r.node_motion(drag_axis[j], drag_node[j]));
+          continue;
+        }
         // |omega e . u|^2 with e real: the projections of the real and imaginary parts.
         const auto u = r.node_motion.col(drag_node[j]);
         const Eigen::Vector3d& e = lm.drag[j].direction;
