@@ -3,22 +3,25 @@
 // metre of fairlead motion against frequency for no buoy and 1, 2, 3 buoys of Table 2; (2) the cost of a
 // frequency-domain evaluation of one sea state against one 600 s time-domain run of the same lift, with the
 // errors of sigma and MPM beside it, and the phases of an evaluation timed apart.
-//   build/bench/bench_frequency [--realisations N]      (default 4)
-//   build/bench/bench_frequency --large-amplitude      also (3) seed 001's Fig. 12, frequency against time
-//   domain at 1 m and 10 m of fairlead motion (24 time-domain runs)
-//   build/bench/bench_frequency --two-buoys           also (4) seed 001's Fig. 11, two buoys, the tension
-//   below each against the time domain at 1 m and 10 m (14 time-domain runs) build/bench/bench_frequency
-//   --profile-runs N       only N study evaluations of the lift (for perf) build/bench/bench_frequency
-//   --grid-study           only the automatic frequency grid's convergence
+//   build/bench/bench_frequency [--realisations N]   (default 4)
+//     --large-amplitude  also (3) seed 001's Fig. 12, frequency against time domain at 1 m and 10 m of
+//                        fairlead motion (24 time-domain runs)
+//     --two-buoys        also (4) seed 001's Fig. 11, two buoys, the tension below each against the time
+//                        domain at 1 m and 10 m (14 time-domain runs)
+//     --sea-states       also (5) the cost of (2) in 15 sea states (Tp 6-14 s, 0-90 degrees; 15 time-domain
+//     runs)
+//   build/bench/bench_frequency --profile-runs N    only N study evaluations of the lift (for perf)
+//   build/bench/bench_frequency --grid-study [--all-grids] [--dump-spectrum]
+//                        only the automatic frequency grid's convergence (with more grids; with the
+//                        reference top-tension spectrum printed)
 // Prints tables. Asserts nothing.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <boost/math/quadrature/gauss.hpp>
 #include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <numbers>
 
@@ -317,7 +320,12 @@ std::vector<double> geometric_points(double a, double b, int n) {
   return x;
 }
 
-void grid_study() {
+struct GridStudyOptions {
+  bool all_grids = false;      ///< also the uniform, log-uniform and Gauss-Legendre grids over the wave band
+  bool dump_spectrum = false;  ///< print the reference top-tension spectrum (every 4th of 512 points)
+};
+
+void grid_study(const GridStudyOptions& options) {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
   const auto input = io::load_model(file);
   const model::Model& m = input.model;
@@ -334,7 +342,7 @@ void grid_study() {
   for (int k = 0; k < 512; ++k)
     fine.push_back(lo + (hi - lo) * k / 511.0);
   const auto ref = frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine});
-  if (std::getenv("DUMP_SPECTRUM"))
+  if (options.dump_spectrum)
     for (std::size_t k = 0; k < ref.omega.size(); k += 4)
       std::printf("%.4f %.6g %.6g\n", ref.omega[k], ref.top_tension_spectrum[k], ref.wave_spectrum[k]);
   std::printf("band %.4f-%.4f rad/s; reference sigma %.2f N (512 uniform), passes %d\n", lo, hi,
@@ -346,7 +354,7 @@ void grid_study() {
                 100 * (r.top_tension.tz / ref.top_tension.tz - 1),
                 100 * (r.payload_sigma.z() / ref.payload_sigma.z() - 1));
   };
-  if (std::getenv("ALL"))
+  if (options.all_grids)
     for (const int n : {16, 24, 32, 48, 64, 128}) {
       report("uniform trapezoid", uniform_points(lo, hi, n), {});
       report("log-uniform trapezoid", geometric_points(lo, hi, n), {});
@@ -383,7 +391,7 @@ void grid_study() {
       report("tip band GL8 log panels", x, w);
     }
   }
-  if (std::getenv("ALL"))
+  if (options.all_grids)
     for (const int panels : {2, 3, 4, 6, 8, 12}) {
       const auto edges = uniform_points(lo, hi, panels + 1), log_edges = geometric_points(lo, hi, panels + 1);
       std::vector<double> x, w;
@@ -446,6 +454,44 @@ void grid_sea_states() {
     }
 }
 
+/// The cost of (2) in the grid study's 15 sea states: a study's frequency-domain run
+/// (evaluate_frequency_run, the mean of 100) against one 600 s time-domain run of the same sea state
+/// (realisation 0; its sigma is one realisation's, beside the frequency domain's for reference only).
+void cost_sea_states() {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  std::printf("\nThe cost in other sea states (Hs 2.5 m; one 600 s time-domain run each)\n");
+  std::printf("%6s %6s | %11s %6s | %9s %8s %9s | %12s %12s\n", "Tp s", "dir", "frequencies", "solves",
+              "FD ms", "TD s", "speed-up", "sigma FD kN", "sigma TD kN");
+  std::vector<double> speed_up;
+  for (const double tp : {6.0, 8.0, 9.0, 11.0, 14.0})
+    for (const double heading : {0.0, 30.0, 90.0}) {
+      model::Model m = input.model;
+      m.sea->spectrum->tp = tp;
+      m.sea->spectrum->heading = heading * std::numbers::pi / 180.0;
+      const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+      const auto lm = frequency::linearise(m);
+      frequency::HarmonicSolver solver(lm);
+      const auto fd = frequency::spectral_response(
+          solver, point_index(m, m.vessel->point), *spectrum,
+          frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading),
+          {.duration = m.simulation.duration - m.simulation.metrics_start()});
+      const double fd_time =
+          timed(100, [&] { (void)frequency::evaluate_frequency_run(m, file.parent_path()); });
+      const auto key = waves::realisation_key(m.sea->realisation, 0, 0, 0);
+      const auto t0 = clock_type::now();
+      const auto td = study::run_model(m, file.parent_path(), key, false);
+      const double td_time = seconds_since(t0);
+      speed_up.push_back(td_time / fd_time);
+      std::printf("%6.1f %6.0f | %11zu %6d | %9.4f %8.3f %9.0f | %12.4g %12.4g\n", tp, heading,
+                  fd.omega.size(), fd.solves, 1e3 * fd_time, td_time, td_time / fd_time,
+                  fd.top_tension.sigma / 1e3, td.metrics.top_tension_std / 1e3);
+    }
+  std::sort(speed_up.begin(), speed_up.end());
+  std::printf("speed-up over the 15: least %.0f, median %.0f, most %.0f\n", speed_up.front(),
+              speed_up[speed_up.size() / 2], speed_up.back());
+}
+
 /// Only `runs` study evaluations of the lift, nothing else: a loop for a profiler (perf record).
 void profile_runs(int runs) {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
@@ -459,24 +505,35 @@ void profile_runs(int runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int realisations = 4;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--realisations") == 0 && i + 1 < argc) realisations = std::atoi(argv[i + 1]);
-    if (std::strcmp(argv[i], "--grid-study") == 0) {
-      grid_study();
-      grid_sea_states();
-      return 0;
-    }
-    if (std::strcmp(argv[i], "--profile-runs") == 0) {
-      profile_runs(i + 1 < argc ? std::atoi(argv[i + 1]) : 100);
-      return 0;
-    }
+  CLI::App app{"Frequency domain: the buoy study of seed 001, the cost against the time domain, the grids"};
+  int realisations = 4, profile = 0;
+  bool large_amplitude_study = false, two_buoy_study = false, sea_states = false, grids = false;
+  GridStudyOptions grid_options;
+  app.add_option("--realisations", realisations, "time-domain runs the cost is averaged over")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--large-amplitude", large_amplitude_study, "seed 001's Fig. 12 (24 time-domain runs)");
+  app.add_flag("--two-buoys", two_buoy_study, "seed 001's Fig. 11 (14 time-domain runs)");
+  app.add_flag("--sea-states", sea_states, "the cost in 15 sea states (15 time-domain runs)");
+  app.add_option("--profile-runs", profile, "only N study evaluations of the lift (for perf)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--grid-study", grids, "only the automatic frequency grid's convergence");
+  app.add_flag("--all-grids", grid_options.all_grids, "with --grid-study: more grids over the wave band");
+  app.add_flag("--dump-spectrum", grid_options.dump_spectrum,
+               "with --grid-study: print the reference top-tension spectrum");
+  CLI11_PARSE(app, argc, argv);
+  if (grids) {
+    grid_study(grid_options);
+    grid_sea_states();
+    return 0;
+  }
+  if (profile > 0) {
+    profile_runs(profile);
+    return 0;
   }
   buoy_study();
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--large-amplitude") == 0) large_amplitude();
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], "--two-buoys") == 0) two_buoys();
+  if (large_amplitude_study) large_amplitude();
+  if (two_buoy_study) two_buoys();
   cost(realisations);
+  if (sea_states) cost_sea_states();
   return 0;
 }
