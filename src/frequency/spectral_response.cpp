@@ -195,6 +195,8 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   Eigen::VectorXd variance(segments);
   Eigen::Vector3d payload_variance, velocity_variance, acceleration_variance;
   out.converged = lm.drag.empty();
+  std::vector<double> previous_c, previous_t;
+  bool previous_whole = false;
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
     const std::size_t level =
         lm.drag.empty() || nw < 16 ? 2 : std::min<std::size_t>(2, static_cast<std::size_t>(it));
@@ -255,14 +257,33 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     out.iterations = it;
     if (lm.drag.empty()) break;
     double change = 0.0, scale = 0.0;
+    // A term whose damping swings about its fixed point from pass to pass (in beam seas the largest do,
+    // each swing -0.5 to -0.75 times the last: 5 to 9 passes on the whole grid) takes the step that would
+    // land on it were it alone, 1 / (1 - s) of the way to its target, s the secant of its target over its
+    // damping from the last two passes on the whole grid (the same grid: the coarse grids' fixed points
+    // differ from it by their quadrature). Only shortened, to no less than a quarter: where s > 0 (a
+    // term converging from one side) the step stays whole, as without it. bench_frequency --sea-states.
+    const bool secant = whole && previous_whole;
+    if (previous_c.size() != c.size()) previous_c.assign(c.size(), 0.0), previous_t.assign(c.size(), 0.0);
     for (std::size_t j = 0; j < c.size(); ++j) {
       const DragTerm& term = lm.drag[j];
       const double target =
           term.coefficient * stochastic_drag_damping(term.current, std::sqrt(drag_variance[j]));
+      double step = options.iteration.relaxation;
+      if (secant) {
+        const double dc = c[j] - previous_c[j], dt = target - previous_t[j];
+        if (dc != 0.0) {
+          const double slope = dt / dc;
+          if (slope < 0.0) step *= std::max(0.25, 1.0 / (1.0 - slope));
+        }
+      }
+      previous_c[j] = c[j];
+      previous_t[j] = target;
       change = std::max(change, std::abs(target - c[j]));
       scale = std::max(scale, target);
-      c[j] += options.iteration.relaxation * (target - c[j]);
+      c[j] += step * (target - c[j]);
     }
+    previous_whole = whole;
     if (whole && change <= options.iteration.tolerance * std::max(scale, 1e-300)) {
       out.converged = true;
       break;
