@@ -70,7 +70,9 @@ void add_hinge_edges(const Discretisation& d, std::vector<std::pair<int, int>>& 
   for_each_hinge(d, [&](const Hinge& h, std::size_t) {
     const int fp = d.nodes[static_cast<std::size_t>(h.prev)].free_index;
     const int fq = d.nodes[static_cast<std::size_t>(h.next)].free_index;
-    if (fp < 0 || fq < 0) {  // i-1 or i+1 constrained: the coupling is not in the free system at all
+    // i-1 or i+1 constrained: the coupling is not in the free system at all (a prescribed node's goes to
+    // Loads::prescribed_blocks, add_bending).
+    if (fp < 0 || fq < 0) {
       pattern.hinge_edge.push_back(-1);
       return;
     }
@@ -133,6 +135,19 @@ void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions, con
     // bending stiffness of a transverse mode of wavenumber q is (EI / l^3)(2 - 2 cos ql)^2, O(q^4) only by
     // the cancellation that H_pq takes part in.
     add_coupling(k, pattern.hinge_edge[hinge], fp, fq, -a12);
+
+    // The blocks H_rc that join a free node r to a prescribed node c (the rest of H above, left out of the
+    // free system): the frequency domain's excitation through the line's bending.
+    const auto to_prescribed = [&](int row_free, int column, const Matrix3& h_rc) {
+      if (row_free >= 0 && d.nodes[static_cast<std::size_t>(column)].kind == NodeKind::prescribed)
+        out.prescribed_blocks.push_back({column, row_free, h_rc, Matrix3::Zero()});
+    };
+    to_prescribed(fi, h.prev, a12.transpose() - a11);  // H_ip = A21 - A11
+    to_prescribed(fq, h.prev, -a12.transpose());       // H_qp = -A21
+    to_prescribed(fp, h.node, a12 - a11);              // H_pi
+    to_prescribed(fq, h.node, a12.transpose() - a22);  // H_qi = A21 - A22
+    to_prescribed(fi, h.next, a12 - a22);              // H_iq
+    to_prescribed(fp, h.next, -a12);                   // H_pq
   });
 }
 

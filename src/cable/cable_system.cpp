@@ -233,6 +233,7 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
   contact_length_.setZero();
   out.connection_force.setZero();
   out.body_segments.clear();  // keeps its capacity: no allocation after the first evaluation
+  out.prescribed_blocks.clear();
   const auto& d = discretisation_;
   const double rho = d.water_density, g = d.gravity;
 
@@ -272,14 +273,15 @@ void CableSystem::evaluate(double t, const Eigen::Matrix3Xd& x, const Eigen::Mat
       const int f = d.nodes[static_cast<std::size_t>(end)].free_index;
       if (f < 0) {
         // A body connection takes what a free node would: the pull of the segment and its half weight.
-        if (const Node& n = d.nodes[static_cast<std::size_t>(end)]; n.kind == NodeKind::body) {
+        const Node& n = d.nodes[static_cast<std::size_t>(end)];
+        const int other_free = d.nodes[static_cast<std::size_t>(end == s.a ? s.b : s.a)].free_index;
+        if (n.kind == NodeKind::body) {
           out.connection_force.col(end) += (end == s.a ? axial : Eigen::Vector3d(-axial));
           out.connection_force(2, end) -= half_weight;
-          if (tangent) {
-            const int other = end == s.a ? s.b : s.a;
-            out.body_segments.push_back(
-                {d.nodes[static_cast<std::size_t>(other)].free_index, n.body, n.connection, k_seg, c_seg});
-          }
+          if (tangent) out.body_segments.push_back({other_free, n.body, n.connection, k_seg, c_seg});
+        } else if (tangent && n.kind == NodeKind::prescribed && other_free >= 0) {
+          // The free end's force is +-T t_hat: its derivative in the prescribed end is minus that in its own.
+          out.prescribed_blocks.push_back({end, other_free, -k_seg, -c_seg});
         }
         continue;
       }

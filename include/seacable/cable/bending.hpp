@@ -45,8 +45,9 @@ void add_hinge_edges(const Discretisation& d, std::vector<std::pair<int, int>>& 
 /// Adds the bending forces F = -dE/dx of bending_energy to out.force (3 x free nodes, by Node::free_index;
 /// forces on fixed and prescribed nodes are dropped). With `tangent`, adds the exact stiffness -dF/dx (the
 /// Hessian of the energy) to out.stiffness on `pattern`: the diagonal blocks, the coupling of every segment
-/// with two free ends and that of every hinge's two neighbours. No damping; allocates nothing.
-/// `out.stiffness` must have the pattern's edges when `tangent` is set.
+/// with two free ends and that of every hinge's two neighbours; and appends the blocks that join a free node
+/// to a prescribed one to out.prescribed_blocks. No damping; allocates nothing (once that list has its
+/// capacity). `out.stiffness` must have the pattern's edges when `tangent` is set.
 void add_bending(const Discretisation& d, const Eigen::Matrix3Xd& positions, const BendingPattern& pattern,
                  bool tangent, Loads& out);
 

@@ -42,6 +42,15 @@ struct Loads {
     Matrix3 stiffness, damping;
   };
   std::vector<BodySegment> body_segments;
+  /// The tangent blocks that join a free node to a prescribed one, through a segment between them or a
+  /// hinge that both belong to: K_fp = -dF_f/dx_p and C_fp = -dF_f/dv_p (global axes; a pair can appear
+  /// more than once, the entries add up). What the frequency domain drives the free nodes with; the time
+  /// domain does not read them (only when the tangent is asked for).
+  struct PrescribedBlock {
+    int node, free_node;  ///< the prescribed node (discretisation index), the free node (free index)
+    Matrix3 stiffness, damping;
+  };
+  std::vector<PrescribedBlock> prescribed_blocks;
 };
 
 /// The second-order system M(x) a = F(t, x, v) on the free nodes. Integrators see only this interface.
