@@ -13,16 +13,6 @@
 namespace seacable::frequency {
 namespace {
 
-/// A prescribed point held at one state (position and velocity), for the finite-difference coupling.
-class HeldState final : public vessel::PointMotion {
- public:
-  explicit HeldState(const vessel::PointState& s) : state_(s) {}
-  [[nodiscard]] vessel::PointState at(double) const override { return state_; }
-
- private:
-  vessel::PointState state_;
-};
-
 /// Two unit vectors completing `q` to an orthonormal frame.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> normals(const Eigen::Vector3d& q) {
   const Eigen::Vector3d seed = std::abs(q.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
@@ -65,6 +55,87 @@ std::vector<DragTerm> drag_terms(const cable::Discretisation& d, const Eigen::Ma
   return out;
 }
 
+/// d(|w| w)/dw = |w| I + w w^T / |w| (0 at rest).
+Matrix3 quadratic_drag_jacobian(const Eigen::Vector3d& w) {
+  const double speed = w.norm();
+  if (speed < 1e-12) return Matrix3::Zero();
+  return speed * Matrix3::Identity() + (w * w.transpose()) / speed;
+}
+
+/// d(wet)/dz_p of cable::wetted_fraction for a segment from the point at height zp to a node at zf (its
+/// fraction below z = 0): -|zf| / (zp - zf)^2 while the segment pierces the surface, 0 while it is wholly
+/// on one side. With the point at the surface itself the fraction has a kink (it changes only when the
+/// point leaves the water); there the mean of its two one-sided slopes, what a harmonic motion's
+/// fundamental sees (and a central difference gives).
+double wet_fraction_slope(double zp, double zf) {
+  if (zf == 0.0 || (zp < 0.0 && zf < 0.0) || (zp > 0.0 && zf > 0.0)) return 0.0;
+  const double slope = -std::abs(zf) / ((zp - zf) * (zp - zf));
+  return zp == 0.0 ? 0.5 * slope : slope;
+}
+
+/// Each prescribed point's coupling to the free nodes, from the tangent evaluation's blocks (segments and
+/// bending hinges that join them: Loads::prescribed_blocks) and two terms of the nodal forces that the
+/// tangent leaves out but that a point's motion drives: the current's drag on the free neighbour, which
+/// turns with its mean tangent and so with the point's position (CableSystem::add_node_loads), and the
+/// wet weight of a segment from the point through the surface, whose wetted fraction moves with it.
+std::vector<PrescribedCoupling> prescribed_couplings(
+    const cable::Discretisation& d, const Eigen::Matrix3Xd& r,
+    const std::vector<cable::Loads::PrescribedBlock>& blocks, const Eigen::Matrix3Xd& tangent,
+    const Eigen::VectorXd& tangent_sum, const Eigen::VectorXd& half_length,
+    const std::vector<int>& first_segment, const waves::WaterKinematics& current) {
+  std::vector<PrescribedCoupling> out;
+  std::vector<int> index(d.nodes.size(), -1);
+  const Eigen::Index rows = 3 * d.free_count();
+  for (std::size_t i = 0; i < d.nodes.size(); ++i)
+    if (d.nodes[i].kind == cable::NodeKind::prescribed) {
+      index[i] = static_cast<int>(out.size());
+      out.push_back({static_cast<int>(i), d.nodes[i].point, Eigen::MatrixXd::Zero(rows, 3),
+                     Eigen::MatrixXd::Zero(rows, 3)});
+    }
+  for (const auto& b : blocks) {
+    PrescribedCoupling& pc = out[static_cast<std::size_t>(index[static_cast<std::size_t>(b.node)])];
+    pc.force.middleRows<3>(3 * b.free_node) -= b.stiffness;
+    pc.damping.middleRows<3>(3 * b.free_node) -= b.damping;
+  }
+  const double rho = d.water_density;
+  for (const cable::Segment& s : d.segments) {
+    const bool a_held = d.nodes[static_cast<std::size_t>(s.a)].kind == cable::NodeKind::prescribed;
+    const bool b_held = d.nodes[static_cast<std::size_t>(s.b)].kind == cable::NodeKind::prescribed;
+    if (a_held == b_held) continue;
+    const int p = a_held ? s.a : s.b, i = a_held ? s.b : s.a;
+    const int f = d.nodes[static_cast<std::size_t>(i)].free_index;
+    if (f < 0) continue;
+    auto rows_f =
+        out[static_cast<std::size_t>(index[static_cast<std::size_t>(p)])].force.middleRows<3>(3 * f);
+
+    // The half segment's wet weight on the free end: 0.5 (m - rho A wet) L0 g.
+    const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
+    rows_f(2, 2) +=
+        0.5 * rho * area * s.unstretched_length * d.gravity * wet_fraction_slope(r(2, p), r(2, i));
+
+    // The current's drag kn |vn| vn + kt |vt| vt, vt = (q.u) q, vn = u - vt, about the free node's mean
+    // tangent q = sum(t) / |sum(t)|; the point turns this segment's t by P_t / l per metre.
+    if (r(2, i) > 0.0 || half_length[i] <= 0.0 || first_segment[static_cast<std::size_t>(i)] < 0) continue;
+    const Eigen::Vector3d u = current.at(r.col(i), 0.0).velocity;
+    if (u.squaredNorm() == 0.0) continue;
+    const cable::Segment& own =
+        d.segments[static_cast<std::size_t>(first_segment[static_cast<std::size_t>(i)])];
+    const double kn = 0.5 * rho * own.cd_normal * own.diameter * half_length[i];
+    const double kt = 0.5 * rho * own.cd_tangential * std::numbers::pi * own.diameter * half_length[i];
+    const Eigen::Vector3d q = tangent.col(i);
+    const double along = q.dot(u);
+    const Eigen::Vector3d vt = along * q, vn = u - vt;
+    const Eigen::Vector3d dr = r.col(s.b) - r.col(s.a);
+    const double l = dr.norm();
+    const Eigen::Vector3d t = dr / l;
+    const Matrix3 dq_dsum = (Matrix3::Identity() - q * q.transpose()) / tangent_sum[i];
+    const Matrix3 dt_dxp = (a_held ? -1.0 : 1.0) / l * (Matrix3::Identity() - t * t.transpose());
+    rows_f += (kt * quadratic_drag_jacobian(vt) - kn * quadratic_drag_jacobian(vn)) *
+              (q * u.transpose() + along * Matrix3::Identity()) * dq_dsum * dt_dxp;
+  }
+  return out;
+}
+
 }  // namespace
 
 LinearModel linearise(const model::Model& model) {
@@ -88,9 +159,6 @@ LinearModel linearise(const model::Model& model) {
   lm.mass = loads.mass;
   lm.stiffness = loads.stiffness;
   lm.damping = loads.damping;
-  // The forces at equilibrium with every prescribed point at rest at its input position: the base of each
-  // point's one-sided damping difference below (the same state as a HeldState at rest there).
-  const Eigen::VectorXd at_rest = Eigen::Map<const Eigen::VectorXd>(loads.force.data(), loads.force.size());
 
   const auto& dd = lm.discretisation;
   const auto n = static_cast<Eigen::Index>(dd.nodes.size());
@@ -107,8 +175,10 @@ LinearModel linearise(const model::Model& model) {
       first_segment[static_cast<std::size_t>(end)] = static_cast<int>(si);
     }
   }
+  Eigen::VectorXd tangent_sum(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double q = lm.node_tangent.col(i).norm();
+    tangent_sum[i] = q;
     lm.node_tangent.col(i) = q > 0.0 ? Eigen::Vector3d(lm.node_tangent.col(i) / q) : Eigen::Vector3d::UnitZ();
   }
   lm.drag = drag_terms(dd, lm.positions, lm.node_tangent, half_length, first_segment, current);
@@ -121,41 +191,8 @@ LinearModel linearise(const model::Model& model) {
     lm.segment_slope[si] = (t > 0.0 || s.ei > 0.0) ? slope : 0.0;
   }
 
-  // The coupling to each prescribed point by differences of the nodal forces: exact for the damping
-  // (linear in the velocity), O(h^2) (central) for the stiffness, smooth about a taut equilibrium.
-  const double h = 1e-5;  // m, m/s
-  for (std::size_t i = 0; i < dd.nodes.size(); ++i) {
-    if (dd.nodes[i].kind != cable::NodeKind::prescribed) continue;
-    PrescribedCoupling pc{static_cast<int>(i), dd.nodes[i].point,
-                          Eigen::MatrixXd::Zero(3 * system.free_count(), 3),
-                          Eigen::MatrixXd::Zero(3 * system.free_count(), 3)};
-    auto& motion = system.mutable_discretisation().motions[i];
-    const auto held = motion;
-    const auto force_at = [&](const vessel::PointState& s) {
-      motion = std::make_shared<HeldState>(s);
-      system.evaluate(0.0, lm.statics.x, still, false, loads);
-      return Eigen::Map<const Eigen::VectorXd>(loads.force.data(), loads.force.size()).eval();
-    };
-    const Eigen::Vector3d r0 = dd.nodes[i].initial_position;
-    // The damping from one side of the point at rest: the forces are linear in its velocity (axial
-    // damping of the strain rate; the nodes' drag sees their own), so no central difference is needed.
-    // Its base is the equilibrium's evaluation above (every prescribed point at rest at its position: the
-    // same forces bit for bit, checked on test_frequency's models and bench_frequency's), one evaluation
-    // of the system fewer per point.
-    // Both from two evaluations per axis, the point displaced by +-h and moving at w in both: the
-    // difference is the stiffness (the velocity's share cancels but for its change over 2 h, w dC/dx,
-    // 1e-5 of the stiffness here), the sum less twice the base the damping (the displacement's share
-    // cancels to h^2 F'' / 2 w, 1e-6 of the damping). 6 evaluations per point instead of 9.
-    const double w = 1e-3;  // m/s
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k), v = w * Eigen::Vector3d::Unit(k);
-      const Eigen::VectorXd plus = force_at({r0 + e, v, {0, 0, 0}}), minus = force_at({r0 - e, v, {0, 0, 0}});
-      pc.force.col(k) = (plus - minus) / (2 * h);
-      pc.damping.col(k) = (plus + minus - 2.0 * at_rest) / (2 * w);
-    }
-    motion = held;
-    lm.prescribed.push_back(std::move(pc));
-  }
+  lm.prescribed = prescribed_couplings(dd, lm.positions, loads.prescribed_blocks, lm.node_tangent,
+                                       tangent_sum, half_length, first_segment, current);
   return lm;
 }
 

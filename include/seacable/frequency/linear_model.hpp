@@ -26,12 +26,15 @@ struct DragTerm {
 };
 
 /// How a prescribed point's motion drives the free nodes: the force on them for a unit displacement
-/// (stiffness) and velocity (damping) of the point along each global axis; columns x, y, z.
+/// (stiffness) and velocity (damping) of the point along each global axis; columns x, y, z. Assembled from
+/// the tangent's blocks between the point and its neighbours (axial, geometric, bending and axial damping),
+/// with the two terms the point's position adds to its free neighbour's force beyond them: the current's
+/// drag turning with the neighbour's mean tangent, and the wet weight of a segment through the surface.
 struct PrescribedCoupling {
   int node = 0;             ///< node index in the discretisation
   int point = -1;           ///< model point index
-  Eigen::MatrixXd force;    ///< N/m: 3 free_count x 3, -K_fp
-  Eigen::MatrixXd damping;  ///< N s/m: 3 free_count x 3, -C_fp
+  Eigen::MatrixXd force;    ///< N/m: 3 free_count x 3, dF_free / dx_point (-K_fp)
+  Eigen::MatrixXd damping;  ///< N s/m: 3 free_count x 3, dF_free / dv_point (-C_fp)
 };
 
 /// The linearised system. Damping holds the linear damping of the model (axial structural damping, seabed
