@@ -27,6 +27,8 @@ std::vector<double> weights(const std::vector<double>& x) {
 
 /// The share of the excitation's energy left out below and above the automatic grid.
 constexpr double band_tail = 1e-4;
+/// The share of the crane tip's displacement variance above the automatic grid's uniform part.
+constexpr double displacement_tail = 1e-6;
 /// The most points the automatic grid takes (its spacing rule on a very wide band).
 constexpr int max_frequencies = 512;
 
@@ -65,6 +67,8 @@ ExcitationBand excitation_band(const waves::Spectrum& spectrum, const PointTrans
   const double low = cumulative_quantile(x, displacement, tail);
   const double high = cumulative_quantile(x, acceleration, 1.0 - tail);
   if (high > low) out.low = low, out.high = high;
+  out.displacement_high =
+      std::clamp(cumulative_quantile(x, displacement, 1.0 - displacement_tail), out.low, out.high);
   return out;
 }
 
@@ -118,11 +122,23 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     // The spacing must resolve the response where the excitation reaches far above the peak (a vessel
     // that still moves at short waves, or an RAO table that ends): bench_frequency --grid-study.
     const double spacing = options.spacing * band.peak;
+    // Uniform up to where the crane tip's displacement has left 1e-6 of its variance; beyond, only the
+    // tail of its acceleration, on which the response is smooth and small: there the spacing grows in
+    // proportion to the frequency (studies/lift_in_waves.toml in head and beam seas: 66-87 frequencies
+    // instead of 99-175, sigma within 0.14 % of the uniform grid's in 15 sea states, bench_frequency
+    // --grid-study).
+    const double split = band.displacement_high;
     const int n =
-        std::clamp(static_cast<int>(std::ceil((band.high - band.low) / spacing)) + 1,
+        std::clamp(static_cast<int>(std::ceil((split - band.low) / spacing)) + 1,
                    std::max(options.frequencies, 8), std::max(options.frequencies, max_frequencies));
     for (int k = 0; k < n; ++k)
-      out.omega.push_back(band.low + (band.high - band.low) * k / (n - 1));
+      out.omega.push_back(band.low + (split - band.low) * k / (n - 1));
+    if (band.high > split) {
+      const double ratio = 1.0 + options.tail_spacing;
+      const int m = static_cast<int>(std::ceil(std::log(band.high / split) / std::log(ratio)));
+      for (int k = 1; k <= m; ++k)
+        out.omega.push_back(split * std::pow(band.high / split, static_cast<double>(k) / m));
+    }
   }
   const std::size_t nw = out.omega.size();
   const auto w = options.weights.size() == nw ? options.weights : weights(out.omega);

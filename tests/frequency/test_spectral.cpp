@@ -99,12 +99,15 @@ TEST_CASE("the excitation band is where the point moves", "[frequency]") {
   const frequency::PointTransfer box = [](double omega) {
     return Eigen::Vector3cd(0.0, 0.0, omega >= 0.6 && omega <= 1.0 ? 1.0 : 0.0);
   };
-  const auto [lo, hi, peak] = frequency::excitation_band(spectrum, box, 1e-4);
+  const auto [lo, hi, peak, displacement_high] = frequency::excitation_band(spectrum, box, 1e-4);
   const double spacing = (7.3818 - 0.4237) / 128.0;
   CHECK(lo > 0.6 - spacing);
   CHECK(lo < 0.6 + spacing);
   CHECK(hi > 1.0 - spacing);
   CHECK(hi < 1.0 + spacing);
+  // The displacement's own top (1e-6 above) is within the band and a point spacing of 1.0 too.
+  CHECK(displacement_high <= hi);
+  CHECK(displacement_high > 1.0 - spacing);
   // No motion at all: the wave band.
   const frequency::PointTransfer still = [](double) { return Eigen::Vector3cd::Zero().eval(); };
   const auto band = frequency::excitation_band(spectrum, still, 1e-4);

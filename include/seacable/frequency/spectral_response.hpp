@@ -29,17 +29,21 @@ struct SpectralOptions {
   std::vector<double> omega{};  ///< rad/s ascending; empty: `frequencies` points over the excitation band
   /// rad/s: quadrature weights of `omega` (its size); empty: the trapezoidal rule on `omega`
   std::vector<double> weights{};
-  /// -: the fewest points of the automatic grid, uniform over the band of the excited point's motion
-  /// (excitation_band, 1e-4 in each tail), and more where `spacing` asks (up to 512). The trapezoid's error
-  /// wanders with the kinks of a linearly interpolated RAO table, so the spacing should stay under the
+  /// -: the fewest points of the automatic grid's uniform part, over the band of the excited point's motion
+  /// (excitation_band, 1e-4 in each tail) up to where its displacement leaves 1e-6 of its variance above,
+  /// and more where `spacing` asks (up to 512); beyond, `tail_spacing`'s geometric grid. The trapezoid's
+  /// error wanders with the kinks of a linearly interpolated RAO table, so the spacing should stay under the
   /// table's (0.05 rad/s for studies/data/generic_ocv_rao.csv).
   int frequencies = 40;
   /// -: the largest spacing of the automatic grid over the wave spectrum's peak frequency. With 40 points
   /// at least, sigma of the lift's top tension in 15 sea states (Tp 6-14 s, 0-90 degrees) is within 0.2 % of
-  /// a converged grid but at Tp 6 s in head seas (-1.7 %, where the crane tip's band reaches 8.5 rad/s:
-  /// the RAO table ends at 3), against up to 5.4 % off with the 64 points over the wave band of before;
-  /// 0.03 holds all 15 within 0.14 % (bench_frequency --grid-study).
+  /// a converged grid but at Tp 6 s in head seas (-1.7 %, where the crane tip's RAO falls tenfold across
+  /// the spectral peak), against up to 5.4 % off with the 64 points over the wave band of before; 0.03
+  /// holds all 15 within 0.14 % (bench_frequency --grid-study, measured with the grid uniform to the top).
   double spacing = 0.045;
+  /// -: beyond ExcitationBand::displacement_high (the excitation's acceleration tail), the automatic grid's
+  /// spacing over the frequency: 0.02 to 0.05 give sigma to 4 digits in the grid study's 15 sea states.
+  double tail_spacing = 0.05;
   double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
   /// The stochastic fixed point converges without relaxation (the RMS velocity falls smoothly as the
   /// damping grows); 1e-3 of the damping changes sigma by less than 1e-4.
@@ -56,6 +60,9 @@ struct SpectralOptions {
 struct ExcitationBand {
   double low = 0.0, high = 0.0;  ///< rad/s
   double peak = 0.0;  ///< rad/s: where the wave spectrum is largest, of the 129 points and its features
+  /// rad/s: where the displacement spectrum leaves 1e-6 of its variance above (within low-high): beyond
+  /// it the band holds only the acceleration's tail
+  double displacement_high = 0.0;
 };
 [[nodiscard]] ExcitationBand excitation_band(const waves::Spectrum& spectrum, const PointTransfer& transfer,
                                              double tail);
