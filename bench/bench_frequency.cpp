@@ -247,6 +247,15 @@ void cost(int realisations) {
     (void)solver.solve_linear(fd.omega[fd.omega.size() / 2], {{tip, transfer(fd.omega[fd.omega.size() / 2])}},
                               std::vector<double>(lm.drag.size(), 1.0));
   });
+  // Two frequencies at once, as the drag passes solve them (in lanes where the axes are apart).
+  const std::vector<frequency::PointExcitation> exc_a{{tip, transfer(fd.omega[fd.omega.size() / 2])}},
+      exc_b{{tip, transfer(fd.omega[fd.omega.size() / 2 + 1])}};
+  frequency::HarmonicResponse pair_a, pair_b;
+  const std::vector<double> unit_damping(lm.drag.size(), 1.0);
+  const double pair_time = timed(repeats * 5, [&] {
+    solver.solve_linear_pair({fd.omega[fd.omega.size() / 2], fd.omega[fd.omega.size() / 2 + 1]},
+                             {&exc_a, &exc_b}, unit_damping, {&pair_a, &pair_b});
+  });
   // What a study's run costs: evaluate_frequency_run reads the RAO file, linearises and solves.
   const double run_time =
       timed(repeats, [&] { (void)frequency::evaluate_frequency_run(m, file.parent_path()); });
@@ -264,8 +273,8 @@ void cost(int realisations) {
               fd.omega.size());
   std::printf(
       "phases: RAO table %.3g ms, statics and linearisation %.3g ms, the excitation's band %.3g ms, one "
-      "complex solve %.3g us\n",
-      1e3 * rao_time, 1e3 * linearise_time, 1e3 * band_time, 1e6 * solve_time);
+      "complex solve %.3g us, a pair %.3g us\n",
+      1e3 * rao_time, 1e3 * linearise_time, 1e3 * band_time, 1e6 * solve_time, 1e6 * pair_time);
   std::printf("%-58s %10s %9s %9s %9s %8s %8s\n", "", "wall s", "speed-up", "sigma kN", "MPM kN", "sigma %",
               "MPM %");
   const auto row = [&](const std::string& label, double wall, const frequency::SpectralResponse& r) {
