@@ -45,8 +45,10 @@ struct SpectralOptions {
   /// spacing over the frequency: 0.02 to 0.05 give sigma to 4 digits in the grid study's 15 sea states.
   double tail_spacing = 0.05;
   double duration = 3 * 3600.0;  ///< s: for the MPM, the most probable largest of the Rayleigh peaks
-  /// The stochastic fixed point converges without relaxation (the RMS velocity falls smoothly as the
-  /// damping grows); 1e-3 of the damping changes sigma by less than 1e-4.
+  /// The stochastic fixed point converges without relaxation where the RMS velocity falls smoothly as the
+  /// damping grows (the shipped lift); where a term's damping swings about it instead (beam seas),
+  /// spectral_response shortens that term's step by the secant of its last two passes. 1e-3 of the
+  /// damping changes sigma by less than 1e-4.
   DragIteration iteration{.tolerance = 1e-3, .max_iterations = 200, .relaxation = 1.0};
 };
 
