@@ -208,8 +208,9 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   out.top_tension_spectrum.resize(nw);
   if (out.payload_node >= 0) out.payload_heave_spectrum.resize(nw);
   const auto segments = static_cast<Eigen::Index>(lm.discretisation.segments.size());
-  Eigen::VectorXd variance(segments);
-  Eigen::Vector3d payload_variance, velocity_variance, acceleration_variance;
+  Eigen::VectorXd variance = Eigen::VectorXd::Zero(segments);
+  Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero(), velocity_variance = Eigen::Vector3d::Zero(),
+                  acceleration_variance = Eigen::Vector3d::Zero();
   out.converged = lm.drag.empty();
   std::vector<double> previous_c, previous_t;
   bool previous_whole = false;
