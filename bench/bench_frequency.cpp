@@ -8,8 +8,10 @@
 //                        fairlead motion (24 time-domain runs)
 //     --two-buoys        also (4) seed 001's Fig. 11, two buoys, the tension below each against the time
 //                        domain at 1 m and 10 m (14 time-domain runs)
-//     --sea-states       also (5) the cost of (2) in 15 sea states (Tp 6-14 s, 0-90 degrees; 15 time-domain
-//     runs)
+//     --sea-states       also (5) the cost of (2) in 15 sea states (Tp 6-14 s, 0-90 degrees; 15
+//                        time-domain runs)
+//     --near-slack       also (6) the lift of (2) in beam seas of growing Hs until it goes slack, against
+//                        the time domain (7 x N time-domain runs)
 //   build/bench/bench_frequency --profile-runs N    only N study evaluations of the lift (for perf)
 //   build/bench/bench_frequency --grid-study [--all-grids] [--dump-spectrum]
 //                        only the automatic frequency grid's convergence (with more grids; with the
@@ -501,6 +503,53 @@ void cost_sea_states() {
               speed_up[speed_up.size() / 2], speed_up.back());
 }
 
+/// Where the linearisation breaks: the lift of (2) in beam seas of growing Hs (Tp 9 s) until its wire goes
+/// slack, the frequency domain against the mean of `realisations` 600 s time-domain runs per sea state.
+/// The Gaussian tension has P(T < 0) > 0 for any Hs, and a linear line cannot go slack: near slack the
+/// time domain's tension is skewed (its troughs cut off at 0, its crests steeper), which no variance of a
+/// linear response shows.
+void near_slack(int realisations) {
+  const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
+  const auto input = io::load_model(file);
+  std::printf("\nNear slack: the lift in beam seas, Tp 9 s, growing Hs; time domain: mean of %d x 600 s\n",
+              realisations);
+  std::printf("%5s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %10s %10s\n", "Hs m", "sigma FD", "sigma TD", "%",
+              "max FD", "max TD", "%", "min FD", "min TD", "slack FD", "slack TD");
+  std::printf("%5s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %10s %10s\n", "", "kN", "kN", "", "kN", "kN", "",
+              "kN", "kN", "P(T<0)", "time share");
+  for (const double hs : {2.5, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0}) {
+    model::Model m = input.model;
+    m.sea->spectrum->hs = hs;
+    m.sea->spectrum->heading = 0.5 * std::numbers::pi;
+    const auto fd = frequency::evaluate_frequency_run(m, file.parent_path());
+    double sigma = 0.0, maximum = 0.0, minimum = 0.0, slack = 0.0;
+    int ok = 0;
+    for (int r = 0; r < realisations; ++r) {
+      const auto key = waves::realisation_key(m.sea->realisation, 0, static_cast<std::uint64_t>(r), 0);
+      const auto td = study::run_model(m, file.parent_path(), key, false);
+      if (td.status != cable::RunStatus::ok) continue;
+      ++ok;
+      sigma += td.metrics.top_tension_std;
+      maximum += td.metrics.top_tension_max;
+      minimum += td.metrics.top_tension_min;
+      slack += td.metrics.slack_time_fraction;
+    }
+    if (ok == 0 || fd.status != cable::RunStatus::ok) {
+      std::printf("%5.1f | a run failed (frequency domain: %s)\n", hs, fd.message.c_str());
+      continue;
+    }
+    sigma /= ok, maximum /= ok, minimum /= ok, slack /= ok;
+    const auto& f = fd.metrics;
+    std::printf("%5.1f | %9.2f %9.2f %+6.1f | %9.2f %9.2f %+6.1f | %9.2f %9.2f | %10.2e %10.2e\n", hs,
+                f.top_tension_std / 1e3, sigma / 1e3, 100.0 * (f.top_tension_std / sigma - 1.0),
+                f.top_tension_max / 1e3, maximum / 1e3, 100.0 * (f.top_tension_max / maximum - 1.0),
+                f.top_tension_min / 1e3, minimum / 1e3, f.slack_time_fraction, slack);
+  }
+  std::printf(
+      "(max FD: the Rayleigh MPM over the duration; min FD: the mean less the same multiple of sigma; "
+      "TD: the means of the runs' extremes)\n");
+}
+
 /// Only `runs` study evaluations of the lift, nothing else: a loop for a profiler (perf record).
 void profile_runs(int runs) {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
@@ -523,6 +572,9 @@ int main(int argc, char** argv) {
   app.add_flag("--large-amplitude", large_amplitude_study, "seed 001's Fig. 12 (24 time-domain runs)");
   app.add_flag("--two-buoys", two_buoy_study, "seed 001's Fig. 11 (14 time-domain runs)");
   app.add_flag("--sea-states", sea_states, "the cost in 15 sea states (15 time-domain runs)");
+  bool slack = false;
+  app.add_flag("--near-slack", slack,
+               "the lift in beam seas of growing Hs against the time domain (7 x realisations runs)");
   app.add_option("--profile-runs", profile, "only N study evaluations of the lift (for perf)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--grid-study", grids, "only the automatic frequency grid's convergence");
@@ -544,5 +596,6 @@ int main(int argc, char** argv) {
   if (two_buoy_study) two_buoys();
   cost(realisations);
   if (sea_states) cost_sea_states();
+  if (slack) near_slack(realisations);
   return 0;
 }
