@@ -415,6 +415,18 @@ void grid_study(const GridStudyOptions& options) {
     }
 }
 
+/// The lift in the grid study's 15 sea states: Hs 2.5 m, Tp 6-14 s, 0, 30 and 90 degrees off the bow.
+template <class F>
+void for_each_sea_state(const model::Model& base, F&& f) {
+  for (const double tp : {6.0, 8.0, 9.0, 11.0, 14.0})
+    for (const double heading : {0.0, 30.0, 90.0}) {
+      model::Model m = base;
+      m.sea->spectrum->tp = tp;
+      m.sea->spectrum->heading = heading * std::numbers::pi / 180.0;
+      f(m, tp, heading);
+    }
+}
+
 /// The automatic grid's error in sigma of the top tension against a converged one (512 frequencies over the
 /// wave band) for the lift in other sea states.
 void grid_sea_states() {
@@ -428,41 +440,37 @@ void grid_sea_states() {
   for (const int n : counts)
     std::printf(" %7d", n);
   std::printf("\n");
-  for (const double tp : {6.0, 8.0, 9.0, 11.0, 14.0})
-    for (const double heading : {0.0, 30.0, 90.0}) {
-      model::Model m = input.model;
-      m.sea->spectrum->tp = tp;
-      m.sea->spectrum->heading = heading * std::numbers::pi / 180.0;
-      const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-      const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
-      const auto lm = frequency::linearise(m);
-      frequency::HarmonicSolver solver(lm);
-      const int tip = point_index(m, m.vessel->point);
-      const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
-      std::vector<double> fine;
-      for (int k = 0; k < 512; ++k)
-        fine.push_back(lo + (hi - lo) * k / 511.0);
-      const double ref =
-          frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine}).top_tension.sigma;
-      const auto wave_grid = [&](int n) {
-        std::vector<double> x;
-        for (int k = 0; k < n; ++k)
-          x.push_back(lo + (hi - lo) * k / (n - 1.0));
-        return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x}).top_tension.sigma;
-      };
-      const auto band = frequency::excitation_band(*spectrum, transfer, 1e-4);
-      std::printf(
-          "%6.1f %6.1f %6.0f %10.4g | wave band %5.2f-%5.2f: 64 %+7.3f 256 %+7.3f | tip band %5.2f-%5.2f:",
-          m.sea->spectrum->hs, tp, heading, ref / 1e3, lo, hi, 100.0 * (wave_grid(64) / ref - 1.0),
-          100.0 * (wave_grid(256) / ref - 1.0), band.low, band.high);
-      for (const int n : counts)
-        std::printf(" %+7.3f", 100.0 * (frequency::spectral_response(solver, tip, *spectrum, transfer,
-                                                                     {.frequencies = n})
-                                                .top_tension.sigma /
-                                            ref -
-                                        1.0));
-      std::printf("\n");
-    }
+  for_each_sea_state(input.model, [&](model::Model& m, double tp, double heading) {
+    const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+    const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
+    const auto lm = frequency::linearise(m);
+    frequency::HarmonicSolver solver(lm);
+    const int tip = point_index(m, m.vessel->point);
+    const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+    std::vector<double> fine;
+    for (int k = 0; k < 512; ++k)
+      fine.push_back(lo + (hi - lo) * k / 511.0);
+    const double ref =
+        frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine}).top_tension.sigma;
+    const auto wave_grid = [&](int n) {
+      std::vector<double> x;
+      for (int k = 0; k < n; ++k)
+        x.push_back(lo + (hi - lo) * k / (n - 1.0));
+      return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x}).top_tension.sigma;
+    };
+    const auto band = frequency::excitation_band(*spectrum, transfer, 1e-4);
+    std::printf(
+        "%6.1f %6.1f %6.0f %10.4g | wave band %5.2f-%5.2f: 64 %+7.3f 256 %+7.3f | tip band %5.2f-%5.2f:",
+        m.sea->spectrum->hs, tp, heading, ref / 1e3, lo, hi, 100.0 * (wave_grid(64) / ref - 1.0),
+        100.0 * (wave_grid(256) / ref - 1.0), band.low, band.high);
+    for (const int n : counts)
+      std::printf(" %+7.3f",
+                  100.0 * (frequency::spectral_response(solver, tip, *spectrum, transfer, {.frequencies = n})
+                                   .top_tension.sigma /
+                               ref -
+                           1.0));
+    std::printf("\n");
+  });
 }
 
 /// The cost of (2) in the grid study's 15 sea states: a study's frequency-domain run
@@ -475,29 +483,25 @@ void cost_sea_states() {
   std::printf("%6s %6s | %11s %6s | %9s %8s %9s | %12s %12s\n", "Tp s", "dir", "frequencies", "solves",
               "FD ms", "TD s", "speed-up", "sigma FD kN", "sigma TD kN");
   std::vector<double> speed_up;
-  for (const double tp : {6.0, 8.0, 9.0, 11.0, 14.0})
-    for (const double heading : {0.0, 30.0, 90.0}) {
-      model::Model m = input.model;
-      m.sea->spectrum->tp = tp;
-      m.sea->spectrum->heading = heading * std::numbers::pi / 180.0;
-      const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-      const auto lm = frequency::linearise(m);
-      frequency::HarmonicSolver solver(lm);
-      const auto fd = frequency::spectral_response(
-          solver, point_index(m, m.vessel->point), *spectrum,
-          frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading),
-          {.duration = m.simulation.duration - m.simulation.metrics_start()});
-      const double fd_time =
-          timed(100, [&] { (void)frequency::evaluate_frequency_run(m, file.parent_path()); });
-      const auto key = waves::realisation_key(m.sea->realisation, 0, 0, 0);
-      const auto t0 = clock_type::now();
-      const auto td = study::run_model(m, file.parent_path(), key, false);
-      const double td_time = seconds_since(t0);
-      speed_up.push_back(td_time / fd_time);
-      std::printf("%6.1f %6.0f | %11zu %6d | %9.4f %8.3f %9.0f | %12.4g %12.4g\n", tp, heading,
-                  fd.omega.size(), fd.solves, 1e3 * fd_time, td_time, td_time / fd_time,
-                  fd.top_tension.sigma / 1e3, td.metrics.top_tension_std / 1e3);
-    }
+  for_each_sea_state(input.model, [&](model::Model& m, double tp, double heading) {
+    const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
+    const auto lm = frequency::linearise(m);
+    frequency::HarmonicSolver solver(lm);
+    const auto fd = frequency::spectral_response(
+        solver, point_index(m, m.vessel->point), *spectrum,
+        frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading),
+        {.duration = m.simulation.duration - m.simulation.metrics_start()});
+    const double fd_time =
+        timed(100, [&] { (void)frequency::evaluate_frequency_run(m, file.parent_path()); });
+    const auto key = waves::realisation_key(m.sea->realisation, 0, 0, 0);
+    const auto t0 = clock_type::now();
+    const auto td = study::run_model(m, file.parent_path(), key, false);
+    const double td_time = seconds_since(t0);
+    speed_up.push_back(td_time / fd_time);
+    std::printf("%6.1f %6.0f | %11zu %6d | %9.4f %8.3f %9.0f | %12.4g %12.4g\n", tp, heading, fd.omega.size(),
+                fd.solves, 1e3 * fd_time, td_time, td_time / fd_time, fd.top_tension.sigma / 1e3,
+                td.metrics.top_tension_std / 1e3);
+  });
   std::sort(speed_up.begin(), speed_up.end());
   std::printf("speed-up over the 15: least %.0f, median %.0f, most %.0f\n", speed_up.front(),
               speed_up[speed_up.size() / 2], speed_up.back());
