@@ -25,7 +25,9 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <numbers>
+#include <utility>
 
 #include "mavrakos_variants.hpp"
 #include "seacable/cable/simulation.hpp"
@@ -331,6 +333,29 @@ std::vector<double> geometric_points(double a, double b, int n) {
   return x;
 }
 
+/// The lift of studies/lift_in_waves.toml linearised in one sea state, with what the grid studies evaluate
+/// its spectral response by. Not movable: the solver holds the linear model.
+struct LinearLift {
+  LinearLift(const model::Model& m, const std::filesystem::path& base_directory)
+      : spectrum(waves::make_spectrum(*m.sea->spectrum, m.environment.gravity)),
+        transfer(frequency::vessel_point_transfer(m, base_directory, m.sea->spectrum->heading)),
+        lm(frequency::linearise(m)),
+        solver(lm),
+        tip(point_index(m, m.vessel->point)),
+        wave_band(waves::energy_band(*spectrum, 1e-4)) {}
+  LinearLift(const LinearLift&) = delete;
+  LinearLift& operator=(const LinearLift&) = delete;
+  [[nodiscard]] frequency::SpectralResponse response(const frequency::SpectralOptions& options) {
+    return frequency::spectral_response(solver, tip, *spectrum, transfer, options);
+  }
+  std::shared_ptr<const waves::Spectrum> spectrum;
+  frequency::PointTransfer transfer;
+  frequency::LinearModel lm;
+  frequency::HarmonicSolver solver;
+  int tip;
+  std::pair<double, double> wave_band;  ///< rad/s: the wave spectrum's band, 1e-4 in each tail
+};
+
 struct GridStudyOptions {
   bool all_grids = false;      ///< also the uniform, log-uniform and Gauss-Legendre grids over the wave band
   bool dump_spectrum = false;  ///< print the reference top-tension spectrum (every 4th of 512 points)
@@ -339,20 +364,17 @@ struct GridStudyOptions {
 void grid_study(const GridStudyOptions& options) {
   const std::filesystem::path file = std::string(SEACABLE_BENCH_SOURCE_DIR) + "/studies/lift_in_waves.toml";
   const auto input = io::load_model(file);
-  const model::Model& m = input.model;
-  const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-  const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
-  const auto lm = frequency::linearise(m);
-  frequency::HarmonicSolver solver(lm);
-  const int tip = point_index(m, m.vessel->point);
-  const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+  LinearLift lift(input.model, file.parent_path());
+  const auto& spectrum = lift.spectrum;
+  const auto& transfer = lift.transfer;
+  const auto [lo, hi] = lift.wave_band;
   const auto run = [&](const std::vector<double>& x, const std::vector<double>& w) {
-    return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x, .weights = w});
+    return lift.response({.omega = x, .weights = w});
   };
   std::vector<double> fine;  // the converged reference: 512 points over the wave spectrum's whole band
   for (int k = 0; k < 512; ++k)
     fine.push_back(lo + (hi - lo) * k / 511.0);
-  const auto ref = frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine});
+  const auto ref = lift.response({.omega = fine});
   if (options.dump_spectrum)
     for (std::size_t k = 0; k < ref.omega.size(); k += 4)
       std::printf("%.4f %.6g %.6g\n", ref.omega[k], ref.top_tension_spectrum[k], ref.wave_spectrum[k]);
@@ -371,8 +393,7 @@ void grid_study(const GridStudyOptions& options) {
       report("log-uniform trapezoid", geometric_points(lo, hi, n), {});
     }
   for (const int n : {24, 32, 40, 48, 64})
-    report(("default grid, " + std::to_string(n)).c_str(),
-           frequency::spectral_response(solver, tip, *spectrum, transfer, {.frequencies = n}).omega, {});
+    report(("default grid, " + std::to_string(n)).c_str(), lift.response({.frequencies = n}).omega, {});
   // The band of the excitation: the crane tip's displacement spectrum below, its acceleration's above.
   std::vector<double> pre, disp, acc;
   for (int k = 0; k <= 256; ++k) {
@@ -441,34 +462,25 @@ void grid_sea_states() {
     std::printf(" %7d", n);
   std::printf("\n");
   for_each_sea_state(input.model, [&](model::Model& m, double tp, double heading) {
-    const auto spectrum = waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
-    const auto transfer = frequency::vessel_point_transfer(m, file.parent_path(), m.sea->spectrum->heading);
-    const auto lm = frequency::linearise(m);
-    frequency::HarmonicSolver solver(lm);
-    const int tip = point_index(m, m.vessel->point);
-    const auto [lo, hi] = waves::energy_band(*spectrum, 1e-4);
+    LinearLift lift(m, file.parent_path());
+    const auto [lo, hi] = lift.wave_band;
     std::vector<double> fine;
     for (int k = 0; k < 512; ++k)
       fine.push_back(lo + (hi - lo) * k / 511.0);
-    const double ref =
-        frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = fine}).top_tension.sigma;
+    const double ref = lift.response({.omega = fine}).top_tension.sigma;
     const auto wave_grid = [&](int n) {
       std::vector<double> x;
       for (int k = 0; k < n; ++k)
         x.push_back(lo + (hi - lo) * k / (n - 1.0));
-      return frequency::spectral_response(solver, tip, *spectrum, transfer, {.omega = x}).top_tension.sigma;
+      return lift.response({.omega = x}).top_tension.sigma;
     };
-    const auto band = frequency::excitation_band(*spectrum, transfer, 1e-4);
+    const auto band = frequency::excitation_band(*lift.spectrum, lift.transfer, 1e-4);
     std::printf(
         "%6.1f %6.1f %6.0f %10.4g | wave band %5.2f-%5.2f: 64 %+7.3f 256 %+7.3f | tip band %5.2f-%5.2f:",
         m.sea->spectrum->hs, tp, heading, ref / 1e3, lo, hi, 100.0 * (wave_grid(64) / ref - 1.0),
         100.0 * (wave_grid(256) / ref - 1.0), band.low, band.high);
     for (const int n : counts)
-      std::printf(" %+7.3f",
-                  100.0 * (frequency::spectral_response(solver, tip, *spectrum, transfer, {.frequencies = n})
-                                   .top_tension.sigma /
-                               ref -
-                           1.0));
+      std::printf(" %+7.3f", 100.0 * (lift.response({.frequencies = n}).top_tension.sigma / ref - 1.0));
     std::printf("\n");
   });
 }
