@@ -8,25 +8,12 @@
 #include <numbers>
 
 #include "seacable/cable/bending.hpp"
+#include "seacable/cable/segment_loads.hpp"
 
 namespace seacable::cable {
 namespace {
 
 const Matrix3 identity = Matrix3::Identity();
-
-/// Fraction of a segment below the mean water level, by linear interpolation of its end heights.
-double wetted_fraction(double za, double zb) {
-  if (za <= 0.0 && zb <= 0.0) return 1.0;
-  if (za >= 0.0 && zb >= 0.0) return 0.0;
-  return (za < 0.0 ? -za : -zb) / std::abs(zb - za);
-}
-
-/// d(|w| w)/dw = |w| I + w w^T / |w|, restricted to the subspace projected by P (w lies in it).
-Matrix3 quadratic_drag_tangent(const Eigen::Vector3d& w, const Matrix3& projector) {
-  const double speed = w.norm();
-  if (speed < 1e-12) return Matrix3::Zero();
-  return speed * projector + (w * w.transpose()) / speed;
-}
 
 }  // namespace
 
@@ -376,10 +363,8 @@ Eigen::Vector3d CableSystem::end_force(int line, bool end_b, const Eigen::Vector
   const Segment& s = d.segments[static_cast<std::size_t>(si)];
   const Eigen::Vector3d dr = position_.col(s.b) - position_.col(s.a);
   const Eigen::Vector3d t_hat = dr / dr.norm();
-  const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
-  const double wet = wetted_fraction(position_(2, s.a), position_(2, s.b));
   const double half_weight =
-      0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
+      half_wet_weight(s, position_(2, s.a), position_(2, s.b), d.water_density, d.gravity);
   // At end B the line pulls towards A and the half segment hangs on the node; at end A the reverse.
   return (end_b ? -1.0 : 1.0) * tension[si] * t_hat - half_weight * Eigen::Vector3d::UnitZ();
 }
@@ -509,9 +494,7 @@ double CableSystem::energy(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v)
     const double strain = l / s.unstretched_length - 1.0;
     if ((strain > 0.0 || s.ei > 0.0) && s.curve == nullptr)
       e += 0.5 * s.ea * strain * strain * s.unstretched_length;
-    const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
-    const double wet = wetted_fraction(position_(2, s.a), position_(2, s.b));
-    const double half_weight = 0.5 * (s.mass_per_length - rho * area * wet) * s.unstretched_length * g;
+    const double half_weight = half_wet_weight(s, position_(2, s.a), position_(2, s.b), rho, g);
     for (const int end : {s.a, s.b})
       if (d.nodes[static_cast<std::size_t>(end)].free_index >= 0) e += half_weight * position_(2, end);
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "seacable/cable/segment_loads.hpp"
 #include "seacable/frequency/drag_linearisation.hpp"
 
 namespace seacable::frequency {
@@ -14,13 +15,7 @@ namespace {
 
 /// The wet half weight the lumping hangs on a segment's end node [N] (as CableSystem::end_tension).
 double half_weight(const cable::Discretisation& d, const cable::Segment& s, double za, double zb) {
-  const double area = 0.25 * std::numbers::pi * s.diameter * s.diameter;
-  double wet = 1.0;
-  if (za > 0.0 && zb > 0.0)
-    wet = 0.0;
-  else if ((za > 0.0) != (zb > 0.0))
-    wet = (za < 0.0 ? -za : -zb) / std::abs(zb - za);
-  return 0.5 * (s.mass_per_length - d.water_density * area * wet) * s.unstretched_length * d.gravity;
+  return cable::half_wet_weight(s, za, zb, d.water_density, d.gravity);
 }
 
 /// Whether no matrix of the linear model couples two global axes (exact zeros off every block's diagonal

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "seacable/cable/cable_system.hpp"
+#include "seacable/cable/segment_loads.hpp"
 #include "seacable/waves/current.hpp"
 
 namespace seacable::frequency {
@@ -55,18 +56,11 @@ std::vector<DragTerm> drag_terms(const cable::Discretisation& d, const Eigen::Ma
   return out;
 }
 
-/// d(|w| w)/dw = |w| I + w w^T / |w| (0 at rest).
-Matrix3 quadratic_drag_jacobian(const Eigen::Vector3d& w) {
-  const double speed = w.norm();
-  if (speed < 1e-12) return Matrix3::Zero();
-  return speed * Matrix3::Identity() + (w * w.transpose()) / speed;
-}
-
-/// d(wet)/dz_p of cable::wetted_fraction for a segment from the point at height zp to a node at zf (its
-/// fraction below z = 0): -|zf| / (zp - zf)^2 while the segment pierces the surface, 0 while it is wholly
-/// on one side. With the point at the surface itself the fraction has a kink (it changes only when the
-/// point leaves the water); there the mean of its two one-sided slopes, what a harmonic motion's
-/// fundamental sees (and a central difference gives).
+/// d(wet)/dz_p of cable::wetted_fraction (seacable/cable/segment_loads.hpp) for a segment from the point at
+/// height zp to a node at zf (its fraction below z = 0): -|zf| / (zp - zf)^2 while the segment pierces the
+/// surface, 0 while it is wholly on one side. With the point at the surface itself the fraction has a kink
+/// (it changes only when the point leaves the water); there the mean of its two one-sided slopes, what a
+/// harmonic motion's fundamental sees (and a central difference gives).
 double wet_fraction_slope(double zp, double zf) {
   if (zf == 0.0 || (zp < 0.0 && zf < 0.0) || (zp > 0.0 && zf > 0.0)) return 0.0;
   const double slope = -std::abs(zf) / ((zp - zf) * (zp - zf));
@@ -130,7 +124,9 @@ std::vector<PrescribedCoupling> prescribed_couplings(
     const Eigen::Vector3d t = dr / l;
     const Matrix3 dq_dsum = (Matrix3::Identity() - q * q.transpose()) / tangent_sum[i];
     const Matrix3 dt_dxp = (a_held ? -1.0 : 1.0) / l * (Matrix3::Identity() - t * t.transpose());
-    rows_f += (kt * quadratic_drag_jacobian(vt) - kn * quadratic_drag_jacobian(vn)) *
+    const Matrix3 identity = Matrix3::Identity();
+    rows_f += (kt * cable::quadratic_drag_tangent(vt, identity) -
+               kn * cable::quadratic_drag_tangent(vn, identity)) *
               (q * u.transpose() + along * Matrix3::Identity()) * dq_dsum * dt_dxp;
   }
   return out;
