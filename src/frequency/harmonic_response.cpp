@@ -94,12 +94,8 @@ HarmonicSolver::HarmonicSolver(const LinearModel& model)
     a_.edges = model.stiffness.edges;
   }
   // What every frequency shares, computed once: each solve was a third assembly and bookkeeping.
-  for (const DragTerm& term : model.drag) {
+  for (const DragTerm& term : model.drag)
     drag_outer_.push_back(term.direction * term.direction.transpose());
-    Eigen::Index axis = 0;
-    term.direction.cwiseAbs().maxCoeff(&axis);
-    drag_axis_.push_back(static_cast<int>(axis));
-  }
   if (axes_apart_) {
     for (std::size_t u = 0; u < n; ++u) {
       axis_stiffness_.push_back(model.stiffness.diagonal[u].diagonal());
@@ -111,8 +107,10 @@ HarmonicSolver::HarmonicSolver(const LinearModel& model)
       axis_damping_coupling_.push_back(model.damping.coupling[e].diagonal());
     }
     for (std::size_t j = 0; j < model.drag.size(); ++j) {
-      const int axis = drag_axis_[j];
-      axis_drag_.push_back({static_cast<std::size_t>(model.drag[j].free), axis, drag_outer_[j](axis, axis)});
+      Eigen::Index axis = 0;  // the axis the term lies along (axes_apart: the others are 0)
+      model.drag[j].direction.cwiseAbs().maxCoeff(&axis);
+      axis_drag_.push_back(
+          {static_cast<std::size_t>(model.drag[j].free), static_cast<int>(axis), drag_outer_[j](axis, axis)});
     }
   }
   for (const PrescribedCoupling& pc : model.prescribed) {

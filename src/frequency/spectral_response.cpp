@@ -212,7 +212,8 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero(), velocity_variance = Eigen::Vector3d::Zero(),
                   acceleration_variance = Eigen::Vector3d::Zero();
   out.converged = lm.drag.empty();
-  std::vector<double> previous_c, previous_t;
+  // Each term's damping and target on the last pass, for the secant step below.
+  std::vector<double> previous_c(c.size(), 0.0), previous_t(c.size(), 0.0);
   bool previous_whole = false;
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
     const std::size_t level =
@@ -281,7 +282,6 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
     // differ from it by their quadrature). Only shortened, to no less than a quarter: where s > 0 (a
     // term converging from one side) the step stays whole, as without it. bench_frequency --sea-states.
     const bool secant = whole && previous_whole;
-    if (previous_c.size() != c.size()) previous_c.assign(c.size(), 0.0), previous_t.assign(c.size(), 0.0);
     for (std::size_t j = 0; j < c.size(); ++j) {
       const DragTerm& term = lm.drag[j];
       const double target =

@@ -87,7 +87,6 @@ class HarmonicSolver {
   Matrix3Xc free_motion_;            ///< workspace: the right-hand side, then the free nodes' motion
   std::vector<int> held_nodes_;      ///< the nodes that are not free (fixed, prescribed, body connections)
   std::vector<Matrix3> drag_outer_;  ///< e e^T of each drag term
-  std::vector<int> drag_axis_;       ///< where axes_apart_: the axis of each drag term
   /// Where axes_apart_: the blocks' diagonals, per free node and per edge, and each drag term's entry.
   std::vector<Eigen::Vector3d> axis_stiffness_, axis_mass_, axis_damping_, axis_stiffness_coupling_,
       axis_damping_coupling_;
