@@ -112,6 +112,26 @@ double first_harmonic(const std::vector<double>& t, const std::vector<double>& y
   return 2.0 * std::abs(sum) / n;
 }
 
+/// The unit tangent of the first line's top segment at equilibrium: the fairlead motion's direction.
+Eigen::Vector3d top_tangent(const frequency::LinearModel& lm) {
+  const auto& d = lm.discretisation;
+  const cable::Segment& top = d.segments[static_cast<std::size_t>(d.line_segments.front().back())];
+  return (lm.positions.col(top.b) - lm.positions.col(top.a)).normalized();
+}
+
+/// The time domain's run of `base` with point `fairlead` moving by `amplitude` sin(2 pi t / period): a
+/// ramp of 2 periods, 8 in all, 64 samples per period; first_harmonic over its last 4.
+cable::RunResult harmonic_run(const model::Model& base, int fairlead, const Eigen::Vector3d& amplitude,
+                              double period) {
+  model::Model m = base;
+  m.points[static_cast<std::size_t>(fairlead)].motion =
+      model::RegularMotion{.amplitude = amplitude, .period = period};
+  m.simulation.ramp = 2.0 * period;
+  m.simulation.duration = 8.0 * period;
+  m.simulation.output_interval = period / 64.0;
+  return cable::simulate(m, waves::StillWater{});
+}
+
 /// Seed 001's Fig. 12: one Type I buoy at 2100 m (50 %) and no buoy, fairlead motion of 1 m and 10 m
 /// along the static top tangent, the frequency domain's top tension amplitude per metre against the time
 /// domain's first harmonic (over the last 4 of 8 periods, 2 of them the ramp) on the same model.
@@ -131,21 +151,13 @@ void large_amplitude() {
        {mavrakos::Variant{"no buoy", -1, {}, 0.0}, mavrakos::Variant{"1 x I at 2100", 0, {2100.0}, 50.0}}) {
     const model::Model base = mavrakos::with_buoys(input.model, v);
     const auto lm = frequency::linearise(base);
-    const auto& d = lm.discretisation;
-    const cable::Segment& top = d.segments[static_cast<std::size_t>(d.line_segments.front().back())];
-    const Eigen::Vector3d tangent = (lm.positions.col(top.b) - lm.positions.col(top.a)).normalized();
+    const Eigen::Vector3d tangent = top_tangent(lm);
     for (const double a : {1.0, 10.0}) {
       const auto fd = mavrakos::top_tension_sweep(lm, fairlead, omega, a);
       std::printf("%-14s %6.0f |", v.label.c_str(), a);
       for (std::size_t k = 0; k < omega.size(); ++k) {
-        model::Model m = base;
         const double period = 2.0 * std::numbers::pi / omega[k];
-        m.points[static_cast<std::size_t>(fairlead)].motion =
-            model::RegularMotion{.amplitude = a * tangent, .period = period};
-        m.simulation.ramp = 2.0 * period;
-        m.simulation.duration = 8.0 * period;
-        m.simulation.output_interval = period / 64.0;
-        const auto td = cable::simulate(m, waves::StillWater{});
+        const auto td = harmonic_run(base, fairlead, a * tangent, period);
         const double td_amplitude = td.status == cable::RunStatus::ok
                                         ? first_harmonic(td.series.time, td.series.top_tension, period, 4) / a
                                         : NAN;
@@ -174,9 +186,7 @@ void two_buoys() {
   std::vector<std::size_t> below;
   for (std::size_t si = 0; si < d.segments.size(); ++si)
     if (d.nodes[static_cast<std::size_t>(d.segments[si].b)].buoy >= 0) below.push_back(si);
-  const std::size_t top_index = static_cast<std::size_t>(d.line_segments.front().back());
-  const cable::Segment& top = d.segments[top_index];
-  const Eigen::Vector3d tangent = (lm.positions.col(top.b) - lm.positions.col(top.a)).normalized();
+  const Eigen::Vector3d tangent = top_tangent(lm);
   std::printf(
       "\nMavrakos & Chatjigeorgiou (1997) Fig. 11: two Type V buoys at 2100 and 2850 m (35 %%), dynamic "
       "tension amplitude per metre of fairlead motion [kN/m], frequency domain (FD) / time domain (TD, first "
@@ -187,14 +197,8 @@ void two_buoys() {
   for (const double a : {1.0, 10.0})
     for (const double w : omega) {
       const auto fd = solver.solve(w, {{fairlead, (a * tangent).cast<std::complex<double>>()}});
-      model::Model m = base;
       const double period = 2.0 * std::numbers::pi / w;
-      m.points[static_cast<std::size_t>(fairlead)].motion =
-          model::RegularMotion{.amplitude = a * tangent, .period = period};
-      m.simulation.ramp = 2.0 * period;
-      m.simulation.duration = 8.0 * period;
-      m.simulation.output_interval = period / 64.0;
-      const auto td = cable::simulate(m, waves::StillWater{});
+      const auto td = harmonic_run(base, fairlead, a * tangent, period);
       const auto harmonic = [&](const std::vector<double>& y) {
         return td.status == cable::RunStatus::ok ? first_harmonic(td.series.time, y, period, 4) / a : NAN;
       };
