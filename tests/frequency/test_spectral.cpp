@@ -17,10 +17,20 @@ using namespace seacable;
 
 namespace {
 
-/// studies/lift_in_waves.toml linearised, with its crane tip's transfer in the study's sea.
+/// studies/lift_in_waves.toml linearised, with its crane tip's transfer in the study's sea, or in the sea of
+/// peak period tp [s] from heading_deg off the bow.
 struct LiftInWaves {
+  explicit LiftInWaves(double tp = 0.0, double heading_deg = 0.0) : input(load(file, tp, heading_deg)) {}
+  static io::ModelInput load(const std::filesystem::path& file, double tp, double heading_deg) {
+    io::ModelInput in = io::load_model(file);
+    if (tp > 0.0) {
+      in.model.sea->spectrum->tp = tp;
+      in.model.sea->spectrum->heading = heading_deg * std::numbers::pi / 180.0;
+    }
+    return in;
+  }
   std::filesystem::path file = std::filesystem::path(SEACABLE_SOURCE_DIR) / "studies/lift_in_waves.toml";
-  io::ModelInput input = io::load_model(file);
+  io::ModelInput input;
   const model::Model& m = input.model;
   std::shared_ptr<const waves::Spectrum> spectrum =
       waves::make_spectrum(*m.sea->spectrum, m.environment.gravity);
@@ -86,10 +96,53 @@ TEST_CASE("irregular sea: the automatic frequency grid against a converged one",
   const auto automatic = frequency::spectral_response(solver, tip, *spectrum, transfer);
   REQUIRE(reference.converged);
   REQUIRE(automatic.converged);
-  CHECK(automatic.omega.size() >= 40);
+  // The spacing rule, 0.045 x the peak frequency over the crane tip's band (0.42-1.69 rad/s): 42 points.
+  CHECK(automatic.omega.size() == 42);
   CHECK_THAT(automatic.top_tension.sigma, WithinRel(reference.top_tension.sigma, 1e-3));
   CHECK_THAT(automatic.top_tension.tz, WithinRel(reference.top_tension.tz, 1e-3));
   CHECK_THAT(automatic.payload_sigma.z(), WithinRel(reference.payload_sigma.z(), 1e-3));
+}
+
+TEST_CASE("irregular sea: the automatic grid's graded tail against a fine one", "[frequency]") {
+  // Head seas of Tp 8 s: the crane tip's band reaches 5.45 rad/s, the RAO table ends at 3 and is held
+  // beyond, and above where its displacement leaves 1e-6 of its variance the grid steps by 5 %: 71
+  // frequencies, where the uniform spacing would take 142. Against the same grid with 0.5 % steps there
+  // (228 frequencies): measured 1.5e-7 in the top tension's sigma, 1.7e-7 in the payload's acceleration,
+  // 1e-9 in its heave; held at 2e-6 (a margin of 10).
+  LiftInWaves lift(8.0, 0.0);
+  auto& [file, input, m, spectrum, lm, solver, tip, transfer] = lift;
+  const auto graded = frequency::spectral_response(solver, tip, *spectrum, transfer);
+  const auto fine = frequency::spectral_response(solver, tip, *spectrum, transfer, {.tail_spacing = 0.005});
+  REQUIRE(graded.converged);
+  REQUIRE(fine.converged);
+  CHECK(graded.omega.size() <= 75);
+  CHECK(fine.omega.size() >= 200);
+  CHECK(graded.omega.back() == fine.omega.back());  // both end at the band's top
+  CHECK_THAT(graded.top_tension.sigma, WithinRel(fine.top_tension.sigma, 2e-6));
+  CHECK_THAT(graded.payload_sigma.z(), WithinRel(fine.payload_sigma.z(), 2e-6));
+  CHECK_THAT(graded.payload_acceleration_sigma.norm(),
+             WithinRel(fine.payload_acceleration_sigma.norm(), 2e-6));
+}
+
+TEST_CASE("irregular sea: beam seas' swinging drag damping converges in few passes", "[frequency]") {
+  // Beam seas of Tp 6 s: the transverse drag terms' damping swings about its fixed point, each change -0.5
+  // to -0.75 times the last, which took 10 passes (2 coarse, 8 on the whole grid; the sway then 1.8 % off
+  // the fixed point). With the secant step: measured 5 (2 + 3).
+  LiftInWaves lift(6.0, 90.0);
+  auto& [file, input, m, spectrum, lm, solver, tip, transfer] = lift;
+  const auto fd = frequency::spectral_response(solver, tip, *spectrum, transfer);
+  REQUIRE(fd.converged);
+  CHECK(fd.iterations + 1 <= 6);
+  // The same fixed point as the iteration run to 1e-7 of the damping: the payload's sway (which the
+  // transverse drag damps) measured 0.76 % off, the tolerance of 1e-3 being on the largest term's damping
+  // and the payload's own drag term a small one; held at 1 %. The top tension, axial on this plumb line,
+  // does not see the transverse drag: 2e-14.
+  frequency::SpectralOptions tight;
+  tight.iteration.tolerance = 1e-7;
+  const auto reference = frequency::spectral_response(solver, tip, *spectrum, transfer, tight);
+  REQUIRE(reference.converged);
+  CHECK_THAT(fd.payload_sigma.y(), WithinRel(reference.payload_sigma.y(), 1e-2));
+  CHECK_THAT(fd.top_tension.sigma, WithinRel(reference.top_tension.sigma, 1e-10));
 }
 
 TEST_CASE("the excitation band is where the point moves", "[frequency]") {
