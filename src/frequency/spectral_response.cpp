@@ -212,8 +212,9 @@ SpectralResponse spectral_response(HarmonicSolver& solver, int point, const wave
   Eigen::Vector3d payload_variance = Eigen::Vector3d::Zero(), velocity_variance = Eigen::Vector3d::Zero(),
                   acceleration_variance = Eigen::Vector3d::Zero();
   out.converged = lm.drag.empty();
-  // Each term's damping and target on the last pass, for the secant step below.
-  std::vector<double> previous_c(c.size(), 0.0), previous_t(c.size(), 0.0);
+  // Each term's damping and target on the last pass, for the secant step below (read only after a pass
+  // has set them; copies of c for their size: GCC 12's -Wfree-nonheap-object misfired on (n, 0.0) here).
+  std::vector<double> previous_c = c, previous_t = c;
   bool previous_whole = false;
   for (int it = 0; it <= options.iteration.max_iterations; ++it) {
     const std::size_t level =
